@@ -1,0 +1,54 @@
+# SPDX-License-Identifier: MIT
+# sphfsi - SPH for fluid impact on deformable structures.
+cmake_minimum_required(VERSION 3.25)
+project(sphfsi VERSION 0.1.0 LANGUAGES C)
+
+set(CMAKE_C_STANDARD 17)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(FSI_WERROR "Treat warnings as errors" OFF)
+option(FSI_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(FSI_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(FSI_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+set(CMAKE_C_FLAGS_RELEASE "-O3 -DNDEBUG")
+set(CMAKE_C_FLAGS_RELWITHDEBINFO "-O2 -g -DNDEBUG")
+
+# --- dependencies (Debian 12 packages, see README.md) ---------------------------------------
+find_package(MPI REQUIRED COMPONENTS C)
+set(HDF5_PREFER_PARALLEL TRUE)
+find_package(HDF5 REQUIRED COMPONENTS C)
+if(NOT HDF5_IS_PARALLEL)
+  message(FATAL_ERROR "sphfsi needs the parallel HDF5 build (libhdf5-openmpi-dev)")
+endif()
+find_package(SUNDIALS 6.4 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(YAML REQUIRED IMPORTED_TARGET yaml-0.1)
+pkg_check_modules(MATHEVAL REQUIRED IMPORTED_TARGET libmatheval)
+pkg_check_modules(CMOCKA REQUIRED IMPORTED_TARGET cmocka)
+find_library(MATH_LIB m)
+
+# Debian's python3-matplotlib/h5py belong to /usr/bin/python3, not to whatever is first on PATH.
+find_program(FSI_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+add_subdirectory(src/core)
+add_subdirectory(src/materials)
+add_subdirectory(src/io)
+add_subdirectory(src/solid_tlsph)
+add_subdirectory(src/app)
+
+enable_testing()
+add_subdirectory(tests)

@@ -1,0 +1,23 @@
+# Test registration. Unit tests are cmocka programs under tests/unit/<module>/ (label `unit`);
+# case tests run `sphfsi` on a reduced-resolution deck and check a number (label `case`).
+#
+# fsi_add_unit_test(NAME SOURCES... LIBS...) builds tests/unit/<module>/<name>.c into a program.
+function(fsi_add_unit_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} PkgConfig::CMOCKA)
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES LABELS unit TIMEOUT 120)
+endfunction()
+
+file(GLOB FSI_UNIT_DIRS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*/CMakeLists.txt)
+foreach(f ${FSI_UNIT_DIRS})
+  get_filename_component(d ${f} DIRECTORY)
+  get_filename_component(n ${d} NAME)
+  add_subdirectory(${d} ${CMAKE_BINARY_DIR}/tests/unit/${n})
+endforeach()
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cases/CMakeLists.txt)
+  add_subdirectory(cases)
+endif()
