@@ -19,7 +19,7 @@ fsi_err fsi_probe_file_open(const char *outdir, const char *name, int ncol,
                             const char *const *cols, fsi_probe_file **out)
 {
     FSI_CHECK(outdir && name && out && ncol >= 0, FSI_ERR_ARG, "bad arguments");
-    char dir[4096];
+    char dir[2048];
     snprintf(dir, sizeof dir, "%s/probes", outdir);
     FSI_CHECK(mkdir(dir, 0777) == 0 || errno == EEXIST, FSI_ERR_IO, "cannot create '%s': %s", dir,
               strerror(errno));
