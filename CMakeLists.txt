@@ -12,6 +12,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 option(FSI_WERROR "Treat warnings as errors" OFF)
+option(FSI_BUILD_TESTS "Build the test suite" ON)
 option(FSI_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
@@ -50,5 +51,7 @@ add_subdirectory(src/io)
 add_subdirectory(src/solid_tlsph)
 add_subdirectory(src/app)
 
-enable_testing()
-add_subdirectory(tests)
+if(FSI_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,3 +1,373 @@
-/* SPDX-License-Identifier: MIT */
-#include "core/types.h"
-typedef int fsi_tlsph_placeholder_;
+/* SPDX-License-Identifier: MIT
+ * solid_tlsph/tlsph.c - TLSPH model lifecycle, bond construction and stage dispatch. */
+#include <math.h>
+#include <string.h>
+
+#include "core/kernel.h"
+#include "core/mem.h"
+#include "core/nlist.h"
+#include "core/particles.h"
+#include "core/tensor.h"
+#include "solid_tlsph/tlsph_impl.h"
+
+static fsi_err check_params(const struct fsi_tlsph_params *p)
+{
+    FSI_CHECK(p->kernel == FSI_KERNEL_CUBIC || p->kernel == FSI_KERNEL_WENDLAND_C2, FSI_ERR_ARG,
+              "unknown kernel %d", p->kernel);
+    FSI_CHECK(p->dp > 0 && isfinite(p->dp), FSI_ERR_ARG, "spacing %g must be > 0", p->dp);
+    FSI_CHECK(p->h >= 0.5 * p->dp && isfinite(p->h), FSI_ERR_ARG,
+              "smoothing length %g must be >= dp/2 = %g", p->h, 0.5 * p->dp);
+    FSI_CHECK(p->hourglass >= 0 && p->av_alpha >= 0 && p->av_beta >= 0, FSI_ERR_ARG,
+              "hourglass and viscosity coefficients must be >= 0");
+    FSI_CHECK(p->mat.c0 > 0, FSI_ERR_ARG, "material not initialised");
+    return FSI_OK;
+}
+
+static struct tlsph_view view_of(fsi_tlsph *t)
+{
+    struct fsi_particles *ps = t->ps;
+    struct tlsph_view w = {
+        .n = ps->n_owned,
+        .X = fsi_particles_real(ps, t->f_ref),
+        .x = fsi_particles_real(ps, ps->f_x),
+        .v = fsi_particles_real(ps, ps->f_v),
+        .m = fsi_particles_real(ps, ps->f_m),
+        .vol = fsi_particles_real(ps, t->f_vol),
+        .L = t->L,
+        .F = fsi_particles_real(ps, t->f_F),
+        .P = fsi_particles_real(ps, t->f_P),
+        .B = t->B,
+        .acc = fsi_particles_real(ps, t->f_acc),
+        .hist = t->prm.mat.prm.model == FSI_MAT_J2 ? fsi_particles_real(ps, t->f_hist) : NULL,
+        .fext = fsi_particles_real(ps, t->f_fext),
+        .b = &t->bonds,
+        .prm = &t->prm,
+        .c0 = t->prm.mat.c0,
+    };
+    return w;
+}
+
+static fsi_err build_bonds(fsi_tlsph *t)
+{
+    struct fsi_particles *ps = t->ps;
+    const int dim = ps->dim;
+    const fsi_idx n = ps->n_owned;
+    const fsi_real *X = fsi_particles_real(ps, t->f_ref);
+    struct fsi_kernel ker = fsi_kernel_make(t->prm.kernel, dim, t->prm.h);
+    const fsi_real rc = fsi_kernel_support(&ker);
+    struct fsi_cellgrid grid = {0};
+    struct fsi_nlist nl = {0};
+    fsi_err e;
+    FSI_CALL_GOTO(fsi_cellgrid_build(&grid, dim, X, n, rc), e, out);
+    FSI_CALL_GOTO(fsi_nlist_build(&nl, &grid, X, n, X, rc, true), e, out);
+    struct tlsph_bonds *b = &t->bonds;
+    const fsi_idx nb = nl.offset[n];
+    b->n = n;
+    b->off = fsi_malloc("tlsph bonds", (size_t)n + 1, sizeof(fsi_idx));
+    b->j = fsi_malloc("tlsph bonds", (size_t)nb, sizeof(fsi_idx));
+    b->g = fsi_malloc("tlsph bonds", (size_t)nb * dim, sizeof(fsi_real));
+    b->w0 = fsi_malloc("tlsph bonds", (size_t)nb, sizeof(fsi_real));
+    b->broken = fsi_malloc("tlsph bonds", (size_t)nb, 1);
+    b->n_intact = fsi_malloc("tlsph bonds", (size_t)n, sizeof(fsi_idx));
+    b->n_init = fsi_malloc("tlsph bonds", (size_t)n, sizeof(fsi_idx));
+    FSI_CHECK_GOTO(b->off && (nb == 0 || (b->j && b->g && b->w0 && b->broken)) &&
+                       (n == 0 || (b->n_intact && b->n_init)),
+                   e, FSI_ERR_MEM, out, "cannot allocate %d bonds", (int)nb);
+    for (fsi_idx i = 0; i <= n; i++) {
+        b->off[i] = nl.offset[i];
+    }
+    for (fsi_idx i = 0; i < n; i++) {
+        b->n_init[i] = b->n_intact[i] = nl.offset[i + 1] - nl.offset[i];
+        for (fsi_idx k = nl.offset[i]; k < nl.offset[i + 1]; k++) {
+            const fsi_idx j = nl.nbr[k];
+            fsi_real R[FSI_MAXDIM], r2 = 0;
+            for (int d = 0; d < dim; d++) {
+                R[d] = X[(size_t)j * dim + d] - X[(size_t)i * dim + d];
+                r2 += R[d] * R[d];
+            }
+            const fsi_real r = sqrt(r2);
+            const fsi_real dw = fsi_kernel_dwdr(&ker, r);
+            b->j[k] = j;
+            b->w0[k] = fsi_kernel_w(&ker, r);
+            for (int d = 0; d < dim; d++) {
+                b->g[(size_t)k * dim + d] = dw * R[d] / r;
+            }
+        }
+    }
+    e = FSI_OK;
+out:
+    fsi_nlist_finalize(&nl);
+    fsi_cellgrid_finalize(&grid);
+    return e;
+}
+
+fsi_err fsi_tlsph_create(const struct fsi_tlsph_params *prm, struct fsi_particles *ps,
+                         fsi_tlsph **out)
+{
+    FSI_CHECK(prm && ps && out, FSI_ERR_ARG, "NULL argument");
+    FSI_CALL(check_params(prm));
+    FSI_CHECK(ps->n_owned > 0, FSI_ERR_ARG, "a TLSPH body needs particles");
+    fsi_tlsph *t = fsi_malloc("tlsph", 1, sizeof(*t));
+    FSI_CHECK(t, FSI_ERR_MEM, "cannot allocate the TLSPH model");
+    t->prm = *prm;
+    t->ps = ps;
+    const int dim = ps->dim, dd = dim * dim;
+    const int R = FSI_F_RESTART, O = FSI_F_OUTPUT, H = FSI_F_HALO;
+    fsi_err e;
+    struct {
+        const char *name;
+        int ncomp, flags;
+        const char *unit;
+        int *id;
+    } fields[] = {
+        {FSI_TLSPH_F_REF, dim, R | H, "m", &t->f_ref},
+        {FSI_TLSPH_F_ACC, dim, R, "m/s^2", &t->f_acc},
+        {FSI_TLSPH_F_FEXT, dim, 0, "N", &t->f_fext},
+        {FSI_TLSPH_F_VOL, 1, R | H, "m^3", &t->f_vol},
+        {FSI_TLSPH_F_DEFGRAD, dd, H, "1", &t->f_F},
+        {FSI_TLSPH_F_PK1, dd, 0, "Pa", &t->f_P},
+        {FSI_TLSPH_F_HIST, FSI_MAT_NHIST, R, "1", &t->f_hist},
+        {FSI_TLSPH_F_DISP, dim, O, "m", &t->f_disp},
+        {FSI_TLSPH_F_STRESS, 9, O, "Pa", &t->f_stress},
+        {FSI_TLSPH_F_VM, 1, O, "Pa", &t->f_vm},
+        {FSI_TLSPH_F_RHO, 1, O, "kg/m^3", &t->f_rho},
+        {FSI_TLSPH_F_DAMAGE, 1, O | R, "1", &t->f_dmg},
+    };
+    for (size_t k = 0; k < sizeof fields / sizeof fields[0]; k++) {
+        int id = fsi_particles_find(ps, fields[k].name);
+        if (id < 0) {
+            FSI_CALL_GOTO(fsi_particles_register(ps, fields[k].name, FSI_T_REAL, fields[k].ncomp,
+                                                 fields[k].unit, fields[k].flags, &id),
+                          e, fail);
+        }
+        *fields[k].id = id;
+    }
+    /* reference configuration = current positions; V0 = m / rho0 */
+    const fsi_idx n = ps->n_owned;
+    memcpy(fsi_particles_real(ps, t->f_ref), fsi_particles_real(ps, ps->f_x),
+           sizeof(fsi_real) * (size_t)n * dim);
+    const fsi_real *m = fsi_particles_real(ps, ps->f_m);
+    fsi_real *vol = fsi_particles_real(ps, t->f_vol);
+    for (fsi_idx i = 0; i < n; i++) {
+        FSI_CHECK_GOTO(m[i] > 0, e, FSI_ERR_ARG, fail, "particle %d has mass %g", (int)i, m[i]);
+        vol[i] = m[i] / prm->mat.prm.rho0;
+    }
+    fsi_real *F = fsi_particles_real(ps, t->f_F);
+    for (fsi_idx i = 0; i < n; i++) {
+        fsi_mat_identity(dim, F + (size_t)i * dd);
+    }
+    t->L = fsi_malloc("tlsph scratch", (size_t)ps->capacity * dd, sizeof(fsi_real));
+    t->B = fsi_malloc("tlsph scratch", (size_t)ps->capacity * dd, sizeof(fsi_real));
+    FSI_CHECK_GOTO(t->L && t->B, e, FSI_ERR_MEM, fail, "cannot allocate TLSPH scratch");
+    FSI_CALL_GOTO(build_bonds(t), e, fail);
+    struct tlsph_view w = view_of(t);
+    if (dim == 2) {
+        tlsph_correction_2d(&w, NULL);
+    } else {
+        tlsph_correction_3d(&w, NULL);
+    }
+    t->stats.first_bad = -1;
+    *out = t;
+    return FSI_OK;
+fail:
+    fsi_tlsph_destroy(&t);
+    return e;
+}
+
+void fsi_tlsph_destroy(fsi_tlsph **tp)
+{
+    if (!tp || !*tp) {
+        return;
+    }
+    fsi_tlsph *t = *tp;
+    struct tlsph_bonds *b = &t->bonds;
+    fsi_free(b->off);
+    fsi_free(b->j);
+    fsi_free(b->g);
+    fsi_free(b->w0);
+    fsi_free(b->broken);
+    fsi_free(b->n_intact);
+    fsi_free(b->n_init);
+    fsi_free(t->L);
+    fsi_free(t->B);
+    fsi_free(t);
+    *tp = NULL;
+}
+
+fsi_err fsi_tlsph_compute_stress(fsi_tlsph *t)
+{
+    FSI_CHECK(t, FSI_ERR_ARG, "NULL model");
+    struct tlsph_view w = view_of(t);
+    const int dim = t->ps->dim;
+    if (dim == 2) {
+        tlsph_defgrad_2d(&w, &t->stats);
+    } else {
+        tlsph_defgrad_3d(&w, &t->stats);
+    }
+    if (t->stats.n_broken_new > 0) {
+        /* re-normalise the particles that lost bonds, then redo their F */
+        t->stats.n_broken_total += t->stats.n_broken_new;
+        uint8_t *which = fsi_malloc("tlsph scratch", (size_t)w.n, 1);
+        FSI_CHECK(which, FSI_ERR_MEM, "cannot allocate");
+        for (fsi_idx i = 0; i < w.n; i++) {
+            which[i] = t->bonds.n_intact[i] < t->bonds.n_init[i];
+        }
+        fsi_idx keep = t->stats.n_broken_new;
+        fsi_real smax = t->stats.max_stretch;
+        if (dim == 2) {
+            tlsph_correction_2d(&w, which);
+            tlsph_defgrad_2d(&w, &t->stats);
+        } else {
+            tlsph_correction_3d(&w, which);
+            tlsph_defgrad_3d(&w, &t->stats);
+        }
+        t->stats.n_broken_total += t->stats.n_broken_new;
+        t->stats.n_broken_new += keep;
+        t->stats.max_stretch = fmax(smax, t->stats.max_stretch);
+        fsi_free(which);
+    }
+    if (dim == 2) {
+        tlsph_stress_2d(&w, &t->stats);
+    } else {
+        tlsph_stress_3d(&w, &t->stats);
+    }
+    FSI_CHECK(t->stats.n_bad_det == 0, FSI_ERR_NUMERIC,
+              "%d particle(s) with det F <= 0 or non-finite F, first at local index %d",
+              (int)t->stats.n_bad_det, (int)t->stats.first_bad);
+    return FSI_OK;
+}
+
+fsi_err fsi_tlsph_compute_accel(fsi_tlsph *t)
+{
+    FSI_CHECK(t, FSI_ERR_ARG, "NULL model");
+    struct tlsph_view w = view_of(t);
+    t->hg_energy = t->ps->dim == 2 ? tlsph_forces_2d(&w) : tlsph_forces_3d(&w);
+    return FSI_OK;
+}
+
+fsi_err fsi_tlsph_compute_output(fsi_tlsph *t)
+{
+    FSI_CHECK(t, FSI_ERR_ARG, "NULL model");
+    struct fsi_particles *ps = t->ps;
+    const int dim = ps->dim, dd = dim * dim;
+    const fsi_idx n = ps->n_owned;
+    const fsi_real *x = fsi_particles_real(ps, ps->f_x);
+    const fsi_real *X = fsi_particles_real(ps, t->f_ref);
+    const fsi_real *F = fsi_particles_real(ps, t->f_F);
+    const fsi_real *hist = fsi_particles_real(ps, t->f_hist);
+    fsi_real *u = fsi_particles_real(ps, t->f_disp);
+    fsi_real *sig = fsi_particles_real(ps, t->f_stress);
+    fsi_real *vm = fsi_particles_real(ps, t->f_vm);
+    fsi_real *rho = fsi_particles_real(ps, t->f_rho);
+    fsi_real *dmg = fsi_particles_real(ps, t->f_dmg);
+    for (fsi_idx i = 0; i < n; i++) {
+        for (int d = 0; d < dim; d++) {
+            u[(size_t)i * dim + d] = x[(size_t)i * dim + d] - X[(size_t)i * dim + d];
+        }
+        fsi_real F3[9] = {0, 0, 0, 0, 0, 0, 0, 0, 1}, P3[9], h7[FSI_MAT_NHIST];
+        for (int r = 0; r < dim; r++) {
+            for (int c = 0; c < dim; c++) {
+                F3[r * 3 + c] = F[(size_t)i * dd + r * dim + c];
+            }
+        }
+        /* re-evaluate on a copy of the history so output never advances plasticity */
+        memcpy(h7, hist + (size_t)i * FSI_MAT_NHIST, sizeof h7);
+        fsi_material_pk1(&t->prm.mat, F3, h7, P3);
+        fsi_real FS[9];
+        fsi_mat_mul(3, F3, t->prm.S0, FS);
+        for (int k = 0; k < 9; k++) {
+            P3[k] += FS[k];
+        }
+        fsi_material_cauchy(F3, P3, sig + (size_t)i * 9);
+        vm[i] = fsi_von_mises3(sig + (size_t)i * 9);
+        fsi_real J = fsi_mat_det(3, F3);
+        rho[i] = J > 0 ? t->prm.mat.prm.rho0 / J : 0;
+        fsi_idx n0 = t->bonds.n_init[i];
+        dmg[i] = n0 > 0 ? 1.0 - (fsi_real)t->bonds.n_intact[i] / n0 : 0;
+    }
+    return FSI_OK;
+}
+
+fsi_real fsi_tlsph_stable_dt(const fsi_tlsph *t, fsi_real cfl)
+{
+    const struct fsi_particles *ps = t->ps;
+    const int dim = ps->dim;
+    const fsi_real *v = fsi_particles_real(ps, ps->f_v);
+    const fsi_real *a = fsi_particles_real(ps, t->f_acc);
+    fsi_real vmax = 0, amax = 0;
+    for (fsi_idx i = 0; i < ps->n_owned; i++) {
+        fsi_real v2 = 0, a2 = 0;
+        for (int d = 0; d < dim; d++) {
+            v2 += v[(size_t)i * dim + d] * v[(size_t)i * dim + d];
+            a2 += a[(size_t)i * dim + d] * a[(size_t)i * dim + d];
+        }
+        vmax = fmax(vmax, v2);
+        amax = fmax(amax, a2);
+    }
+    vmax = sqrt(vmax);
+    amax = sqrt(amax);
+    const fsi_real h = t->prm.h;
+    /* hourglass bonds stiffen the body: raise the wave speed by sqrt(1 + alpha) */
+    const fsi_real c = t->prm.mat.c0 * sqrt(1.0 + t->prm.hourglass);
+    fsi_real dt = cfl * h / (c + vmax);
+    if (amax > 0) {
+        dt = fmin(dt, 0.25 * sqrt(h / amax));
+    }
+    return dt;
+}
+
+const struct fsi_tlsph_stats *fsi_tlsph_get_stats(const fsi_tlsph *t)
+{
+    return &t->stats;
+}
+
+void fsi_tlsph_compute_energy(const fsi_tlsph *t, struct fsi_tlsph_energy *e)
+{
+    const struct fsi_particles *ps = t->ps;
+    const int dim = ps->dim, dd = dim * dim;
+    const fsi_real *v = fsi_particles_real(ps, ps->f_v);
+    const fsi_real *m = fsi_particles_real(ps, ps->f_m);
+    const fsi_real *vol = fsi_particles_real(ps, t->f_vol);
+    const fsi_real *F = fsi_particles_real(ps, t->f_F);
+    const fsi_real *hist = fsi_particles_real(ps, t->f_hist);
+    fsi_real ek = 0, es = 0;
+    for (fsi_idx i = 0; i < ps->n_owned; i++) {
+        fsi_real v2 = 0;
+        for (int d = 0; d < dim; d++) {
+            v2 += v[(size_t)i * dim + d] * v[(size_t)i * dim + d];
+        }
+        ek += 0.5 * m[i] * v2;
+        fsi_real F3[9] = {0, 0, 0, 0, 0, 0, 0, 0, 1};
+        for (int r = 0; r < dim; r++) {
+            for (int c = 0; c < dim; c++) {
+                F3[r * 3 + c] = F[(size_t)i * dd + r * dim + c];
+            }
+        }
+        es += vol[i] * fsi_material_energy(&t->prm.mat, F3, hist + (size_t)i * FSI_MAT_NHIST);
+    }
+    e->kinetic = ek;
+    e->strain = es;
+    e->hourglass = t->hg_energy;
+}
+
+void fsi_tlsph_bond_counts(const fsi_tlsph *t, int64_t *n_pairs, fsi_real *mean_per_particle)
+{
+    const fsi_idx n = t->bonds.n;
+    int64_t nb = n > 0 ? t->bonds.off[n] : 0;
+    if (n_pairs) {
+        *n_pairs = nb / 2;
+    }
+    if (mean_per_particle) {
+        *mean_per_particle = n > 0 ? (fsi_real)nb / n : 0;
+    }
+}
+
+size_t fsi_tlsph_bytes(const fsi_tlsph *t)
+{
+    const int dim = t->ps->dim;
+    const size_t n = (size_t)t->bonds.n, nb = n > 0 ? (size_t)t->bonds.off[n] : 0;
+    size_t b = (n + 1) * sizeof(fsi_idx) + 2 * n * sizeof(fsi_idx);
+    b += nb * (sizeof(fsi_idx) + (size_t)dim * sizeof(fsi_real) + sizeof(fsi_real) + 1);
+    b += 2 * (size_t)t->ps->capacity * (size_t)(dim * dim) * sizeof(fsi_real);
+    return b;
+}

@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# scripts/test.sh - set up (packages, build) and run the whole test suite: the Release build with
+# -Werror, then the same suite under AddressSanitizer + UndefinedBehaviorSanitizer.
+# Usage: scripts/test.sh [--no-asan] [extra ctest arguments]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+asan=1
+if [ "${1:-}" = "--no-asan" ]; then asan=0; shift; fi
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
+
+scripts/setup.sh
+(cd build && ctest --output-on-failure -j2 "$@")
+
+if [ $asan = 1 ]; then
+  FSI_BUILD_DIR=build-asan scripts/setup.sh -DCMAKE_BUILD_TYPE=Debug -DFSI_SANITIZE=ON -DFSI_WERROR=ON
+  # Open MPI and HDF5 keep some allocations to process exit; those are suppressed by name only
+  export LSAN_OPTIONS="suppressions=$PWD/tests/lsan.supp:print_suppressions=0"
+  export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0"
+  export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+  (cd build-asan && ctest --output-on-failure -j2 -LE slow "$@")
+fi
+echo "test.sh: all tests passed"

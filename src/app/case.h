@@ -1,0 +1,104 @@
+/* SPDX-License-Identifier: MIT
+ * app/case.h - a run as read from the deck: bodies with their particles, regions, constraints,
+ * loads and initial state; solver and output settings; probes. Built by deck.c, advanced by
+ * driver.c. */
+#ifndef FSI_CASE_H
+#define FSI_CASE_H
+#include "core/expr.h"
+#include "core/geometry.h"
+#include "core/particles.h"
+#include "io/params.h"
+#include "solid_tlsph/tlsph.h"
+
+#define FSI_NAME 64
+
+enum fsi_body_kind { FSI_BODY_TLSPH = 0 };
+enum fsi_integrator { FSI_INT_LEAPFROG = 0, FSI_INT_ARKODE_ERK = 1 };
+enum fsi_load_kind { FSI_LOAD_TRACTION = 0, FSI_LOAD_FORCE = 1, FSI_LOAD_BODY = 2 };
+enum fsi_probe_kind {
+    FSI_PROBE_POINT = 0, /* particle nearest a point: position/displacement/velocity */
+    FSI_PROBE_ENERGY,    /* kinetic, strain, hourglass, external work, total */
+    FSI_PROBE_REACTION,  /* force the constraints of a region exert */
+    FSI_PROBE_BONDS,     /* broken bonds and largest stretch */
+    FSI_PROBE_MOMENTUM,  /* linear and angular momentum */
+    FSI_PROBE_STRESS,    /* Cauchy stress of the particle nearest a point */
+};
+enum fsi_point_quantity { FSI_Q_DISPLACEMENT = 0, FSI_Q_VELOCITY, FSI_Q_POSITION };
+
+struct fsi_region {
+    char name[FSI_NAME];
+    struct fsi_shape shape;
+};
+
+struct fsi_constraint {
+    int region;            /* index into the body's regions */
+    int fixed[FSI_MAXDIM]; /* component held at zero velocity */
+    fsi_expr *vel[FSI_MAXDIM]; /* prescribed velocity component v(t) or NULL */
+};
+
+struct fsi_load {
+    int region;                /* -1: whole body */
+    int kind;                  /* enum fsi_load_kind */
+    fsi_real value[FSI_MAXDIM]; /* traction [Pa], total force [N], or acceleration [m/s^2] */
+    fsi_expr *ramp;            /* factor of t (NULL = 1) */
+    fsi_idx count;             /* particles in the region */
+};
+
+struct fsi_body {
+    char name[FSI_NAME];
+    int id, kind;
+    struct fsi_particles *ps;
+    fsi_tlsph *tl;
+    struct fsi_tlsph_params tp;
+    int f_body, f_boundary;
+    int n_regions;
+    struct fsi_region *regions;
+    int n_constraints;
+    struct fsi_constraint *constraints;
+    int n_loads;
+    struct fsi_load *loads;
+    /* per particle: constraint index + 1 per component (0 = free) */
+    int32_t *cons;
+    fsi_real *reaction; /* per particle, dim: force the constraints applied [N] */
+    fsi_real ext_work;  /* work of loads, gravity and constraints so far [J] */
+};
+
+struct fsi_probe {
+    char name[FSI_NAME];
+    int kind, body, region, quantity;
+    fsi_real point[FSI_MAXDIM];
+    fsi_idx particle; /* nearest particle (point probes) */
+};
+
+struct fsi_case {
+    char deck[4096];
+    int dim;
+    char title[256];
+    fsi_real gravity[FSI_MAXDIM];
+    int n_bodies;
+    struct fsi_body *bodies;
+    struct {
+        fsi_real end_time, cfl, dt, rtol, atol;
+        int integrator, order;
+        long max_steps;
+    } solver;
+    struct {
+        fsi_real snapshot_interval, probe_interval;
+        char base[FSI_NAME];
+        int snapshots;
+    } output;
+    int n_probes;
+    struct fsi_probe *probes;
+    fsi_params *params; /* kept to write the resolved deck */
+};
+
+/** Read @p deck with the overrides @p sets[0..nsets), validate everything, build bodies. On any
+ *  deck error returns FSI_ERR_CONFIG (message starts with file:line:col). Writes nothing. */
+fsi_err fsi_case_create(const char *deck, int nsets, char *const *sets, struct fsi_case **out);
+void fsi_case_destroy(struct fsi_case **c);
+/** Particles in all bodies. */
+fsi_idx fsi_case_particles(const struct fsi_case *c);
+/** Smallest stable dt over bodies. */
+fsi_real fsi_case_stable_dt(const struct fsi_case *c);
+
+#endif /* FSI_CASE_H */

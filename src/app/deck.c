@@ -1,0 +1,713 @@
+/* SPDX-License-Identifier: MIT
+ * app/deck.c - read and validate a deck into a fsi_case (schema by use, see io/params.h and
+ * docs/deck.md). Every check that depends on the input reports file:line:col and key path;
+ * nothing is written to disk here. */
+#include <math.h>
+#include <string.h>
+
+#include "app/case.h"
+#include "core/kernel.h"
+#include "core/mem.h"
+#include "core/nlist.h"
+#include "core/tensor.h"
+
+#define DECK_MAX_POLY (2 * FSI_POLY_MAX)
+
+static const char *const kernel_names[] = {"cubic", "wendland_c2"};
+static const char *const integrator_names[] = {"leapfrog", "arkode_erk"};
+static const char *const load_names[] = {"traction", "force", "body_force"};
+static const char *const probe_names[] = {"point", "energy", "reaction",
+                                          "bonds", "momentum", "stress"};
+static const char *const quantity_names[] = {"displacement", "velocity", "position"};
+static const char *const body_kind_names[] = {"tlsph_solid"};
+static const char *const model_names[] = {"linear_elastic", "svk", "neo_hookean", "j2"};
+
+/* The single shape key of @p node (one of names), or -1 with an error. */
+static fsi_err which_key(const fsi_params *p, const fsi_pnode *node, const char *const *names,
+                         int n, const char *what, int *out)
+{
+    FSI_CALL(fsi_params_require(p, node, NULL, fsi_pnode_is_map(node), "%s must be a mapping",
+                                what));
+    int found = -1, count = 0;
+    for (int k = 0; k < fsi_pnode_map_len(node); k++) {
+        const char *key = fsi_pnode_map_key(node, k);
+        for (int s = 0; s < n; s++) {
+            if (strcmp(key, names[s]) == 0) {
+                found = s;
+                count++;
+            }
+        }
+    }
+    char list[256] = "";
+    for (int s = 0; s < n; s++) {
+        strncat(list, names[s], sizeof list - strlen(list) - 3);
+        if (s + 1 < n) {
+            strncat(list, ", ", sizeof list - strlen(list) - 1);
+        }
+    }
+    FSI_CALL(fsi_params_require(p, node, NULL, count == 1, "%s needs exactly one of: %s", what,
+                                list));
+    *out = found;
+    return FSI_OK;
+}
+
+static fsi_err read_shape(fsi_params *p, const fsi_pnode *node, int dim, bool region,
+                          struct fsi_shape *s)
+{
+    static const char *const names[] = {"box",     "sphere", "disc", "cylinder",
+                                        "ring",    "polygon", "plane", "all"};
+    const int n_names = region ? 8 : 6;
+    int k;
+    FSI_CALL(which_key(p, node, names, n_names, region ? "a region" : "a geometry entry", &k));
+    memset(s, 0, sizeof(*s));
+    const fsi_pnode *m = NULL;
+    if (k != 7) {
+        FSI_CALL(fsi_params_map(p, node, names[k], &m));
+    }
+    switch (k) {
+    case 0:
+        s->kind = FSI_SHAPE_BOX;
+        FSI_CALL(fsi_params_vec(p, m, "min", dim, s->a));
+        FSI_CALL(fsi_params_vec(p, m, "max", dim, s->b));
+        for (int d = 0; d < dim; d++) {
+            FSI_CALL(fsi_params_require(p, m, "max", s->b[d] > s->a[d],
+                                        "max[%d] = %g must exceed min[%d] = %g", d, s->b[d], d,
+                                        s->a[d]));
+        }
+        break;
+    case 1:
+    case 2:
+        FSI_CALL(fsi_params_require(p, node, names[k], k == 1 || dim == 2,
+                                    "a disc exists in 2D only (use sphere or cylinder)"));
+        s->kind = FSI_SHAPE_SPHERE;
+        FSI_CALL(fsi_params_vec(p, m, "center", dim, s->a));
+        FSI_CALL(fsi_params_real(p, m, "radius", &s->r0));
+        FSI_CALL(fsi_params_require(p, m, "radius", s->r0 > 0, "must be > 0, got %g", s->r0));
+        break;
+    case 3:
+        FSI_CALL(fsi_params_require(p, node, names[k], dim == 3,
+                                    "a cylinder exists in 3D only (use disc in 2D)"));
+        s->kind = FSI_SHAPE_CYLINDER;
+        FSI_CALL(fsi_params_vec(p, m, "from", dim, s->a));
+        FSI_CALL(fsi_params_vec(p, m, "to", dim, s->b));
+        FSI_CALL(fsi_params_real(p, m, "radius", &s->r0));
+        FSI_CALL(fsi_params_require(p, m, "radius", s->r0 > 0, "must be > 0, got %g", s->r0));
+        break;
+    case 4:
+        s->kind = FSI_SHAPE_RING;
+        FSI_CALL(fsi_params_vec(p, m, "center", dim, s->a));
+        if (dim == 3) {
+            FSI_CALL(fsi_params_vec(p, m, "to", dim, s->b));
+        }
+        FSI_CALL(fsi_params_real(p, m, "inner", &s->r0));
+        FSI_CALL(fsi_params_real(p, m, "outer", &s->r1));
+        FSI_CALL(fsi_params_require(p, m, "inner", s->r0 >= 0, "must be >= 0, got %g", s->r0));
+        FSI_CALL(fsi_params_require(p, m, "outer", s->r1 > s->r0,
+                                    "must exceed inner = %g, got %g", s->r0, s->r1));
+        break;
+    case 5: {
+        FSI_CALL(fsi_params_require(p, node, names[k], dim == 2, "polygons exist in 2D only"));
+        s->kind = FSI_SHAPE_POLYGON;
+        double pts[DECK_MAX_POLY];
+        int np = 0;
+        FSI_CALL(fsi_params_realseq(p, m, "points", DECK_MAX_POLY, pts, &np));
+        FSI_CALL(fsi_params_require(p, m, "points", np >= 6 && np % 2 == 0,
+                                    "needs x, y pairs of at least 3 vertices, got %d numbers",
+                                    np));
+        s->npoly = np / 2;
+        for (int v = 0; v < s->npoly; v++) {
+            s->poly[v][0] = pts[2 * v];
+            s->poly[v][1] = pts[2 * v + 1];
+        }
+        break;
+    }
+    case 6: {
+        s->kind = FSI_SHAPE_HALFSPACE;
+        FSI_CALL(fsi_params_vec(p, m, "point", dim, s->a));
+        FSI_CALL(fsi_params_vec(p, m, "normal", dim, s->b));
+        fsi_real nn = 0;
+        for (int d = 0; d < dim; d++) {
+            nn += s->b[d] * s->b[d];
+        }
+        FSI_CALL(fsi_params_require(p, m, "normal", nn > 0, "must be a non-zero vector"));
+        break;
+    }
+    default: {
+        bool all;
+        FSI_CALL(fsi_params_bool(p, node, "all", &all));
+        FSI_CALL(fsi_params_require(p, node, "all", all, "write 'all: true' or leave it out"));
+        s->kind = FSI_SHAPE_ALL;
+    }
+    }
+    if (!region) {
+        FSI_CALL(fsi_params_bool_opt(p, node, "subtract", false, &s->subtract));
+    }
+    return FSI_OK;
+}
+
+/* A list of dim expressions (numbers or strings of x, y, z, t) under @p key. */
+static fsi_err read_exprs(fsi_params *p, const fsi_pnode *map, const char *key, int dim,
+                          fsi_expr **e)
+{
+    const fsi_pnode *seq = NULL;
+    FSI_CALL(fsi_params_seq(p, map, key, &seq));
+    FSI_CALL(fsi_params_require(p, map, key, fsi_pnode_seq_len(seq) == dim,
+                                "needs %d components, got %d", dim, fsi_pnode_seq_len(seq)));
+    for (int d = 0; d < dim; d++) {
+        const fsi_pnode *item = fsi_pnode_seq_at(seq, d);
+        const char *text = fsi_pnode_scalar(item);
+        FSI_CALL(fsi_params_require(p, map, key, text != NULL && text[0] != '\0',
+                                    "component %d must be a number or an expression", d));
+        fsi_err err = fsi_expr_create(text, &e[d]);
+        if (err != FSI_OK) {
+            char msg[512];
+            snprintf(msg, sizeof msg, "%s", fsi_err_first());
+            fsi_err_clear();
+            FSI_CALL(fsi_params_require(p, map, key, 0, "component %d: %s", d, msg));
+        }
+    }
+    return FSI_OK;
+}
+
+static int find_region(const struct fsi_body *b, const char *name)
+{
+    for (int r = 0; r < b->n_regions; r++) {
+        if (strcmp(b->regions[r].name, name) == 0) {
+            return r;
+        }
+    }
+    return -1;
+}
+
+static fsi_err region_ref(fsi_params *p, const fsi_pnode *map, const struct fsi_body *b,
+                          bool optional, int *r)
+{
+    const char *name = NULL;
+    if (optional) {
+        FSI_CALL(fsi_params_string_opt(p, map, "region", NULL, &name));
+        if (!name) {
+            *r = -1;
+            return FSI_OK;
+        }
+    } else {
+        FSI_CALL(fsi_params_string(p, map, "region", &name));
+    }
+    *r = find_region(b, name);
+    FSI_CALL(fsi_params_require(p, map, "region", *r >= 0, "no region '%s' in body '%s'", name,
+                                b->name));
+    return FSI_OK;
+}
+
+static bool in_region(const struct fsi_body *b, int r, const fsi_real *X, int dim)
+{
+    return r < 0 || fsi_shape_contains(&b->regions[r].shape, dim, X, 1e-9 * b->tp.dp);
+}
+
+static fsi_err read_material(fsi_params *p, const fsi_pnode *body, struct fsi_material *mat)
+{
+    const fsi_pnode *m;
+    FSI_CALL(fsi_params_map(p, body, "material", &m));
+    struct fsi_material_params mp = {0};
+    FSI_CALL(fsi_params_enum(p, m, "model", model_names, 4, &mp.model));
+    FSI_CALL(fsi_params_real(p, m, "density", &mp.rho0));
+    FSI_CALL(fsi_params_require(p, m, "density", mp.rho0 > 0, "must be > 0, got %g", mp.rho0));
+    FSI_CALL(fsi_params_real(p, m, "young", &mp.young));
+    FSI_CALL(fsi_params_require(p, m, "young", mp.young > 0, "must be > 0, got %g", mp.young));
+    FSI_CALL(fsi_params_real(p, m, "poisson", &mp.poisson));
+    FSI_CALL(fsi_params_require(p, m, "poisson", mp.poisson > -1 && mp.poisson < 0.5,
+                                "must lie in (-1, 0.5), got %g", mp.poisson));
+    if (mp.model == FSI_MAT_J2) {
+        FSI_CALL(fsi_params_real(p, m, "yield", &mp.yield));
+        FSI_CALL(fsi_params_require(p, m, "yield", mp.yield > 0, "must be > 0, got %g",
+                                    mp.yield));
+        FSI_CALL(fsi_params_real_opt(p, m, "hardening", 0.0, &mp.hardening));
+        FSI_CALL(fsi_params_require(p, m, "hardening", mp.hardening >= 0,
+                                    "must be >= 0, got %g", mp.hardening));
+    }
+    FSI_CALL(fsi_material_init(&mp, mat));
+    return FSI_OK;
+}
+
+static fsi_err build_particles(struct fsi_case *c, fsi_params *p, const fsi_pnode *node,
+                               struct fsi_body *b, const struct fsi_shape *shapes, int nshapes)
+{
+    const int dim = c->dim;
+    fsi_real *x = NULL;
+    fsi_idx n = 0;
+    FSI_CALL(fsi_lattice_fill(dim, b->tp.dp, shapes, nshapes, NULL, &x, &n));
+    if (n == 0) {
+        fsi_free(x);
+        FSI_CALL(fsi_params_require(p, node, "geometry", 0,
+                                    "body '%s' has no particles at spacing %g", b->name,
+                                    b->tp.dp));
+    }
+    fsi_err e;
+    FSI_CALL_GOTO(fsi_particles_create(dim, n, &b->ps), e, out);
+    FSI_CALL_GOTO(fsi_particles_add(b->ps, n, NULL), e, out);
+    FSI_CALL_GOTO(fsi_particles_register(b->ps, "body", FSI_T_INT, 1, "1", FSI_F_OUTPUT | FSI_F_HALO,
+                                         &b->f_body),
+                  e, out);
+    FSI_CALL_GOTO(fsi_particles_register(b->ps, "boundary", FSI_T_INT, 1, "1", FSI_F_OUTPUT,
+                                         &b->f_boundary),
+                  e, out);
+    memcpy(fsi_particles_real(b->ps, b->ps->f_x), x, sizeof(fsi_real) * (size_t)n * dim);
+    fsi_gid *gid = fsi_particles_gid(b->ps, b->ps->f_gid);
+    fsi_real *m = fsi_particles_real(b->ps, b->ps->f_m);
+    int32_t *bid = fsi_particles_int(b->ps, b->f_body);
+    const fsi_real vol = dim == 2 ? b->tp.dp * b->tp.dp : b->tp.dp * b->tp.dp * b->tp.dp;
+    for (fsi_idx i = 0; i < n; i++) {
+        gid[i] = i;
+        m[i] = b->tp.mat.prm.rho0 * vol;
+        bid[i] = b->id;
+    }
+    e = FSI_OK;
+out:
+    fsi_free(x);
+    return e;
+}
+
+/* Boundary flag: particles whose kernel support is incomplete, |sum_j V_j grad W_ij| large. */
+static void flag_boundary(struct fsi_body *b)
+{
+    const struct fsi_particles *ps = b->ps;
+    const int dim = ps->dim;
+    const fsi_real *x = fsi_particles_real(ps, ps->f_x);
+    int32_t *flag = fsi_particles_int(ps, b->f_boundary);
+    /* on a lattice, a particle with fewer than the full count of nearest neighbours at dp is on
+     * the surface */
+    const fsi_real dp = b->tp.dp;
+    struct fsi_cellgrid g = {0};
+    struct fsi_nlist nl = {0};
+    if (fsi_cellgrid_build(&g, dim, x, ps->n_owned, 1.01 * dp) == FSI_OK &&
+        fsi_nlist_build(&nl, &g, x, ps->n_owned, x, 1.01 * dp, true) == FSI_OK) {
+        for (fsi_idx i = 0; i < ps->n_owned; i++) {
+            flag[i] = nl.offset[i + 1] - nl.offset[i] < 2 * dim;
+        }
+    }
+    fsi_err_clear();
+    fsi_nlist_finalize(&nl);
+    fsi_cellgrid_finalize(&g);
+}
+
+static fsi_err read_body(struct fsi_case *c, fsi_params *p, const fsi_pnode *node, int id)
+{
+    struct fsi_body *b = &c->bodies[id];
+    const int dim = c->dim;
+    const char *s;
+    b->id = id;
+    FSI_CALL(fsi_params_string(p, node, "name", &s));
+    FSI_CALL(fsi_params_require(p, node, "name", strlen(s) > 0 && strlen(s) < FSI_NAME,
+                                "must have 1 to %d characters", FSI_NAME - 1));
+    for (int k = 0; k < id; k++) {
+        FSI_CALL(fsi_params_require(p, node, "name", strcmp(c->bodies[k].name, s) != 0,
+                                    "body name '%s' is used twice", s));
+    }
+    snprintf(b->name, sizeof b->name, "%s", s);
+    FSI_CALL(fsi_params_enum_opt(p, node, "kind", body_kind_names, 1, 0, &b->kind));
+    struct fsi_tlsph_params *tp = &b->tp;
+    FSI_CALL(fsi_params_real(p, node, "spacing", &tp->dp));
+    FSI_CALL(fsi_params_require(p, node, "spacing", tp->dp > 0, "must be > 0, got %g", tp->dp));
+    double hf;
+    FSI_CALL(fsi_params_real_opt(p, node, "h_factor", 1.3, &hf));
+    FSI_CALL(fsi_params_require(p, node, "h_factor", hf >= 0.6 && hf <= 3,
+                                "must lie in [0.6, 3], got %g", hf));
+    tp->h = hf * tp->dp;
+    FSI_CALL(fsi_params_enum_opt(p, node, "kernel", kernel_names, 2, FSI_KERNEL_WENDLAND_C2,
+                                 &tp->kernel));
+    FSI_CALL(read_material(p, node, &tp->mat));
+    FSI_CALL(fsi_params_real_opt(p, node, "hourglass", 0.05, &tp->hourglass));
+    FSI_CALL(fsi_params_require(p, node, "hourglass", tp->hourglass >= 0, "must be >= 0"));
+    const fsi_pnode *visc;
+    FSI_CALL(fsi_params_map_opt(p, node, "viscosity", &visc));
+    FSI_CALL(fsi_params_real_opt(p, visc, "alpha", 0.0, &tp->av_alpha));
+    FSI_CALL(fsi_params_real_opt(p, visc, "beta", 0.0, &tp->av_beta));
+    FSI_CALL(fsi_params_require(p, visc, "alpha", tp->av_alpha >= 0, "must be >= 0"));
+    FSI_CALL(fsi_params_require(p, visc, "beta", tp->av_beta >= 0, "must be >= 0"));
+    const fsi_pnode *frac;
+    FSI_CALL(fsi_params_map_opt(p, node, "fracture", &frac));
+    FSI_CALL(fsi_params_real_opt(p, frac, "critical_stretch", 0.0, &tp->crit_stretch));
+    FSI_CALL(fsi_params_require(p, frac, "critical_stretch", tp->crit_stretch >= 0,
+                                "must be >= 0 (0 = no fracture)"));
+
+    /* geometry */
+    const fsi_pnode *geo;
+    FSI_CALL(fsi_params_seq(p, node, "geometry", &geo));
+    const int ns = fsi_pnode_seq_len(geo);
+    FSI_CALL(fsi_params_require(p, node, "geometry", ns > 0, "needs at least one shape"));
+    struct fsi_shape *shapes = fsi_malloc("deck", (size_t)ns, sizeof(*shapes));
+    FSI_CHECK(shapes, FSI_ERR_MEM, "cannot allocate shapes");
+    fsi_err e = FSI_OK;
+    for (int k = 0; k < ns && e == FSI_OK; k++) {
+        e = read_shape(p, fsi_pnode_seq_at(geo, k), dim, false, &shapes[k]);
+    }
+    if (e == FSI_OK) {
+        e = build_particles(c, p, node, b, shapes, ns);
+    }
+    fsi_free(shapes);
+    FSI_CALL(e);
+    flag_boundary(b);
+
+    /* regions */
+    const fsi_pnode *regs;
+    FSI_CALL(fsi_params_map_opt(p, node, "regions", &regs));
+    b->n_regions = fsi_pnode_map_len(regs);
+    b->regions = fsi_malloc("deck", (size_t)b->n_regions + 1, sizeof(*b->regions));
+    FSI_CHECK(b->regions, FSI_ERR_MEM, "cannot allocate regions");
+    for (int r = 0; r < b->n_regions; r++) {
+        const char *rname = fsi_pnode_map_key(regs, r);
+        const fsi_pnode *rn;
+        FSI_CALL(fsi_params_map(p, regs, rname, &rn));
+        snprintf(b->regions[r].name, FSI_NAME, "%s", rname);
+        FSI_CALL(read_shape(p, rn, dim, true, &b->regions[r].shape));
+        fsi_idx cnt = 0;
+        const fsi_real *x = fsi_particles_real(b->ps, b->ps->f_x);
+        for (fsi_idx i = 0; i < b->ps->n_owned; i++) {
+            cnt += in_region(b, r, x + (size_t)i * dim, dim);
+        }
+        FSI_CALL(fsi_params_require(p, regs, rname, cnt > 0, "region '%s' selects no particle",
+                                    rname));
+    }
+
+    /* constraints */
+    const fsi_pnode *cons;
+    FSI_CALL(fsi_params_seq_opt(p, node, "constraints", &cons));
+    b->n_constraints = fsi_pnode_seq_len(cons);
+    b->constraints = fsi_malloc("deck", (size_t)b->n_constraints + 1, sizeof(*b->constraints));
+    b->cons = fsi_malloc("constraints", (size_t)b->ps->n_owned * dim, sizeof(int32_t));
+    b->reaction = fsi_malloc("constraints", (size_t)b->ps->n_owned * dim, sizeof(fsi_real));
+    FSI_CHECK(b->constraints && b->cons && b->reaction, FSI_ERR_MEM, "cannot allocate");
+    for (int k = 0; k < b->n_constraints; k++) {
+        const fsi_pnode *cn = fsi_pnode_seq_at(cons, k);
+        struct fsi_constraint *ct = &b->constraints[k];
+        FSI_CALL(region_ref(p, cn, b, false, &ct->region));
+        const fsi_pnode *fx = fsi_pnode_child(cn, "fixed");
+        const fsi_pnode *vl = fsi_pnode_child(cn, "velocity");
+        FSI_CALL(fsi_params_require(p, cn, NULL, (fx != NULL) != (vl != NULL),
+                                    "a constraint needs exactly one of 'fixed' or 'velocity'"));
+        if (fx) {
+            if (fsi_pnode_is_scalar(fx)) {
+                bool all;
+                FSI_CALL(fsi_params_bool(p, cn, "fixed", &all));
+                for (int d = 0; d < dim; d++) {
+                    ct->fixed[d] = all;
+                }
+            } else {
+                double f3[FSI_MAXDIM];
+                FSI_CALL(fsi_params_vec(p, cn, "fixed", dim, f3));
+                for (int d = 0; d < dim; d++) {
+                    FSI_CALL(fsi_params_require(p, cn, "fixed", f3[d] == 0 || f3[d] == 1,
+                                                "components are 0 (free) or 1 (fixed)"));
+                    ct->fixed[d] = f3[d] != 0;
+                }
+            }
+        } else {
+            FSI_CALL(read_exprs(p, cn, "velocity", dim, ct->vel));
+        }
+        const fsi_real *x = fsi_particles_real(b->ps, b->ps->f_x);
+        for (fsi_idx i = 0; i < b->ps->n_owned; i++) {
+            if (!in_region(b, ct->region, x + (size_t)i * dim, dim)) {
+                continue;
+            }
+            for (int d = 0; d < dim; d++) {
+                if (ct->fixed[d] || ct->vel[d]) {
+                    b->cons[(size_t)i * dim + d] = k + 1;
+                }
+            }
+        }
+    }
+
+    /* loads */
+    const fsi_pnode *loads;
+    FSI_CALL(fsi_params_seq_opt(p, node, "loads", &loads));
+    b->n_loads = fsi_pnode_seq_len(loads);
+    b->loads = fsi_malloc("deck", (size_t)b->n_loads + 1, sizeof(*b->loads));
+    FSI_CHECK(b->loads, FSI_ERR_MEM, "cannot allocate loads");
+    for (int k = 0; k < b->n_loads; k++) {
+        const fsi_pnode *ln = fsi_pnode_seq_at(loads, k);
+        struct fsi_load *ld = &b->loads[k];
+        FSI_CALL(fsi_params_enum(p, ln, "type", load_names, 3, &ld->kind));
+        FSI_CALL(region_ref(p, ln, b, ld->kind == FSI_LOAD_BODY, &ld->region));
+        FSI_CALL(fsi_params_vec(p, ln, "value", dim, ld->value));
+        const char *ramp;
+        FSI_CALL(fsi_params_string_opt(p, ln, "ramp", "1", &ramp));
+        fsi_err err = fsi_expr_create(ramp, &ld->ramp);
+        if (err != FSI_OK) {
+            char msg[512];
+            snprintf(msg, sizeof msg, "%s", fsi_err_first());
+            fsi_err_clear();
+            FSI_CALL(fsi_params_require(p, ln, "ramp", 0, "%s", msg));
+        }
+        FSI_CALL(fsi_params_require(p, ln, "ramp", fsi_expr_is_uniform(ld->ramp),
+                                    "a ramp depends on t only"));
+        const fsi_real *x = fsi_particles_real(b->ps, b->ps->f_x);
+        for (fsi_idx i = 0; i < b->ps->n_owned; i++) {
+            ld->count += in_region(b, ld->region, x + (size_t)i * dim, dim);
+        }
+    }
+
+    /* initial state */
+    const fsi_pnode *init;
+    FSI_CALL(fsi_params_map_opt(p, node, "initial", &init));
+    double S6[6] = {0, 0, 0, 0, 0, 0};
+    FSI_CALL(fsi_params_vec_opt(p, init, "stress", 6, S6, S6));
+    const int voigt[6][2] = {{0, 0}, {1, 1}, {2, 2}, {1, 2}, {0, 2}, {0, 1}};
+    for (int k = 0; k < 6; k++) {
+        tp->S0[voigt[k][0] * 3 + voigt[k][1]] = S6[k];
+        tp->S0[voigt[k][1] * 3 + voigt[k][0]] = S6[k];
+    }
+    FSI_CALL(fsi_tlsph_create(tp, b->ps, &b->tl));
+    if (fsi_pnode_child(init, "velocity")) {
+        fsi_expr *ve[FSI_MAXDIM] = {NULL, NULL, NULL};
+        e = read_exprs(p, init, "velocity", dim, ve);
+        if (e == FSI_OK) {
+            const fsi_real *x = fsi_particles_real(b->ps, b->ps->f_x);
+            fsi_real *v = fsi_particles_real(b->ps, b->ps->f_v);
+            for (fsi_idx i = 0; i < b->ps->n_owned; i++) {
+                const fsi_real *xi = x + (size_t)i * dim;
+                for (int d = 0; d < dim; d++) {
+                    v[(size_t)i * dim + d] =
+                        fsi_expr_eval(ve[d], xi[0], xi[1], dim == 3 ? xi[2] : 0, 0);
+                }
+            }
+        }
+        for (int d = 0; d < dim; d++) {
+            fsi_expr_destroy(&ve[d]);
+        }
+        FSI_CALL(e);
+    }
+    /* a displacement of the particles of one region (perturbation studies, seed fig. 5/11) */
+    const fsi_pnode *pert = fsi_pnode_child(init, "perturb");
+    if (pert) {
+        int r;
+        double du[FSI_MAXDIM];
+        FSI_CALL(region_ref(p, pert, b, false, &r));
+        FSI_CALL(fsi_params_vec(p, pert, "displacement", dim, du));
+        fsi_real *x = fsi_particles_real(b->ps, b->ps->f_x);
+        const fsi_real *X = fsi_particles_real(b->ps, fsi_particles_find(b->ps, FSI_TLSPH_F_REF));
+        for (fsi_idx i = 0; i < b->ps->n_owned; i++) {
+            if (in_region(b, r, X + (size_t)i * dim, dim)) {
+                for (int d = 0; d < dim; d++) {
+                    x[(size_t)i * dim + d] += du[d];
+                }
+            }
+        }
+    }
+    return FSI_OK;
+}
+
+static fsi_err nearest_particle(const struct fsi_body *b, const fsi_real *pt, fsi_idx *out)
+{
+    const int dim = b->ps->dim;
+    const fsi_real *X = fsi_particles_real(b->ps, fsi_particles_find(b->ps, FSI_TLSPH_F_REF));
+    fsi_real best = INFINITY;
+    for (fsi_idx i = 0; i < b->ps->n_owned; i++) {
+        fsi_real r2 = 0;
+        for (int d = 0; d < dim; d++) {
+            fsi_real dx = X[(size_t)i * dim + d] - pt[d];
+            r2 += dx * dx;
+        }
+        if (r2 < best) {
+            best = r2;
+            *out = i;
+        }
+    }
+    return FSI_OK;
+}
+
+static fsi_err read_probes(struct fsi_case *c, fsi_params *p)
+{
+    const fsi_pnode *seq;
+    FSI_CALL(fsi_params_seq_opt(p, fsi_params_root(p), "probes", &seq));
+    c->n_probes = fsi_pnode_seq_len(seq);
+    c->probes = fsi_malloc("deck", (size_t)c->n_probes + 1, sizeof(*c->probes));
+    FSI_CHECK(c->probes, FSI_ERR_MEM, "cannot allocate probes");
+    for (int k = 0; k < c->n_probes; k++) {
+        const fsi_pnode *pn = fsi_pnode_seq_at(seq, k);
+        struct fsi_probe *pr = &c->probes[k];
+        const char *s;
+        FSI_CALL(fsi_params_string(p, pn, "name", &s));
+        bool ok = strlen(s) > 0 && strlen(s) < FSI_NAME && strspn(s,
+                  "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-.") ==
+                  strlen(s) && s[0] != '.';
+        FSI_CALL(fsi_params_require(p, pn, "name", ok,
+                                    "a probe name is a file name: letters, digits, _ - ."));
+        for (int q = 0; q < k; q++) {
+            FSI_CALL(fsi_params_require(p, pn, "name", strcmp(c->probes[q].name, s) != 0,
+                                        "probe name '%s' is used twice", s));
+        }
+        snprintf(pr->name, sizeof pr->name, "%s", s);
+        FSI_CALL(fsi_params_enum(p, pn, "type", probe_names, 6, &pr->kind));
+        FSI_CALL(fsi_params_string(p, pn, "body", &s));
+        pr->body = -1;
+        for (int b = 0; b < c->n_bodies; b++) {
+            if (strcmp(c->bodies[b].name, s) == 0) {
+                pr->body = b;
+            }
+        }
+        FSI_CALL(fsi_params_require(p, pn, "body", pr->body >= 0, "no body named '%s'", s));
+        const struct fsi_body *b = &c->bodies[pr->body];
+        pr->region = -1;
+        if (pr->kind == FSI_PROBE_POINT || pr->kind == FSI_PROBE_STRESS) {
+            FSI_CALL(fsi_params_vec(p, pn, "point", c->dim, pr->point));
+            FSI_CALL(nearest_particle(b, pr->point, &pr->particle));
+        }
+        if (pr->kind == FSI_PROBE_POINT) {
+            FSI_CALL(fsi_params_enum_opt(p, pn, "quantity", quantity_names, 3, 0, &pr->quantity));
+        }
+        if (pr->kind == FSI_PROBE_REACTION) {
+            FSI_CALL(region_ref(p, pn, b, false, &pr->region));
+        }
+    }
+    return FSI_OK;
+}
+
+fsi_err fsi_case_create(const char *deck, int nsets, char *const *sets, struct fsi_case **out)
+{
+    FSI_CHECK(deck && out, FSI_ERR_ARG, "NULL argument");
+    struct fsi_case *c = fsi_malloc("case", 1, sizeof(*c));
+    FSI_CHECK(c, FSI_ERR_MEM, "cannot allocate the case");
+    snprintf(c->deck, sizeof c->deck, "%s", deck);
+    fsi_err e;
+    FSI_CALL_GOTO(fsi_params_load(deck, &c->params), e, fail);
+    fsi_params *p = c->params;
+    for (int k = 0; k < nsets; k++) {
+        FSI_CALL_GOTO(fsi_params_set(p, sets[k]), e, fail);
+    }
+    const fsi_pnode *root = fsi_params_root(p);
+    const char *title;
+    FSI_CALL_GOTO(fsi_params_string_opt(p, root, "title", "", &title), e, fail);
+    snprintf(c->title, sizeof c->title, "%s", title);
+    FSI_CALL_GOTO(fsi_params_int(p, root, "dimension", &c->dim), e, fail);
+    FSI_CALL_GOTO(fsi_params_require(p, root, "dimension", c->dim == 2 || c->dim == 3,
+                                     "must be 2 (plane strain) or 3, got %d", c->dim),
+                  e, fail);
+    const double g0[3] = {0, 0, 0};
+    FSI_CALL_GOTO(fsi_params_vec_opt(p, root, "gravity", c->dim, g0, c->gravity), e, fail);
+
+    const fsi_pnode *sol;
+    FSI_CALL_GOTO(fsi_params_map(p, root, "solver", &sol), e, fail);
+    FSI_CALL_GOTO(fsi_params_real(p, sol, "end_time", &c->solver.end_time), e, fail);
+    FSI_CALL_GOTO(fsi_params_require(p, sol, "end_time", c->solver.end_time > 0,
+                                     "must be > 0, got %g", c->solver.end_time),
+                  e, fail);
+    FSI_CALL_GOTO(fsi_params_enum_opt(p, sol, "integrator", integrator_names, 2,
+                                      FSI_INT_LEAPFROG, &c->solver.integrator),
+                  e, fail);
+    FSI_CALL_GOTO(fsi_params_real_opt(p, sol, "cfl", 0.3, &c->solver.cfl), e, fail);
+    FSI_CALL_GOTO(fsi_params_require(p, sol, "cfl", c->solver.cfl > 0 && c->solver.cfl <= 1,
+                                     "must lie in (0, 1], got %g", c->solver.cfl),
+                  e, fail);
+    FSI_CALL_GOTO(fsi_params_real_opt(p, sol, "dt", 0.0, &c->solver.dt), e, fail);
+    FSI_CALL_GOTO(fsi_params_require(p, sol, "dt", c->solver.dt >= 0,
+                                     "must be >= 0 (0 = automatic), got %g", c->solver.dt),
+                  e, fail);
+    int max_steps;
+    FSI_CALL_GOTO(fsi_params_int_opt(p, sol, "max_steps", 100000000, &max_steps), e, fail);
+    FSI_CALL_GOTO(fsi_params_require(p, sol, "max_steps", max_steps > 0, "must be > 0"), e,
+                  fail);
+    c->solver.max_steps = max_steps;
+    if (c->solver.integrator == FSI_INT_ARKODE_ERK) {
+        FSI_CALL_GOTO(fsi_params_real_opt(p, sol, "rtol", 1e-6, &c->solver.rtol), e, fail);
+        FSI_CALL_GOTO(fsi_params_real_opt(p, sol, "atol", 1e-12, &c->solver.atol), e, fail);
+        FSI_CALL_GOTO(fsi_params_int_opt(p, sol, "order", 3, &c->solver.order), e, fail);
+        FSI_CALL_GOTO(fsi_params_require(p, sol, "rtol", c->solver.rtol > 0, "must be > 0"), e,
+                      fail);
+        FSI_CALL_GOTO(fsi_params_require(p, sol, "atol", c->solver.atol > 0, "must be > 0"), e,
+                      fail);
+        FSI_CALL_GOTO(fsi_params_require(p, sol, "order",
+                                         c->solver.order >= 2 && c->solver.order <= 5,
+                                         "must lie in [2, 5]"),
+                      e, fail);
+    }
+
+    const fsi_pnode *outn;
+    FSI_CALL_GOTO(fsi_params_map_opt(p, root, "output", &outn), e, fail);
+    FSI_CALL_GOTO(fsi_params_real_opt(p, outn, "snapshot_interval", c->solver.end_time / 20,
+                                      &c->output.snapshot_interval),
+                  e, fail);
+    FSI_CALL_GOTO(fsi_params_real_opt(p, outn, "probe_interval", c->solver.end_time / 1000,
+                                      &c->output.probe_interval),
+                  e, fail);
+    FSI_CALL_GOTO(fsi_params_require(p, outn, "snapshot_interval",
+                                     c->output.snapshot_interval >= 0,
+                                     "must be >= 0 (0 = no snapshots)"),
+                  e, fail);
+    FSI_CALL_GOTO(fsi_params_require(p, outn, "probe_interval", c->output.probe_interval >= 0,
+                                     "must be >= 0 (0 = every step)"),
+                  e, fail);
+    const char *base;
+    FSI_CALL_GOTO(fsi_params_string_opt(p, outn, "base", "snapshot", &base), e, fail);
+    snprintf(c->output.base, sizeof c->output.base, "%s", base);
+    c->output.snapshots = c->output.snapshot_interval > 0;
+
+    const fsi_pnode *bodies;
+    FSI_CALL_GOTO(fsi_params_seq(p, root, "bodies", &bodies), e, fail);
+    c->n_bodies = fsi_pnode_seq_len(bodies);
+    FSI_CALL_GOTO(fsi_params_require(p, root, "bodies", c->n_bodies > 0,
+                                     "needs at least one body"),
+                  e, fail);
+    c->bodies = fsi_malloc("case", (size_t)c->n_bodies, sizeof(*c->bodies));
+    FSI_CHECK_GOTO(c->bodies, e, FSI_ERR_MEM, fail, "cannot allocate bodies");
+    for (int b = 0; b < c->n_bodies; b++) {
+        FSI_CALL_GOTO(read_body(c, p, fsi_pnode_seq_at(bodies, b), b), e, fail);
+    }
+    FSI_CALL_GOTO(read_probes(c, p), e, fail);
+    FSI_CALL_GOTO(fsi_params_check_unused(p), e, fail);
+    *out = c;
+    return FSI_OK;
+fail:
+    fsi_case_destroy(&c);
+    return e;
+}
+
+void fsi_case_destroy(struct fsi_case **cp)
+{
+    if (!cp || !*cp) {
+        return;
+    }
+    struct fsi_case *c = *cp;
+    for (int k = 0; c->bodies && k < c->n_bodies; k++) {
+        struct fsi_body *b = &c->bodies[k];
+        fsi_tlsph_destroy(&b->tl);
+        fsi_particles_destroy(&b->ps);
+        for (int q = 0; b->constraints && q < b->n_constraints; q++) {
+            for (int d = 0; d < FSI_MAXDIM; d++) {
+                fsi_expr_destroy(&b->constraints[q].vel[d]);
+            }
+        }
+        for (int q = 0; b->loads && q < b->n_loads; q++) {
+            fsi_expr_destroy(&b->loads[q].ramp);
+        }
+        fsi_free(b->regions);
+        fsi_free(b->constraints);
+        fsi_free(b->loads);
+        fsi_free(b->cons);
+        fsi_free(b->reaction);
+    }
+    fsi_free(c->bodies);
+    fsi_free(c->probes);
+    fsi_params_destroy(&c->params);
+    fsi_free(c);
+    *cp = NULL;
+}
+
+fsi_idx fsi_case_particles(const struct fsi_case *c)
+{
+    fsi_idx n = 0;
+    for (int b = 0; b < c->n_bodies; b++) {
+        n += c->bodies[b].ps->n_owned;
+    }
+    return n;
+}
+
+fsi_real fsi_case_stable_dt(const struct fsi_case *c)
+{
+    fsi_real dt = INFINITY;
+    for (int b = 0; b < c->n_bodies; b++) {
+        dt = fmin(dt, fsi_tlsph_stable_dt(c->bodies[b].tl, c->solver.cfl));
+    }
+    if (c->solver.dt > 0) {
+        dt = c->solver.dt;
+    }
+    return dt;
+}

@@ -1,0 +1,690 @@
+/* SPDX-License-Identifier: MIT
+ * app/driver.c - time integration of a case.
+ *
+ * Leapfrog (kick-drift-kick, symplectic, the default):
+ *   v(n+1/2) = v(n) + dt/2 a(n);  x(n+1) = x(n) + dt v(n+1/2);  a(n+1) = f(x(n+1))/m;
+ *   v(n+1) = v(n+1/2) + dt/2 a(n+1).
+ * Constrained components take their prescribed velocity (0 when fixed); the force the constraint
+ * exerts, R = m (a_prescribed - a_free), is kept for reaction probes and the energy balance.
+ * ARKODE ERKStep integrates y = (x, v), y' = (v, a) with an embedded adaptive table. */
+#define _POSIX_C_SOURCE 200809L
+#include "app/driver.h"
+
+#include <arkode/arkode_erkstep.h>
+#include <math.h>
+#include <nvector/nvector_serial.h>
+#include <stdio.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "core/log.h"
+#include "core/mem.h"
+#include "core/timer.h"
+#include "io/probe.h"
+#include "io/snapshot.h"
+
+_Static_assert(sizeof(sunrealtype) == sizeof(fsi_real), "sunrealtype must be double");
+
+struct run {
+    struct fsi_case *c;
+    const char *outdir;
+    fsi_snapshot *snap;
+    fsi_probe_file **probes;
+    long step;
+    fsi_real t;
+    long rhs_evals;
+    long last_snap; /* step of the last snapshot written (-1: none) */
+};
+
+/* --- loads and constraints ------------------------------------------------------------------ */
+
+static fsi_real ramp_at(const struct fsi_load *ld, fsi_real t)
+{
+    return ld->ramp ? fsi_expr_eval(ld->ramp, 0, 0, 0, t) : 1.0;
+}
+
+/* fext = gravity + loads at time t. */
+static void apply_loads(const struct fsi_case *c, struct fsi_body *b, fsi_real t)
+{
+    struct fsi_particles *ps = b->ps;
+    const int dim = ps->dim;
+    const fsi_idx n = ps->n_owned;
+    fsi_real *f = fsi_particles_real(ps, fsi_particles_find(ps, FSI_TLSPH_F_FEXT));
+    const fsi_real *m = fsi_particles_real(ps, ps->f_m);
+    const fsi_real *X = fsi_particles_real(ps, fsi_particles_find(ps, FSI_TLSPH_F_REF));
+    for (fsi_idx i = 0; i < n; i++) {
+        for (int d = 0; d < dim; d++) {
+            f[(size_t)i * dim + d] = m[i] * c->gravity[d];
+        }
+    }
+    const fsi_real area = dim == 2 ? b->tp.dp : b->tp.dp * b->tp.dp;
+    for (int k = 0; k < b->n_loads; k++) {
+        const struct fsi_load *ld = &b->loads[k];
+        const fsi_real s = ramp_at(ld, t);
+        for (fsi_idx i = 0; i < n; i++) {
+            const fsi_real *Xi = X + (size_t)i * dim;
+            if (ld->region >= 0 &&
+                !fsi_shape_contains(&b->regions[ld->region].shape, dim, Xi, 1e-9 * b->tp.dp)) {
+                continue;
+            }
+            fsi_real w = ld->kind == FSI_LOAD_TRACTION ? area
+                         : ld->kind == FSI_LOAD_FORCE  ? 1.0 / (fsi_real)ld->count
+                                                       : m[i];
+            for (int d = 0; d < dim; d++) {
+                f[(size_t)i * dim + d] += w * s * ld->value[d];
+            }
+        }
+    }
+}
+
+static fsi_real presc_vel(const struct fsi_constraint *ct, int d, const fsi_real *X, int dim,
+                          fsi_real t)
+{
+    if (!ct->vel[d]) {
+        return 0;
+    }
+    return fsi_expr_eval(ct->vel[d], X[0], X[1], dim == 3 ? X[2] : 0, t);
+}
+
+/* Set constrained velocity components to their value at time t. */
+static void constrain_velocity(struct fsi_body *b, fsi_real t)
+{
+    struct fsi_particles *ps = b->ps;
+    const int dim = ps->dim;
+    fsi_real *v = fsi_particles_real(ps, ps->f_v);
+    const fsi_real *X = fsi_particles_real(ps, fsi_particles_find(ps, FSI_TLSPH_F_REF));
+    for (fsi_idx i = 0; i < ps->n_owned; i++) {
+        for (int d = 0; d < dim; d++) {
+            int32_t k = b->cons[(size_t)i * dim + d];
+            if (k) {
+                v[(size_t)i * dim + d] =
+                    presc_vel(&b->constraints[k - 1], d, X + (size_t)i * dim, dim, t);
+            }
+        }
+    }
+}
+
+/* Replace free accelerations of constrained components by the prescribed ones; keep R. */
+static void constrain_accel(struct fsi_body *b, fsi_real t, fsi_real dt)
+{
+    struct fsi_particles *ps = b->ps;
+    const int dim = ps->dim;
+    fsi_real *a = fsi_particles_real(ps, fsi_particles_find(ps, FSI_TLSPH_F_ACC));
+    const fsi_real *m = fsi_particles_real(ps, ps->f_m);
+    const fsi_real *X = fsi_particles_real(ps, fsi_particles_find(ps, FSI_TLSPH_F_REF));
+    const fsi_real eps = dt > 0 ? 0.5 * dt : 1e-9;
+    for (fsi_idx i = 0; i < ps->n_owned; i++) {
+        for (int d = 0; d < dim; d++) {
+            const size_t q = (size_t)i * dim + d;
+            int32_t k = b->cons[q];
+            if (!k) {
+                b->reaction[q] = 0;
+                continue;
+            }
+            const struct fsi_constraint *ct = &b->constraints[k - 1];
+            fsi_real ap = 0;
+            if (ct->vel[d]) {
+                const fsi_real *Xi = X + (size_t)i * dim;
+                ap = (presc_vel(ct, d, Xi, dim, t + eps) - presc_vel(ct, d, Xi, dim, t - eps)) /
+                     (2 * eps);
+            }
+            b->reaction[q] = m[i] * (ap - a[q]);
+            a[q] = ap;
+        }
+    }
+}
+
+/* Power of loads and constraint forces on velocities v [W]. */
+static fsi_real ext_power(const struct fsi_body *b)
+{
+    const struct fsi_particles *ps = b->ps;
+    const size_t nd = (size_t)ps->n_owned * ps->dim;
+    const fsi_real *v = fsi_particles_real(ps, ps->f_v);
+    const fsi_real *f = fsi_particles_real(ps, fsi_particles_find(ps, FSI_TLSPH_F_FEXT));
+    fsi_real p = 0;
+    for (size_t q = 0; q < nd; q++) {
+        p += (f[q] + b->reaction[q]) * v[q];
+    }
+    return p;
+}
+
+/* Forces at time t for every body: loads, F, stress, accelerations, constraints. */
+static fsi_err compute_forces(struct run *r, fsi_real t, fsi_real dt)
+{
+    struct fsi_case *c = r->c;
+    for (int k = 0; k < c->n_bodies; k++) {
+        struct fsi_body *b = &c->bodies[k];
+        apply_loads(c, b, t);
+        fsi_timer_start(FSI_TIMER_DEFGRAD);
+        fsi_err e = fsi_tlsph_compute_stress(b->tl);
+        fsi_timer_stop(FSI_TIMER_DEFGRAD);
+        if (e != FSI_OK) {
+            const struct fsi_tlsph_stats *st = fsi_tlsph_get_stats(b->tl);
+            const fsi_gid *gid = fsi_particles_gid(b->ps, b->ps->f_gid);
+            FSI_CHECK(st->first_bad < 0, FSI_ERR_NUMERIC,
+                      "body '%s', particle %lld, step %ld (t = %.6e s): the deformation "
+                      "gradient is inverted or not finite",
+                      b->name, (long long)gid[st->first_bad], r->step, t);
+            FSI_CALL(e);
+        }
+        fsi_timer_start(FSI_TIMER_FORCES);
+        FSI_CALL(fsi_tlsph_compute_accel(b->tl));
+        fsi_timer_stop(FSI_TIMER_FORCES);
+        constrain_accel(b, t, dt);
+    }
+    r->rhs_evals++;
+    return FSI_OK;
+}
+
+/* --- output ----------------------------------------------------------------------------------- */
+
+static int probe_columns(const struct fsi_case *c, const struct fsi_probe *pr, char cols[][16])
+{
+    const char *ax[] = {"x", "y", "z"};
+    const int dim = c->dim;
+    int n = 0;
+    switch (pr->kind) {
+    case FSI_PROBE_POINT: {
+        const char *pre = pr->quantity == FSI_Q_DISPLACEMENT ? "u"
+                          : pr->quantity == FSI_Q_VELOCITY   ? "v"
+                                                             : "x";
+        for (int d = 0; d < dim; d++) {
+            snprintf(cols[n++], 16, "%s_%s", pre, ax[d]);
+        }
+        break;
+    }
+    case FSI_PROBE_STRESS: {
+        const char *s6[] = {"s_xx", "s_yy", "s_zz", "s_yz", "s_xz", "s_xy"};
+        for (int k = 0; k < 6; k++) {
+            snprintf(cols[n++], 16, "%s", s6[k]);
+        }
+        snprintf(cols[n++], 16, "von_mises");
+        break;
+    }
+    case FSI_PROBE_ENERGY: {
+        const char *e[] = {"kinetic", "strain", "hourglass", "external_work", "total"};
+        for (int k = 0; k < 5; k++) {
+            snprintf(cols[n++], 16, "%s", e[k]);
+        }
+        break;
+    }
+    case FSI_PROBE_REACTION:
+        for (int d = 0; d < dim; d++) {
+            snprintf(cols[n++], 16, "r_%s", ax[d]);
+        }
+        break;
+    case FSI_PROBE_BONDS:
+        snprintf(cols[n++], 16, "broken");
+        snprintf(cols[n++], 16, "max_stretch");
+        break;
+    case FSI_PROBE_MOMENTUM:
+        for (int d = 0; d < dim; d++) {
+            snprintf(cols[n++], 16, "p_%s", ax[d]);
+        }
+        if (dim == 2) {
+            snprintf(cols[n++], 16, "L_z");
+        } else {
+            for (int d = 0; d < 3; d++) {
+                snprintf(cols[n++], 16, "L_%s", ax[d]);
+            }
+        }
+        break;
+    default:
+        break;
+    }
+    return n;
+}
+
+static int probe_values(const struct fsi_case *c, const struct fsi_probe *pr, fsi_real *val)
+{
+    const struct fsi_body *b = &c->bodies[pr->body];
+    const struct fsi_particles *ps = b->ps;
+    const int dim = ps->dim;
+    const fsi_real *x = fsi_particles_real(ps, ps->f_x);
+    const fsi_real *v = fsi_particles_real(ps, ps->f_v);
+    const fsi_real *m = fsi_particles_real(ps, ps->f_m);
+    const fsi_real *X = fsi_particles_real(ps, fsi_particles_find(ps, FSI_TLSPH_F_REF));
+    int n = 0;
+    const size_t i = (size_t)pr->particle;
+    switch (pr->kind) {
+    case FSI_PROBE_POINT:
+        for (int d = 0; d < dim; d++) {
+            fsi_real q = pr->quantity == FSI_Q_DISPLACEMENT ? x[i * dim + d] - X[i * dim + d]
+                         : pr->quantity == FSI_Q_VELOCITY   ? v[i * dim + d]
+                                                            : x[i * dim + d];
+            val[n++] = q;
+        }
+        break;
+    case FSI_PROBE_STRESS: {
+        const fsi_real *s = fsi_particles_real(ps, fsi_particles_find(ps, FSI_TLSPH_F_STRESS));
+        s += i * 9;
+        const int idx[6] = {0, 4, 8, 5, 2, 1};
+        for (int k = 0; k < 6; k++) {
+            val[n++] = s[idx[k]];
+        }
+        val[n++] = fsi_particles_real(ps, fsi_particles_find(ps, FSI_TLSPH_F_VM))[i];
+        break;
+    }
+    case FSI_PROBE_ENERGY: {
+        struct fsi_tlsph_energy e;
+        fsi_tlsph_compute_energy(b->tl, &e);
+        val[n++] = e.kinetic;
+        val[n++] = e.strain;
+        val[n++] = e.hourglass;
+        val[n++] = b->ext_work;
+        val[n++] = e.kinetic + e.strain + e.hourglass - b->ext_work;
+        break;
+    }
+    case FSI_PROBE_REACTION: {
+        fsi_real r3[FSI_MAXDIM] = {0, 0, 0};
+        for (fsi_idx k = 0; k < ps->n_owned; k++) {
+            if (!fsi_shape_contains(&b->regions[pr->region].shape, dim, X + (size_t)k * dim,
+                                    1e-9 * b->tp.dp)) {
+                continue;
+            }
+            for (int d = 0; d < dim; d++) {
+                r3[d] += b->reaction[(size_t)k * dim + d];
+            }
+        }
+        for (int d = 0; d < dim; d++) {
+            val[n++] = r3[d];
+        }
+        break;
+    }
+    case FSI_PROBE_BONDS: {
+        const struct fsi_tlsph_stats *st = fsi_tlsph_get_stats(b->tl);
+        val[n++] = (fsi_real)st->n_broken_total;
+        val[n++] = st->max_stretch;
+        break;
+    }
+    case FSI_PROBE_MOMENTUM: {
+        fsi_real p3[3] = {0, 0, 0}, L3[3] = {0, 0, 0};
+        for (fsi_idx k = 0; k < ps->n_owned; k++) {
+            const fsi_real *xk = x + (size_t)k * dim, *vk = v + (size_t)k * dim;
+            fsi_real xx[3] = {xk[0], xk[1], dim == 3 ? xk[2] : 0};
+            fsi_real vv[3] = {vk[0], vk[1], dim == 3 ? vk[2] : 0};
+            for (int d = 0; d < 3; d++) {
+                p3[d] += m[k] * vv[d];
+            }
+            L3[0] += m[k] * (xx[1] * vv[2] - xx[2] * vv[1]);
+            L3[1] += m[k] * (xx[2] * vv[0] - xx[0] * vv[2]);
+            L3[2] += m[k] * (xx[0] * vv[1] - xx[1] * vv[0]);
+        }
+        for (int d = 0; d < dim; d++) {
+            val[n++] = p3[d];
+        }
+        if (dim == 2) {
+            val[n++] = L3[2];
+        } else {
+            for (int d = 0; d < 3; d++) {
+                val[n++] = L3[d];
+            }
+        }
+        break;
+    }
+    default:
+        break;
+    }
+    return n;
+}
+
+static fsi_err open_output(struct run *r)
+{
+    struct fsi_case *c = r->c;
+    r->probes = fsi_malloc("probes", (size_t)c->n_probes + 1, sizeof(*r->probes));
+    FSI_CHECK(r->probes, FSI_ERR_MEM, "cannot allocate probes");
+    for (int k = 0; k < c->n_probes; k++) {
+        char cols[16][16];
+        const char *cp[16];
+        int n = probe_columns(c, &c->probes[k], cols);
+        for (int q = 0; q < n; q++) {
+            cp[q] = cols[q];
+        }
+        FSI_CALL(fsi_probe_file_open(r->outdir, c->probes[k].name, n, cp, &r->probes[k]));
+    }
+    if (c->output.snapshots) {
+        FSI_CALL(fsi_snapshot_create(r->outdir, c->output.base, MPI_COMM_WORLD, &r->snap));
+    }
+    return FSI_OK;
+}
+
+static fsi_err write_probes(struct run *r)
+{
+    for (int k = 0; k < r->c->n_probes; k++) {
+        fsi_real val[16];
+        probe_values(r->c, &r->c->probes[k], val);
+        FSI_CALL(fsi_probe_file_row(r->probes[k], r->t, val));
+    }
+    return FSI_OK;
+}
+
+static fsi_err write_snapshot(struct run *r)
+{
+    struct fsi_case *c = r->c;
+    if (!r->snap || r->step == r->last_snap) {
+        return FSI_OK;
+    }
+    r->last_snap = r->step;
+    struct fsi_particles *sets[64];
+    const char *names[64];
+    FSI_CHECK(c->n_bodies <= 64, FSI_ERR_ARG, "at most 64 bodies can be written");
+    for (int k = 0; k < c->n_bodies; k++) {
+        FSI_CALL(fsi_tlsph_compute_output(c->bodies[k].tl));
+        sets[k] = c->bodies[k].ps;
+        names[k] = c->bodies[k].name;
+    }
+    FSI_CALL(fsi_snapshot_write(r->snap, r->t, r->step, c->n_bodies, sets, names));
+    return FSI_OK;
+}
+
+/* Every owned position and velocity finite, else an error naming body, particle and step. */
+static fsi_err guard_finite(struct run *r)
+{
+    struct fsi_case *c = r->c;
+    for (int k = 0; k < c->n_bodies; k++) {
+        const struct fsi_particles *ps = c->bodies[k].ps;
+        const size_t nd = (size_t)ps->n_owned * ps->dim;
+        const fsi_real *x = fsi_particles_real(ps, ps->f_x);
+        const fsi_real *v = fsi_particles_real(ps, ps->f_v);
+        fsi_real s = 0;
+        for (size_t q = 0; q < nd; q++) {
+            s += x[q] * 0 + v[q] * 0;
+        }
+        if (isfinite(s)) {
+            continue;
+        }
+        for (size_t q = 0; q < nd; q++) {
+            if (!isfinite(x[q]) || !isfinite(v[q])) {
+                const fsi_gid *gid = fsi_particles_gid(ps, ps->f_gid);
+                FSI_CHECK(0, FSI_ERR_NUMERIC,
+                          "body '%s', particle %lld, step %ld (t = %.6e s): non-finite %s",
+                          c->bodies[k].name, (long long)gid[q / ps->dim], r->step, r->t,
+                          isfinite(x[q]) ? "velocity" : "position");
+            }
+        }
+    }
+    return FSI_OK;
+}
+
+/* --- progress --------------------------------------------------------------------------------- */
+
+struct progress {
+    bool tty, quiet;
+    double t0, last;
+    fsi_idx np;
+};
+
+static void progress_line(struct progress *pg, const struct run *r, fsi_real dt, bool final)
+{
+    if (pg->quiet) {
+        return;
+    }
+    const double now = fsi_wtime();
+    const double wall = now - pg->t0;
+    if (!final && now - pg->last < (pg->tty ? 0.25 : 10.0)) {
+        return;
+    }
+    pg->last = now;
+    const fsi_real T = r->c->solver.end_time;
+    const double frac = T > 0 ? r->t / T : 1;
+    const double rate = wall > 0 ? (double)r->step * pg->np / wall : 0;
+    const double eta = frac > 0 ? wall * (1 - frac) / frac : 0;
+    char line[256];
+    snprintf(line, sizeof line,
+             "step %8ld  t %.5e s  dt %.3e s  %5.1f%%  %.3g particle-steps/s  ETA %.0f s",
+             r->step, r->t, dt, 100 * frac, rate, eta);
+    if (pg->tty) {
+        printf("\r%s%s", line, final ? "\n" : "");
+    } else {
+        printf("%s\n", line);
+    }
+    fflush(stdout);
+}
+
+/* --- leapfrog --------------------------------------------------------------------------------- */
+
+static fsi_err run_leapfrog(struct run *r, long max_steps, struct progress *pg)
+{
+    struct fsi_case *c = r->c;
+    const fsi_real T = c->solver.end_time;
+    fsi_real next_probe = c->output.probe_interval, next_snap = c->output.snapshot_interval;
+    fsi_real dt = 0;
+    while (r->t < T * (1 - 1e-12) && (max_steps <= 0 || r->step < max_steps)) {
+        FSI_CHECK(r->step < c->solver.max_steps, FSI_ERR_NUMERIC,
+                  "max_steps = %ld reached at t = %.6e s", c->solver.max_steps, r->t);
+        dt = fsi_case_stable_dt(c);
+        if (r->t + dt > T) {
+            dt = T - r->t;
+        }
+        fsi_timer_start(FSI_TIMER_INTEGRATE);
+        fsi_real p1 = 0;
+        for (int k = 0; k < c->n_bodies; k++) {
+            struct fsi_body *b = &c->bodies[k];
+            struct fsi_particles *ps = b->ps;
+            const size_t nd = (size_t)ps->n_owned * ps->dim;
+            fsi_real *x = fsi_particles_real(ps, ps->f_x);
+            fsi_real *v = fsi_particles_real(ps, ps->f_v);
+            const fsi_real *a = fsi_particles_real(ps, fsi_particles_find(ps, FSI_TLSPH_F_ACC));
+            for (size_t q = 0; q < nd; q++) {
+                v[q] += 0.5 * dt * a[q];
+            }
+            constrain_velocity(b, r->t + 0.5 * dt);
+            for (size_t q = 0; q < nd; q++) {
+                x[q] += dt * v[q];
+            }
+            p1 = ext_power(b);
+            b->ext_work += 0.5 * dt * p1;
+        }
+        fsi_timer_stop(FSI_TIMER_INTEGRATE);
+        r->t += dt;
+        r->step++;
+        FSI_CALL(compute_forces(r, r->t, dt));
+        fsi_timer_start(FSI_TIMER_INTEGRATE);
+        for (int k = 0; k < c->n_bodies; k++) {
+            struct fsi_body *b = &c->bodies[k];
+            struct fsi_particles *ps = b->ps;
+            const size_t nd = (size_t)ps->n_owned * ps->dim;
+            fsi_real *v = fsi_particles_real(ps, ps->f_v);
+            const fsi_real *a = fsi_particles_real(ps, fsi_particles_find(ps, FSI_TLSPH_F_ACC));
+            b->ext_work += 0.5 * dt * ext_power(b); /* v is still v(n+1/2) here */
+            for (size_t q = 0; q < nd; q++) {
+                v[q] += 0.5 * dt * a[q];
+            }
+            constrain_velocity(b, r->t);
+        }
+        fsi_timer_stop(FSI_TIMER_INTEGRATE);
+        fsi_err e = guard_finite(r);
+        if (e != FSI_OK) {
+            fsi_err e2 = write_snapshot(r); /* the state that failed, for inspection */
+            (void)e2;
+            return e;
+        }
+        fsi_timer_start(FSI_TIMER_OUTPUT);
+        if (r->outdir && r->t >= next_probe * (1 - 1e-9)) {
+            FSI_CALL(write_probes(r));
+            while (next_probe <= r->t * (1 + 1e-12)) {
+                next_probe += c->output.probe_interval > 0 ? c->output.probe_interval : dt;
+            }
+        }
+        if (r->outdir && r->snap && r->t >= next_snap * (1 - 1e-9)) {
+            FSI_CALL(write_snapshot(r));
+            while (next_snap <= r->t * (1 + 1e-12)) {
+                next_snap += c->output.snapshot_interval;
+            }
+        }
+        fsi_timer_stop(FSI_TIMER_OUTPUT);
+        progress_line(pg, r, dt, false);
+    }
+    progress_line(pg, r, dt, true);
+    return FSI_OK;
+}
+
+/* --- ARKODE ERKStep --------------------------------------------------------------------------- */
+
+static void unpack(struct fsi_case *c, const sunrealtype *y)
+{
+    size_t off = 0;
+    for (int k = 0; k < c->n_bodies; k++) {
+        struct fsi_particles *ps = c->bodies[k].ps;
+        const size_t nd = (size_t)ps->n_owned * ps->dim;
+        memcpy(fsi_particles_real(ps, ps->f_x), y + off, nd * sizeof(fsi_real));
+        memcpy(fsi_particles_real(ps, ps->f_v), y + off + nd, nd * sizeof(fsi_real));
+        off += 2 * nd;
+    }
+}
+
+static int erk_rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *user)
+{
+    struct run *r = user;
+    struct fsi_case *c = r->c;
+    unpack(c, N_VGetArrayPointer(y));
+    for (int k = 0; k < c->n_bodies; k++) {
+        constrain_velocity(&c->bodies[k], t);
+    }
+    if (compute_forces(r, t, 0) != FSI_OK) {
+        return -1; /* unrecoverable: the message stays recorded */
+    }
+    sunrealtype *yd = N_VGetArrayPointer(ydot);
+    size_t off = 0;
+    for (int k = 0; k < c->n_bodies; k++) {
+        struct fsi_particles *ps = c->bodies[k].ps;
+        const size_t nd = (size_t)ps->n_owned * ps->dim;
+        memcpy(yd + off, fsi_particles_real(ps, ps->f_v), nd * sizeof(fsi_real));
+        memcpy(yd + off + nd, fsi_particles_real(ps, fsi_particles_find(ps, FSI_TLSPH_F_ACC)),
+               nd * sizeof(fsi_real));
+        off += 2 * nd;
+    }
+    return 0;
+}
+
+static fsi_err run_arkode(struct run *r, long max_steps, struct progress *pg)
+{
+    struct fsi_case *c = r->c;
+    size_t ny = 0;
+    for (int k = 0; k < c->n_bodies; k++) {
+        ny += 2 * (size_t)c->bodies[k].ps->n_owned * c->dim;
+    }
+    SUNContext ctx = NULL;
+    FSI_CHECK(SUNContext_Create(&(MPI_Comm){MPI_COMM_WORLD}, &ctx) == 0, FSI_ERR_SUNDIALS,
+              "SUNContext_Create failed");
+    fsi_err e = FSI_OK;
+    void *mem = NULL;
+    N_Vector y = N_VNew_Serial((sunindextype)ny, ctx);
+    FSI_CHECK_GOTO(y, e, FSI_ERR_SUNDIALS, out, "cannot allocate the ARKODE state");
+    {
+        sunrealtype *yp = N_VGetArrayPointer(y);
+        size_t off = 0;
+        for (int k = 0; k < c->n_bodies; k++) {
+            struct fsi_particles *ps = c->bodies[k].ps;
+            const size_t nd = (size_t)ps->n_owned * ps->dim;
+            memcpy(yp + off, fsi_particles_real(ps, ps->f_x), nd * sizeof(fsi_real));
+            memcpy(yp + off + nd, fsi_particles_real(ps, ps->f_v), nd * sizeof(fsi_real));
+            off += 2 * nd;
+        }
+    }
+    mem = ERKStepCreate(erk_rhs, 0.0, y, ctx);
+    FSI_CHECK_GOTO(mem, e, FSI_ERR_SUNDIALS, out, "ERKStepCreate failed");
+    static const ARKODE_ERKTableID tables[] = {ARKODE_HEUN_EULER_2_1_2,
+                                               ARKODE_BOGACKI_SHAMPINE_4_2_3,
+                                               ARKODE_ZONNEVELD_5_3_4, ARKODE_CASH_KARP_6_4_5};
+    FSI_CHECK_GOTO(ERKStepSetTableNum(mem, tables[c->solver.order - 2]) == ARK_SUCCESS &&
+                       ERKStepSStolerances(mem, c->solver.rtol, c->solver.atol) == ARK_SUCCESS &&
+                       ERKStepSetUserData(mem, r) == ARK_SUCCESS &&
+                       ERKStepSetMaxNumSteps(mem, -1) == ARK_SUCCESS &&
+                       ERKStepSetStopTime(mem, c->solver.end_time) == ARK_SUCCESS,
+                   e, FSI_ERR_SUNDIALS, out, "ERKStep configuration failed");
+    /* explicit RK on an elastic body is stability-limited: cap the step at a few times the
+     * leapfrog CFL step so the controller does not waste rejected steps finding it */
+    FSI_CHECK_GOTO(ERKStepSetMaxStep(mem, 4 * fsi_case_stable_dt(c)) == ARK_SUCCESS, e,
+                   FSI_ERR_SUNDIALS, out, "ERKStepSetMaxStep failed");
+    fsi_real next_probe = c->output.probe_interval, next_snap = c->output.snapshot_interval;
+    sunrealtype tret = 0;
+    while (r->t < c->solver.end_time * (1 - 1e-12) && (max_steps <= 0 || r->step < max_steps)) {
+        fsi_timer_start(FSI_TIMER_INTEGRATE);
+        int flag = ERKStepEvolve(mem, c->solver.end_time, y, &tret, ARK_ONE_STEP);
+        fsi_timer_stop(FSI_TIMER_INTEGRATE);
+        if (flag < 0) {
+            FSI_CALL_GOTO(guard_finite(r), e, out);
+            FSI_CHECK_GOTO(0, e, FSI_ERR_SUNDIALS, out, "ERKStepEvolve failed with flag %d at t = %.6e s",
+                           flag, tret);
+        }
+        sunrealtype hlast = 0;
+        ERKStepGetLastStep(mem, &hlast);
+        /* work of external forces over the accepted step, with the end-of-step state */
+        r->t = tret;
+        r->step++;
+        unpack(c, N_VGetArrayPointer(y));
+        FSI_CALL_GOTO(compute_forces(r, r->t, 0), e, out);
+        for (int k = 0; k < c->n_bodies; k++) {
+            c->bodies[k].ext_work += hlast * ext_power(&c->bodies[k]);
+        }
+        FSI_CALL_GOTO(guard_finite(r), e, out);
+        if (r->outdir && r->t >= next_probe * (1 - 1e-9)) {
+            FSI_CALL_GOTO(write_probes(r), e, out);
+            while (next_probe <= r->t * (1 + 1e-12)) {
+                next_probe += c->output.probe_interval > 0 ? c->output.probe_interval : hlast;
+            }
+        }
+        if (r->outdir && r->snap && r->t >= next_snap * (1 - 1e-9)) {
+            FSI_CALL_GOTO(write_snapshot(r), e, out);
+            while (next_snap <= r->t * (1 + 1e-12)) {
+                next_snap += c->output.snapshot_interval;
+            }
+        }
+        progress_line(pg, r, hlast, false);
+    }
+    progress_line(pg, r, 0, true);
+out:
+    if (mem) {
+        ERKStepFree(&mem);
+    }
+    if (y) {
+        N_VDestroy(y);
+    }
+    SUNContext_Free(&ctx);
+    return e;
+}
+
+fsi_err fsi_run(struct fsi_case *c, const char *outdir, long max_steps, bool quiet,
+                struct fsi_run_stats *st)
+{
+    FSI_CHECK(c, FSI_ERR_ARG, "NULL case");
+    struct run r = {.c = c, .outdir = outdir, .last_snap = -1};
+    struct progress pg = {.tty = isatty(STDOUT_FILENO), .quiet = quiet, .np = fsi_case_particles(c)};
+    fsi_err e = FSI_OK;
+    if (outdir) {
+        FSI_CALL_GOTO(open_output(&r), e, out);
+    }
+    for (int k = 0; k < c->n_bodies; k++) {
+        constrain_velocity(&c->bodies[k], 0);
+    }
+    FSI_CALL_GOTO(compute_forces(&r, 0, fsi_case_stable_dt(c)), e, out);
+    if (outdir) {
+        FSI_CALL_GOTO(write_probes(&r), e, out);
+        FSI_CALL_GOTO(write_snapshot(&r), e, out);
+    }
+    pg.t0 = pg.last = fsi_wtime();
+    if (c->solver.integrator == FSI_INT_ARKODE_ERK) {
+        FSI_CALL_GOTO(run_arkode(&r, max_steps, &pg), e, out);
+    } else {
+        FSI_CALL_GOTO(run_leapfrog(&r, max_steps, &pg), e, out);
+    }
+    double wall = fsi_wtime() - pg.t0;
+    if (outdir && r.snap) {
+        FSI_CALL_GOTO(write_snapshot(&r), e, out); /* the final state, always */
+    }
+    if (st) {
+        st->steps = r.step;
+        st->t_end = r.t;
+        st->wall = wall;
+        st->rhs_evals = r.rhs_evals;
+        st->particle_steps_per_s = wall > 0 ? (double)r.step * pg.np / wall : 0;
+    }
+out:
+    for (int k = 0; r.probes && k < c->n_probes; k++) {
+        fsi_probe_file_close(&r.probes[k]);
+    }
+    fsi_free(r.probes);
+    fsi_snapshot_destroy(&r.snap);
+    return e;
+}

@@ -1,0 +1,249 @@
+/* SPDX-License-Identifier: MIT
+ * app/main.c - the sphfsi command line: `run` and `check`. The only place that prints errors,
+ * calls MPI_Init/MPI_Finalize and chooses the exit status:
+ *   0 success, 1 run-time failure (numerical blow-up, I/O), 2 bad input (deck, flags). */
+#define _POSIX_C_SOURCE 200809L
+#include <errno.h>
+#include <math.h>
+#include <mpi.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#include "app/case.h"
+#include "app/driver.h"
+#include "core/log.h"
+#include "core/mem.h"
+#include "core/timer.h"
+#include "materials/material.h"
+
+#define EXIT_INPUT 2
+
+static void usage(FILE *f)
+{
+    fprintf(f, "usage: sphfsi run DECK [--out DIR] [--set key.path=value ...] [--quiet]\n"
+               "       sphfsi check DECK [--set key.path=value ...]\n"
+               "       sphfsi --version | --help\n"
+               "\n"
+               "  run     validate DECK, then simulate it, writing snapshots (HDF5 + XDMF),\n"
+               "          probes (CSV) and the resolved deck into DIR (default out/<deck name>)\n"
+               "  check   validate DECK and print bodies, particle counts, the stable time step,\n"
+               "          a memory and a run-time estimate; writes nothing\n"
+               "  --set   override a deck value, e.g. --set bodies.0.material.young=2e11\n");
+}
+
+/* mkdir -p */
+static int make_dirs(const char *path)
+{
+    char buf[4096];
+    snprintf(buf, sizeof buf, "%s", path);
+    for (char *p = buf + 1; *p; p++) {
+        if (*p == '/') {
+            *p = '\0';
+            if (mkdir(buf, 0777) != 0 && errno != EEXIST) {
+                return -1;
+            }
+            *p = '/';
+        }
+    }
+    return mkdir(buf, 0777) != 0 && errno != EEXIST ? -1 : 0;
+}
+
+static int report(fsi_err e)
+{
+    /* deck errors: the located first line is what the user needs; the traceback is for us */
+    if (e == FSI_ERR_CONFIG) {
+        fprintf(stderr, "sphfsi: error: %s\n", fsi_err_first());
+        return EXIT_INPUT;
+    }
+    fprintf(stderr, "sphfsi: error: %s", fsi_err_message());
+    return 1;
+}
+
+static void default_outdir(const char *deck, char *out, size_t n)
+{
+    const char *base = strrchr(deck, '/');
+    base = base ? base + 1 : deck;
+    char stem[256];
+    snprintf(stem, sizeof stem, "%s", base);
+    char *dot = strrchr(stem, '.');
+    if (dot && dot != stem) {
+        *dot = '\0';
+    }
+    snprintf(out, n, "out/%s", stem);
+}
+
+static int cmd_check(struct fsi_case *c)
+{
+    printf("deck: %s\n", c->deck);
+    if (c->title[0]) {
+        printf("title: %s\n", c->title);
+    }
+    printf("dimension: %d%s\n", c->dim, c->dim == 2 ? " (plane strain)" : "");
+    size_t bytes = 0;
+    for (int k = 0; k < c->n_bodies; k++) {
+        const struct fsi_body *b = &c->bodies[k];
+        int64_t pairs;
+        fsi_real per;
+        fsi_tlsph_bond_counts(b->tl, &pairs, &per);
+        printf("body %d: name = %s, kind = tlsph_solid, particles = %d, spacing = %g m, h = %g m,"
+               " bonds/particle = %.1f, material = %s, E = %g Pa, nu = %g, rho0 = %g kg/m^3,"
+               " c0 = %.6g m/s\n",
+               k, b->name, (int)b->ps->n_owned, b->tp.dp, b->tp.h, per,
+               fsi_material_name(b->tp.mat.prm.model), b->tp.mat.prm.young,
+               b->tp.mat.prm.poisson, b->tp.mat.prm.rho0, b->tp.mat.c0);
+        bytes += fsi_particles_bytes(b->ps) + fsi_tlsph_bytes(b->tl);
+    }
+    const fsi_real dt = fsi_case_stable_dt(c);
+    const double steps = ceil(c->solver.end_time / dt);
+    printf("particles: %d\n", (int)fsi_case_particles(c));
+    printf("stable dt: %.6e s (cfl %g), end time %.6e s, about %.0f steps\n", dt, c->solver.cfl,
+           c->solver.end_time, steps);
+    printf("memory: %.2f MiB (%.0f bytes/particle)\n", bytes / 1048576.0,
+           (double)bytes / fmax(1, fsi_case_particles(c)));
+    /* time a few real steps (no output) for the run-time estimate */
+    struct fsi_run_stats st = {0};
+    long probe_steps = 20;
+    fsi_err e = fsi_run(c, NULL, probe_steps, true, &st);
+    if (e != FSI_OK) {
+        return report(e);
+    }
+    if (st.steps > 0) {
+        double per_step = st.wall / st.steps;
+        printf("run time estimate: %.1f s (%.3g s/step measured over %ld steps, %.3g "
+               "particle-steps/s; output not included)\n",
+               per_step * steps, per_step, st.steps, st.particle_steps_per_s);
+    }
+    return 0;
+}
+
+int main(int argc, char **argv)
+{
+    MPI_Init(&argc, &argv);
+    int rank = 0;
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    fsi_log_set_rank(rank);
+    int status = 0;
+    fsi_timer_start(FSI_TIMER_SETUP);
+    if (argc < 2 || !strcmp(argv[1], "--help") || !strcmp(argv[1], "-h")) {
+        usage(argc < 2 ? stderr : stdout);
+        status = argc < 2 ? EXIT_INPUT : 0;
+        goto done;
+    }
+    if (!strcmp(argv[1], "--version")) {
+        printf("sphfsi 0.1.0\n");
+        goto done;
+    }
+    const char *cmd = argv[1];
+    if (strcmp(cmd, "run") != 0 && strcmp(cmd, "check") != 0) {
+        fprintf(stderr, "sphfsi: error: unknown command '%s'\n", cmd);
+        usage(stderr);
+        status = EXIT_INPUT;
+        goto done;
+    }
+    const char *deck = NULL, *outdir = NULL;
+    bool quiet = false;
+    char **sets = calloc((size_t)argc, sizeof(char *));
+    int nsets = 0;
+    for (int k = 2; k < argc; k++) {
+        const char *a = argv[k];
+        if (!strcmp(a, "--out") || !strcmp(a, "--set")) {
+            if (k + 1 >= argc) {
+                fprintf(stderr, "sphfsi: error: %s needs a value\n", a);
+                status = EXIT_INPUT;
+                goto free_sets;
+            }
+            if (!strcmp(a, "--out")) {
+                outdir = argv[++k];
+            } else {
+                sets[nsets++] = argv[++k];
+            }
+        } else if (!strncmp(a, "--set=", 6)) {
+            sets[nsets++] = argv[k] + 6;
+        } else if (!strncmp(a, "--out=", 6)) {
+            outdir = a + 6;
+        } else if (!strcmp(a, "--quiet") || !strcmp(a, "-q")) {
+            quiet = true;
+        } else if (a[0] == '-') {
+            fprintf(stderr, "sphfsi: error: unknown option '%s'\n", a);
+            status = EXIT_INPUT;
+            goto free_sets;
+        } else if (!deck) {
+            deck = a;
+        } else {
+            fprintf(stderr, "sphfsi: error: more than one deck given ('%s', '%s')\n", deck, a);
+            status = EXIT_INPUT;
+            goto free_sets;
+        }
+    }
+    if (!deck) {
+        fprintf(stderr, "sphfsi: error: %s needs a DECK\n", cmd);
+        status = EXIT_INPUT;
+        goto free_sets;
+    }
+    if (!strcmp(cmd, "check") && outdir) {
+        fprintf(stderr, "sphfsi: error: check writes nothing; --out is not accepted\n");
+        status = EXIT_INPUT;
+        goto free_sets;
+    }
+    struct fsi_case *c = NULL;
+    fsi_err e = fsi_case_create(deck, nsets, sets, &c);
+    if (e != FSI_OK) {
+        status = (e == FSI_ERR_CONFIG || e == FSI_ERR_IO) ? EXIT_INPUT : report(e);
+        if (status == EXIT_INPUT) {
+            fprintf(stderr, "sphfsi: error: %s\n", fsi_err_first());
+        }
+        goto free_sets;
+    }
+    fsi_timer_stop(FSI_TIMER_SETUP);
+    if (!strcmp(cmd, "check")) {
+        status = cmd_check(c);
+        goto free_case;
+    }
+    char outbuf[4096];
+    if (!outdir) {
+        default_outdir(deck, outbuf, sizeof outbuf);
+        outdir = outbuf;
+    }
+    if (make_dirs(outdir) != 0) {
+        fprintf(stderr, "sphfsi: error: cannot create output folder '%s': %s\n", outdir,
+                strerror(errno));
+        status = 1;
+        goto free_case;
+    }
+    char resolved[4200];
+    snprintf(resolved, sizeof resolved, "%s/deck.resolved.yml", outdir);
+    e = fsi_params_write(c->params, resolved);
+    if (e != FSI_OK) {
+        status = report(e);
+        goto free_case;
+    }
+    if (!quiet) {
+        printf("sphfsi: %s: %d bodies, %d particles, dimension %d, output in %s\n", deck,
+               c->n_bodies, (int)fsi_case_particles(c), c->dim, outdir);
+    }
+    struct fsi_run_stats st = {0};
+    e = fsi_run(c, outdir, 0, quiet, &st);
+    if (e != FSI_OK) {
+        status = report(e);
+        goto free_case;
+    }
+    if (!quiet) {
+        printf("sphfsi: done: %ld steps to t = %.6e s in %.2f s wall (%.3g particle-steps/s)\n",
+               st.steps, st.t_end, st.wall, st.particle_steps_per_s);
+        printf("sphfsi: time split:");
+        for (int k = 0; k < FSI_TIMER_COUNT; k++) {
+            printf(" %s %.2f s%s", fsi_timer_name(k), fsi_timer_get(k),
+                   k + 1 < FSI_TIMER_COUNT ? "," : "\n");
+        }
+        printf("sphfsi: ParaView index: %s/%s.xdmf\n", outdir, c->output.base);
+    }
+free_case:
+    fsi_case_destroy(&c);
+free_sets:
+    free(sets);
+done:
+    MPI_Finalize();
+    return status;
+}

@@ -1,0 +1,44 @@
+/* SPDX-License-Identifier: MIT
+ * core/geometry.h - shapes for body generation and region selection.
+ *
+ * A body is the set of points of a regular lattice (spacing dp, square in 2D, cubic in 3D) that
+ * lie inside at least one "add" shape and inside no "subtract" shape. Regions select particles
+ * by the same shapes (plus half-spaces) evaluated on reference positions. */
+#ifndef FSI_GEOMETRY_H
+#define FSI_GEOMETRY_H
+#include "core/err.h"
+#include "core/types.h"
+
+enum fsi_shape_kind {
+    FSI_SHAPE_BOX = 0,     /* a = lower corner, b = upper corner */
+    FSI_SHAPE_SPHERE,      /* a = centre, r0 = radius (a disc in 2D) */
+    FSI_SHAPE_CYLINDER,    /* a, b = axis end points, r0 = radius (3D); in 2D a disc at a */
+    FSI_SHAPE_RING,        /* a = centre, r0 = inner, r1 = outer radius; 3D: tube from a to b */
+    FSI_SHAPE_POLYGON,     /* 2D only: poly[0..npoly) vertices in order */
+    FSI_SHAPE_HALFSPACE,   /* regions only: (x - a) . b >= 0, b = normal */
+    FSI_SHAPE_ALL,         /* regions only: every particle */
+};
+
+#define FSI_POLY_MAX 64
+
+struct fsi_shape {
+    int kind;                /* enum fsi_shape_kind */
+    bool subtract;           /* remove points inside (body generation) */
+    fsi_real a[FSI_MAXDIM], b[FSI_MAXDIM];
+    fsi_real r0, r1;
+    int npoly;
+    fsi_real poly[FSI_POLY_MAX][2];
+};
+
+/** True if @p x (dim components) is inside @p s, with a tolerance @p tol [m] outward. */
+bool fsi_shape_contains(const struct fsi_shape *s, int dim, const fsi_real *x, fsi_real tol);
+/** Axis-aligned bounding box of a finite shape; false for half-spaces and ALL. */
+bool fsi_shape_bbox(const struct fsi_shape *s, int dim, fsi_real *lo, fsi_real *hi);
+
+/** Lattice points inside the union of the add shapes minus the subtract shapes. @p origin is a
+ *  lattice point (NULL: the union's lower bounding-box corner plus dp/2 in every direction).
+ *  *x is fsi_malloc'ed, *n points interleaved. */
+fsi_err fsi_lattice_fill(int dim, fsi_real dp, const struct fsi_shape *shapes, int nshapes,
+                         const fsi_real *origin, fsi_real **x, fsi_idx *n);
+
+#endif /* FSI_GEOMETRY_H */

@@ -1,0 +1,928 @@
+/* SPDX-License-Identifier: MIT
+ * io/snapshot.c - parallel HDF5 snapshot writer and its XDMF 3 index.
+ *
+ * One file per output time. Every rank owns a contiguous block of rows of each dataset: the
+ * block of set s on rank r starts at the sum of the owned counts of ranks < r (MPI_Exscan), so
+ * the file holds the particles in rank order. All ranks open the file through the MPI-IO driver
+ * and write their block with one collective H5Dwrite per field (hyperslab file selection, an
+ * empty selection on ranks owning nothing). Fields whose layout already matches the file are
+ * written straight from the particle arrays; padded ones (2D vectors to 3, 2D 2x2 tensors to
+ * 3x3) go through one packing buffer.
+ *
+ * Failure handling keeps the ranks in step: after every collective stage the ranks agree on the
+ * worst error code (MPI_Allreduce), so all leave through the same cleanup path. The file is
+ * created as <name>.h5.tmp and renamed by rank 0 only once H5Fclose succeeded everywhere and the
+ * data is fsync'ed; the XDMF index is rewritten by rank 0 the same way (tmp, fflush, fsync,
+ * rename). Each topology carries an explicit connectivity dataset 0..N-1 because the XDMF 3
+ * library takes the cell count of a Polyvertex topology from its data, not NumberOfElements. */
+#define _POSIX_C_SOURCE 200809L /* fsync, fileno, O_DIRECTORY */
+#include "io/snapshot.h"
+
+#include <errno.h>
+#include <fcntl.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdbool.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <hdf5.h>
+
+#include "core/mem.h"
+#include "core/particles.h"
+
+#define PATH_LEN 4096
+#define CONN_NAME "connectivity" /* reserved dataset name in every set group */
+
+/* One dataset as stored in a snapshot file: what the XDMF index needs to describe it. */
+struct rec_field {
+    char name[FSI_FIELD_NAME];
+    int type;  /* enum fsi_field_type */
+    int ncomp; /* components in the file, after padding */
+};
+
+/* One set of one snapshot. */
+struct rec_set {
+    char name[FSI_SNAPSHOT_NAME];
+    int64_t n;     /* particles on all ranks */
+    int conn_type; /* FSI_T_INT, or FSI_T_GID when n does not fit int32 */
+    int n_fields;
+    int f_position; /* index of position in fields */
+    struct rec_field *fields;
+};
+
+struct rec_snap {
+    double t;
+    long step;
+    int nsets;
+    struct rec_set *sets;
+};
+
+struct fsi_snapshot {
+    MPI_Comm comm; /* duplicated from the caller's */
+    int rank;
+    char outdir[PATH_LEN];
+    char base[FSI_SNAPSHOT_NAME];
+    int n_snaps, cap_snaps;
+    struct rec_snap *snaps; /* every snapshot written, in call order */
+    void *buf;              /* packing buffer */
+    size_t buf_bytes;
+};
+
+/* ------------------------------------------------------------------------------------------ */
+/* small helpers */
+
+static bool name_ok(const char *s, size_t max)
+{
+    if (!s || s[0] == '\0' || strlen(s) >= max || strcmp(s, ".") == 0 || strcmp(s, "..") == 0) {
+        return false;
+    }
+    for (const char *c = s; *c; c++) {
+        bool ok = (*c >= 'a' && *c <= 'z') || (*c >= 'A' && *c <= 'Z') ||
+                  (*c >= '0' && *c <= '9') || *c == '_' || *c == '-' || *c == '.';
+        if (!ok) {
+            return false;
+        }
+    }
+    return true;
+}
+
+/* snprintf into a path buffer; false if it did not fit. */
+static bool path_fmt(char *dst, size_t n, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+static bool path_fmt(char *dst, size_t n, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    int k = vsnprintf(dst, n, fmt, ap);
+    va_end(ap);
+    return k >= 0 && (size_t)k < n;
+}
+
+static size_t type_size(int type)
+{
+    return type == FSI_T_INT   ? sizeof(int32_t)
+           : type == FSI_T_GID ? sizeof(int64_t)
+                               : sizeof(double);
+}
+
+static hid_t file_type(int type)
+{
+    return type == FSI_T_INT ? H5T_STD_I32LE : type == FSI_T_GID ? H5T_STD_I64LE : H5T_IEEE_F64LE;
+}
+
+static hid_t mem_type(int type)
+{
+    return type == FSI_T_INT   ? H5T_NATIVE_INT32
+           : type == FSI_T_GID ? H5T_NATIVE_INT64
+                               : H5T_NATIVE_DOUBLE;
+}
+
+/* Components stored in the file: 2D vectors become 3D, 2D 2x2 tensors become 3x3. */
+static int file_ncomp(int dim, int ncomp)
+{
+    if (dim == 2 && ncomp == 2) {
+        return 3;
+    }
+    if (dim == 2 && ncomp == 4) {
+        return 9;
+    }
+    return ncomp;
+}
+
+/* fsync a directory so a rename in it is durable; best effort (not every file system allows
+ * it, and the data itself is already synced). */
+static void fsync_dir(const char *dir)
+{
+    int fd = open(dir, O_RDONLY | O_DIRECTORY);
+    if (fd >= 0) {
+        (void)fsync(fd);
+        close(fd);
+    }
+}
+
+/* Innermost message of the HDF5 error stack (the one naming the actual cause). */
+static herr_t h5_walk(unsigned n, const H5E_error2_t *err, void *data)
+{
+    char *why = data;
+    if (n == 0 && err && err->desc) {
+        snprintf(why, 512, "%s", err->desc);
+    }
+    return 0;
+}
+
+/* Record an HDF5 failure: the caller's message followed by HDF5's own reason; clears the HDF5
+ * error stack. Returns FSI_ERR_HDF5. */
+static fsi_err h5_fail(const char *file, int line, const char *func, const char *fmt, ...)
+    __attribute__((format(printf, 4, 5)));
+static fsi_err h5_fail(const char *file, int line, const char *func, const char *fmt, ...)
+{
+    char what[768];
+    char why[512] = "";
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(what, sizeof what, fmt, ap);
+    va_end(ap);
+    H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, h5_walk, why);
+    H5Eclear2(H5E_DEFAULT);
+    fsi_err_set(FSI_ERR_HDF5, file, line, func, "%s%s%s", what, why[0] ? ": " : "", why);
+    return FSI_ERR_HDF5;
+}
+
+/* Jump to @p label with FSI_ERR_HDF5 in @p var when @p ok is false (HDF5 reason appended). */
+#define H5_CHECK_GOTO(ok, var, label, ...)                                                         \
+    do {                                                                                           \
+        if (!(ok)) {                                                                               \
+            (var) = h5_fail(__FILE__, __LINE__, __func__, __VA_ARGS__);                            \
+            goto label;                                                                            \
+        }                                                                                          \
+    } while (0)
+
+/* Collective: the worst error code over all ranks. A rank that did not fail itself records why
+ * it gives up, so every rank returns the same code with a message. */
+static fsi_err agree(const fsi_snapshot *w, fsi_err e)
+{
+    int mine = (int)e;
+    int all = 0;
+    FSI_CHECK(MPI_Allreduce(&mine, &all, 1, MPI_INT, MPI_MAX, w->comm) == MPI_SUCCESS, FSI_ERR_MPI,
+              "MPI_Allreduce failed in the snapshot writer");
+    if (all != FSI_OK && mine == FSI_OK) {
+        fsi_err_set((fsi_err)all, __FILE__, __LINE__, __func__,
+                    "snapshot write failed on another rank");
+    }
+    return (fsi_err)all;
+}
+
+/* Collective: agree on a code only rank 0 knows. */
+static fsi_err bcast_rank0(const fsi_snapshot *w, fsi_err e)
+{
+    int code = (int)e;
+    FSI_CHECK(MPI_Bcast(&code, 1, MPI_INT, 0, w->comm) == MPI_SUCCESS, FSI_ERR_MPI,
+              "MPI_Bcast failed in the snapshot writer");
+    if (code != FSI_OK && w->rank != 0) {
+        fsi_err_set((fsi_err)code, __FILE__, __LINE__, __func__, "snapshot write failed on rank 0");
+    }
+    return (fsi_err)code;
+}
+
+static void free_rec(struct rec_snap *r)
+{
+    if (r->sets) {
+        for (int s = 0; s < r->nsets; s++) {
+            fsi_free(r->sets[s].fields);
+        }
+        fsi_free(r->sets);
+    }
+    memset(r, 0, sizeof(*r));
+}
+
+static bool field_written(const struct fsi_particles *ps, int k)
+{
+    return (ps->fields[k].flags & FSI_F_OUTPUT) || k == ps->f_x;
+}
+
+/* ------------------------------------------------------------------------------------------ */
+/* create / destroy */
+
+fsi_err fsi_snapshot_create(const char *outdir, const char *base, MPI_Comm comm, fsi_snapshot **out)
+{
+    FSI_CHECK(out, FSI_ERR_ARG, "output pointer is NULL");
+    *out = NULL;
+    FSI_CHECK(outdir && outdir[0], FSI_ERR_ARG, "output directory is NULL or empty");
+    FSI_CHECK(name_ok(base, FSI_SNAPSHOT_NAME), FSI_ERR_ARG,
+              "snapshot base name '%s' is empty, longer than %d or not [A-Za-z0-9_.-]",
+              base ? base : "(null)", FSI_SNAPSHOT_NAME - 1);
+    FSI_CHECK(comm != MPI_COMM_NULL, FSI_ERR_ARG, "communicator is MPI_COMM_NULL");
+    H5Eset_auto2(H5E_DEFAULT, NULL, NULL); /* we translate HDF5 errors ourselves */
+
+    fsi_snapshot *w = fsi_malloc("snapshot", 1, sizeof(*w));
+    FSI_CHECK(w, FSI_ERR_MEM, "cannot allocate the snapshot writer");
+    fsi_err e = FSI_OK;
+    if (MPI_Comm_dup(comm, &w->comm) != MPI_SUCCESS) {
+        fsi_free(w);
+        FSI_CHECK(0, FSI_ERR_MPI, "MPI_Comm_dup failed");
+    }
+    MPI_Comm_rank(w->comm, &w->rank);
+    snprintf(w->base, sizeof w->base, "%s", base);
+    char dir[PATH_LEN];
+    FSI_CHECK_GOTO(path_fmt(w->outdir, sizeof w->outdir, "%s", outdir) &&
+                       path_fmt(dir, sizeof dir, "%s/snapshots", outdir),
+                   e, FSI_ERR_ARG, check, "output directory path too long: '%s'", outdir);
+    if (w->rank == 0) {
+        struct stat st;
+        FSI_CHECK_GOTO(stat(outdir, &st) == 0 && S_ISDIR(st.st_mode), e, FSI_ERR_IO, check,
+                       "output directory '%s' does not exist or is not a directory", outdir);
+        FSI_CHECK_GOTO(mkdir(dir, 0777) == 0 || errno == EEXIST, e, FSI_ERR_IO, check,
+                       "cannot create '%s': %s", dir, strerror(errno));
+        FSI_CHECK_GOTO(stat(dir, &st) == 0 && S_ISDIR(st.st_mode), e, FSI_ERR_IO, check,
+                       "'%s' exists and is not a directory", dir);
+        FSI_CHECK_GOTO(access(dir, W_OK | X_OK) == 0 && access(outdir, W_OK | X_OK) == 0, e,
+                       FSI_ERR_IO, check, "output directory '%s' is not writable: %s", outdir,
+                       strerror(errno));
+    }
+check:
+    e = bcast_rank0(w, e);
+    if (e != FSI_OK) {
+        fsi_snapshot_destroy(&w);
+        return e;
+    }
+    *out = w;
+    return FSI_OK;
+}
+
+void fsi_snapshot_destroy(fsi_snapshot **w)
+{
+    if (!w || !*w) {
+        return;
+    }
+    fsi_snapshot *p = *w;
+    for (int k = 0; k < p->n_snaps; k++) {
+        free_rec(&p->snaps[k]);
+    }
+    fsi_free(p->snaps);
+    fsi_free(p->buf);
+    int finalized = 0;
+    MPI_Finalized(&finalized);
+    if (!finalized && p->comm != MPI_COMM_NULL) {
+        MPI_Comm_free(&p->comm);
+    }
+    fsi_free(p);
+    *w = NULL;
+}
+
+/* ------------------------------------------------------------------------------------------ */
+/* argument checks */
+
+/* Local checks of one write call; no communication. */
+static fsi_err check_args(double t, long step, int nsets, struct fsi_particles *const *sets,
+                          const char *const *names)
+{
+    FSI_CHECK(isfinite(t), FSI_ERR_ARG, "snapshot time is not finite");
+    FSI_CHECK(step >= 0, FSI_ERR_ARG, "negative snapshot step %ld", step);
+    FSI_CHECK(nsets >= 0, FSI_ERR_ARG, "negative number of sets %d", nsets);
+    FSI_CHECK(nsets == 0 || (sets && names), FSI_ERR_ARG, "sets or names is NULL");
+    for (int s = 0; s < nsets; s++) {
+        const struct fsi_particles *ps = sets[s];
+        FSI_CHECK(name_ok(names[s], FSI_SNAPSHOT_NAME), FSI_ERR_ARG,
+                  "set name '%s' is empty, longer than %d or not [A-Za-z0-9_.-]",
+                  names[s] ? names[s] : "(null)", FSI_SNAPSHOT_NAME - 1);
+        FSI_CHECK(ps, FSI_ERR_ARG, "set '%s' is NULL", names[s]);
+        FSI_CHECK(ps->dim == 2 || ps->dim == 3, FSI_ERR_ARG, "set '%s': dimension %d", names[s],
+                  ps->dim);
+        FSI_CHECK(ps->n_owned >= 0, FSI_ERR_ARG, "set '%s': negative particle count", names[s]);
+        FSI_CHECK(ps->f_x >= 0 && ps->f_x < ps->n_fields &&
+                      ps->fields[ps->f_x].type == FSI_T_REAL &&
+                      ps->fields[ps->f_x].ncomp == ps->dim,
+                  FSI_ERR_ARG, "set '%s': no position field with %d components", names[s], ps->dim);
+        for (int r = 0; r < s; r++) {
+            FSI_CHECK(strcmp(names[r], names[s]) != 0, FSI_ERR_ARG, "set name '%s' used twice",
+                      names[s]);
+        }
+        for (int k = 0; k < ps->n_fields; k++) {
+            const struct fsi_field *f = &ps->fields[k];
+            if (!field_written(ps, k)) {
+                continue;
+            }
+            FSI_CHECK(name_ok(f->name, FSI_FIELD_NAME) && strcmp(f->name, CONN_NAME) != 0,
+                      FSI_ERR_ARG, "set '%s': field name '%s' is reserved or not [A-Za-z0-9_.-]",
+                      names[s], f->name);
+            FSI_CHECK(ps->n_owned == 0 || f->data, FSI_ERR_ARG, "set '%s': field '%s' has no data",
+                      names[s], f->name);
+        }
+    }
+    return FSI_OK;
+}
+
+static uint64_t fnv(uint64_t h, const void *p, size_t n)
+{
+    const unsigned char *c = p;
+    for (size_t i = 0; i < n; i++) {
+        h = (h ^ c[i]) * 1099511628211ULL;
+    }
+    return h;
+}
+
+/* Collective: every rank must pass the same sets with the same written fields. */
+static fsi_err check_same_layout(const fsi_snapshot *w, long step, int nsets,
+                                 struct fsi_particles *const *sets, const char *const *names)
+{
+    uint64_t h = 14695981039346656037ULL;
+    h = fnv(h, &step, sizeof step);
+    h = fnv(h, &nsets, sizeof nsets);
+    for (int s = 0; s < nsets; s++) {
+        const struct fsi_particles *ps = sets[s];
+        h = fnv(h, names[s], strlen(names[s]) + 1);
+        h = fnv(h, &ps->dim, sizeof ps->dim);
+        for (int k = 0; k < ps->n_fields; k++) {
+            if (field_written(ps, k)) {
+                const struct fsi_field *f = &ps->fields[k];
+                h = fnv(h, f->name, strlen(f->name) + 1);
+                h = fnv(h, &f->type, sizeof f->type);
+                h = fnv(h, &f->ncomp, sizeof f->ncomp);
+            }
+        }
+    }
+    uint64_t mine[2] = {h, ~h}, all[2];
+    FSI_CHECK(MPI_Allreduce(mine, all, 2, MPI_UINT64_T, MPI_MAX, w->comm) == MPI_SUCCESS,
+              FSI_ERR_MPI, "MPI_Allreduce failed in the snapshot writer");
+    FSI_CHECK(all[0] == h && all[1] == ~h, FSI_ERR_ARG,
+              "snapshot step %ld: ranks passed different sets, fields or steps", step);
+    return FSI_OK;
+}
+
+/* ------------------------------------------------------------------------------------------ */
+/* HDF5 writing */
+
+static fsi_err write_attr(hid_t obj, const char *name, hid_t ftype, hid_t mtype, const void *v,
+                          const char *path, const char *where)
+{
+    fsi_err e = FSI_OK;
+    hid_t space = H5Screate(H5S_SCALAR);
+    hid_t attr = H5I_INVALID_HID;
+    H5_CHECK_GOTO(space >= 0, e, out, "%s: %s: cannot create attribute '%s'", path, where, name);
+    attr = H5Acreate2(obj, name, ftype, space, H5P_DEFAULT, H5P_DEFAULT);
+    H5_CHECK_GOTO(attr >= 0, e, out, "%s: %s: cannot create attribute '%s'", path, where, name);
+    H5_CHECK_GOTO(H5Awrite(attr, mtype, v) >= 0, e, out, "%s: %s: cannot write attribute '%s'",
+                  path, where, name);
+out:
+    if (attr >= 0) {
+        H5Aclose(attr);
+    }
+    if (space >= 0) {
+        H5Sclose(space);
+    }
+    return e;
+}
+
+static fsi_err write_str_attr(hid_t obj, const char *name, const char *s, const char *path,
+                              const char *where)
+{
+    fsi_err e = FSI_OK;
+    hid_t t = H5Tcopy(H5T_C_S1);
+    H5_CHECK_GOTO(
+        t >= 0 && H5Tset_size(t, strlen(s) + 1) >= 0 && H5Tset_strpad(t, H5T_STR_NULLTERM) >= 0, e,
+        out, "%s: %s: cannot make the string type of attribute '%s'", path, where, name);
+    e = write_attr(obj, name, t, t, s, path, where);
+out:
+    if (t >= 0) {
+        H5Tclose(t);
+    }
+    return e;
+}
+
+/* What one collective dataset write needs. */
+struct dset_job {
+    const char *path; /* file, for messages */
+    const char *set;  /* set name, for messages */
+    const char *name; /* dataset name in the set group */
+    const char *unit; /* "unit" attribute */
+    int type;         /* enum fsi_field_type */
+    int ncomp;        /* components in the file */
+    const void *data; /* n_local * ncomp values of this rank, file layout */
+    int64_t n_local;  /* rows of this rank */
+    int64_t n_global; /* rows of all ranks */
+    int64_t offset;   /* first row of this rank */
+};
+
+/* Create /<set>/<name> and write every rank's rows collectively. Not collective-safe on its
+ * own: the caller agrees on the result. */
+static fsi_err write_dataset(hid_t group, hid_t dxpl, const struct dset_job *j)
+{
+    static const double dummy = 0; /* buffer for ranks that write nothing */
+    fsi_err e = FSI_OK;
+    int rank = j->ncomp == 1 ? 1 : 2;
+    hsize_t dims[2] = {(hsize_t)j->n_global, (hsize_t)j->ncomp};
+    hsize_t start[2] = {(hsize_t)j->offset, 0};
+    hsize_t count[2] = {(hsize_t)j->n_local, (hsize_t)j->ncomp};
+    hid_t fspace = H5I_INVALID_HID, mspace = H5I_INVALID_HID, dcpl = H5I_INVALID_HID;
+    hid_t dset = H5I_INVALID_HID;
+    char where[FSI_SNAPSHOT_NAME + FSI_FIELD_NAME + 4];
+    snprintf(where, sizeof where, "/%s/%s", j->set, j->name);
+
+    fspace = H5Screate_simple(rank, dims, NULL);
+    H5_CHECK_GOTO(fspace >= 0, e, out, "%s: dataset %s: cannot create dataspace", j->path, where);
+    dcpl = H5Pcreate(H5P_DATASET_CREATE);
+    H5_CHECK_GOTO(dcpl >= 0 && H5Pset_fill_time(dcpl, H5D_FILL_TIME_NEVER) >= 0, e, out,
+                  "%s: dataset %s: cannot set creation properties", j->path, where);
+    dset = H5Dcreate2(group, j->name, file_type(j->type), fspace, H5P_DEFAULT, dcpl, H5P_DEFAULT);
+    H5_CHECK_GOTO(dset >= 0, e, out, "%s: cannot create dataset %s", j->path, where);
+    if (j->n_global > 0) {
+        mspace = H5Screate_simple(rank, count, NULL);
+        H5_CHECK_GOTO(mspace >= 0, e, out, "%s: dataset %s: cannot create memory dataspace",
+                      j->path, where);
+        herr_t sel;
+        if (j->n_local > 0) {
+            sel = H5Sselect_hyperslab(fspace, H5S_SELECT_SET, start, NULL, count, NULL);
+        } else {
+            sel = H5Sselect_none(fspace) >= 0 ? H5Sselect_none(mspace) : -1;
+        }
+        H5_CHECK_GOTO(sel >= 0, e, out, "%s: dataset %s: cannot select rows", j->path, where);
+        const void *buf = j->n_local > 0 ? j->data : (const void *)&dummy;
+        H5_CHECK_GOTO(H5Dwrite(dset, mem_type(j->type), mspace, fspace, dxpl, buf) >= 0, e, out,
+                      "%s: cannot write dataset %s", j->path, where);
+    }
+    e = write_str_attr(dset, "unit", j->unit, j->path, where);
+out:
+    if (dset >= 0) {
+        H5Dclose(dset);
+    }
+    if (dcpl >= 0) {
+        H5Pclose(dcpl);
+    }
+    if (mspace >= 0) {
+        H5Sclose(mspace);
+    }
+    if (fspace >= 0) {
+        H5Sclose(fspace);
+    }
+    return e;
+}
+
+/* Grow the packing buffer to @p bytes (kept between calls). */
+static fsi_err reserve_buf(fsi_snapshot *w, size_t bytes)
+{
+    if (bytes <= w->buf_bytes) {
+        return FSI_OK;
+    }
+    void *p = fsi_realloc("snapshot buffer", w->buf, bytes, 1);
+    FSI_CHECK(p, FSI_ERR_MEM, "cannot allocate a %zu-byte snapshot buffer", bytes);
+    w->buf = p;
+    w->buf_bytes = bytes;
+    return FSI_OK;
+}
+
+/* Copy @p n particles of @p f from ncomp to nfile components: a 2-vector into the first two of
+ * 3, a row-major 2x2 tensor into the top-left of a row-major 3x3; the rest is zero. */
+static void pack(const struct fsi_field *f, fsi_idx n, int nfile, void *dst)
+{
+    const size_t sz = type_size(f->type);
+    const int nc = f->ncomp;
+    const int rows = nc == 4 ? 2 : 1, cols = nc == 4 ? 2 : nc, ld = nfile == 9 ? 3 : nfile;
+    const char *src = f->data;
+    char *out = dst;
+    memset(dst, 0, (size_t)n * (size_t)nfile * sz);
+    for (fsi_idx i = 0; i < n; i++) {
+        for (int r = 0; r < rows; r++) {
+            memcpy(out + ((size_t)i * (size_t)nfile + (size_t)(r * ld)) * sz,
+                   src + ((size_t)i * (size_t)nc + (size_t)(r * cols)) * sz, (size_t)cols * sz);
+        }
+    }
+}
+
+/* Write one set: group, "dim" attribute, connectivity, every written field. Collective; agrees
+ * after each dataset. Fills @p rs. */
+static fsi_err write_set(fsi_snapshot *w, hid_t file, hid_t dxpl, const char *path,
+                         const char *name, const struct fsi_particles *ps, int64_t n_global,
+                         int64_t offset, struct rec_set *rs)
+{
+    fsi_err e = FSI_OK;
+    hid_t group = H5Gcreate2(file, name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    if (group < 0) {
+        e = h5_fail(__FILE__, __LINE__, __func__, "%s: cannot create group /%s", path, name);
+    }
+    if (e == FSI_OK) {
+        e = write_attr(group, "dim", H5T_STD_I32LE, H5T_NATIVE_INT, &ps->dim, path, name);
+    }
+    FSI_CALL_GOTO(agree(w, e), e, out);
+
+    /* connectivity 0..N-1 in file order, so XDMF readers make one vertex cell per particle */
+    const fsi_idx n = ps->n_owned;
+    rs->conn_type = n_global <= INT32_MAX ? FSI_T_INT : FSI_T_GID;
+    e = reserve_buf(w, (size_t)n * type_size(rs->conn_type));
+    if (e == FSI_OK) {
+        for (fsi_idx i = 0; i < n; i++) {
+            if (rs->conn_type == FSI_T_INT) {
+                ((int32_t *)w->buf)[i] = (int32_t)(offset + i);
+            } else {
+                ((int64_t *)w->buf)[i] = offset + i;
+            }
+        }
+        struct dset_job j = {path, name,   CONN_NAME, "1",      rs->conn_type,
+                             1,    w->buf, n,         n_global, offset};
+        e = write_dataset(group, dxpl, &j);
+    }
+    FSI_CALL_GOTO(agree(w, e), e, out);
+
+    for (int k = 0; k < ps->n_fields; k++) {
+        if (!field_written(ps, k)) {
+            continue;
+        }
+        const struct fsi_field *f = &ps->fields[k];
+        const int nfile = file_ncomp(ps->dim, f->ncomp);
+        const void *data = f->data;
+        if (nfile != f->ncomp) {
+            e = reserve_buf(w, (size_t)n * (size_t)nfile * type_size(f->type));
+            if (e == FSI_OK) {
+                pack(f, n, nfile, w->buf);
+                data = w->buf;
+            }
+        }
+        if (e == FSI_OK) {
+            struct dset_job j = {path,  name, f->name, f->unit,  f->type,
+                                 nfile, data, n,       n_global, offset};
+            e = write_dataset(group, dxpl, &j);
+        }
+        FSI_CALL_GOTO(agree(w, e), e, out);
+        struct rec_field *rf = &rs->fields[rs->n_fields];
+        snprintf(rf->name, sizeof rf->name, "%s", f->name);
+        rf->type = f->type;
+        rf->ncomp = nfile;
+        if (k == ps->f_x) {
+            rs->f_position = rs->n_fields;
+        }
+        rs->n_fields++;
+    }
+out:
+    if (group >= 0 && H5Gclose(group) < 0 && e == FSI_OK) {
+        e = h5_fail(__FILE__, __LINE__, __func__, "%s: cannot close group /%s", path, name);
+    }
+    return e;
+}
+
+/* Write the whole file @p path. Collective; returns the same code on every rank. */
+static fsi_err write_file(fsi_snapshot *w, const char *path, double t, long step, int nsets,
+                          struct fsi_particles *const *sets, const char *const *names,
+                          const int64_t *n_global, const int64_t *offset, struct rec_snap *rec)
+{
+    fsi_err e = FSI_OK;
+    hid_t fapl = H5I_INVALID_HID, dxpl = H5I_INVALID_HID, file = H5I_INVALID_HID;
+    fapl = H5Pcreate(H5P_FILE_ACCESS);
+    dxpl = H5Pcreate(H5P_DATASET_XFER);
+    if (fapl < 0 || dxpl < 0 || H5Pset_fapl_mpio(fapl, w->comm, MPI_INFO_NULL) < 0 ||
+        H5Pset_coll_metadata_write(fapl, true) < 0 ||
+        H5Pset_dxpl_mpio(dxpl, H5FD_MPIO_COLLECTIVE) < 0) {
+        e = h5_fail(__FILE__, __LINE__, __func__, "%s: cannot set up MPI-IO properties", path);
+    } else {
+        file = H5Fcreate(path, H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
+        if (file < 0) {
+            e = h5_fail(__FILE__, __LINE__, __func__, "cannot create snapshot file '%s'", path);
+        }
+    }
+    if (e == FSI_OK) {
+        int64_t step64 = step;
+        e = write_attr(file, "time", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &t, path, "/");
+        if (e == FSI_OK) {
+            e = write_attr(file, "step", H5T_STD_I64LE, H5T_NATIVE_INT64, &step64, path, "/");
+        }
+    }
+    FSI_CALL_GOTO(agree(w, e), e, out);
+    for (int s = 0; s < nsets; s++) {
+        struct rec_set *rs = &rec->sets[s];
+        FSI_CALL_GOTO(write_set(w, file, dxpl, path, names[s], sets[s], n_global[s], offset[s], rs),
+                      e, out);
+    }
+out:
+    if (file >= 0 && H5Fclose(file) < 0 && e == FSI_OK) {
+        e = h5_fail(__FILE__, __LINE__, __func__, "cannot close snapshot file '%s'", path);
+    }
+    if (dxpl >= 0) {
+        H5Pclose(dxpl);
+    }
+    if (fapl >= 0) {
+        H5Pclose(fapl);
+    }
+    return agree(w, e);
+}
+
+/* ------------------------------------------------------------------------------------------ */
+/* XDMF index (rank 0) */
+
+static const char *number_type(int type, int *precision)
+{
+    *precision = (int)type_size(type);
+    return type == FSI_T_REAL ? "Float" : "Int";
+}
+
+static void dims_str(char *dst, size_t n, int64_t rows, int ncomp)
+{
+    if (ncomp == 1) {
+        snprintf(dst, n, "%lld", (long long)rows);
+    } else {
+        snprintf(dst, n, "%lld %d", (long long)rows, ncomp);
+    }
+}
+
+static void xdmf_item(FILE *fp, const char *indent, const char *file, const char *set,
+                      const char *dset, int type, int64_t rows, int ncomp)
+{
+    char dims[48];
+    int prec;
+    const char *nt = number_type(type, &prec);
+    dims_str(dims, sizeof dims, rows, ncomp);
+    fprintf(fp,
+            "%s<DataItem Dimensions=\"%s\" NumberType=\"%s\" Precision=\"%d\" Format=\"HDF\">"
+            "snapshots/%s:/%s/%s</DataItem>\n",
+            indent, dims, nt, prec, file, set, dset);
+}
+
+static void xdmf_attribute(FILE *fp, const char *file, const struct rec_set *rs,
+                           const struct rec_field *f)
+{
+    const char *in = "          ";
+    const char *kind = f->ncomp == 1   ? "Scalar"
+                       : f->ncomp == 3 ? "Vector"
+                       : f->ncomp == 6 ? "Tensor6"
+                       : f->ncomp == 9 ? "Tensor"
+                                       : NULL;
+    if (kind) {
+        fprintf(fp, "%s<Attribute Name=\"%s\" AttributeType=\"%s\" Center=\"Node\">\n", in, f->name,
+                kind);
+        xdmf_item(fp, "            ", file, rs->name, f->name, f->type, rs->n, f->ncomp);
+        fprintf(fp, "%s</Attribute>\n", in);
+        return;
+    }
+    /* no XDMF type for this width: one scalar per component, a column of the dataset */
+    for (int c = 0; c < f->ncomp; c++) {
+        fprintf(fp, "%s<Attribute Name=\"%s_%d\" AttributeType=\"Scalar\" Center=\"Node\">\n", in,
+                f->name, c);
+        fprintf(fp,
+                "%s  <DataItem ItemType=\"HyperSlab\" Type=\"HyperSlab\" Dimensions=\"%lld 1\">\n"
+                "%s    <DataItem Dimensions=\"3 2\" NumberType=\"Int\" Format=\"XML\">"
+                "0 %d 1 1 %lld 1</DataItem>\n",
+                in, (long long)rs->n, in, c, (long long)rs->n);
+        xdmf_item(fp, "              ", file, rs->name, f->name, f->type, rs->n, f->ncomp);
+        fprintf(fp, "%s  </DataItem>\n%s</Attribute>\n", in, in);
+    }
+}
+
+static void xdmf_set(FILE *fp, const char *file, double t, const struct rec_set *rs)
+{
+    const struct rec_field *pos = &rs->fields[rs->f_position];
+    fprintf(fp, "        <Grid Name=\"%s\" GridType=\"Uniform\">\n", rs->name);
+    fprintf(fp, "          <Time Value=\"%.17g\"/>\n", t);
+    fprintf(fp,
+            "          <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"%lld\" "
+            "NodesPerElement=\"1\">\n",
+            (long long)rs->n);
+    xdmf_item(fp, "            ", file, rs->name, CONN_NAME, rs->conn_type, rs->n, 1);
+    fprintf(fp, "          </Topology>\n          <Geometry GeometryType=\"XYZ\">\n");
+    xdmf_item(fp, "            ", file, rs->name, pos->name, pos->type, rs->n, pos->ncomp);
+    fprintf(fp, "          </Geometry>\n");
+    for (int k = 0; k < rs->n_fields; k++) {
+        xdmf_attribute(fp, file, rs, &rs->fields[k]);
+    }
+    fprintf(fp, "        </Grid>\n");
+}
+
+/* Rewrite OUT/<base>.xdmf listing every snapshot: tmp file, fflush, fsync, rename. Rank 0. */
+static fsi_err write_xdmf(const fsi_snapshot *w)
+{
+    char path[PATH_LEN], tmp[PATH_LEN];
+    FSI_CHECK(path_fmt(path, sizeof path, "%s/%s.xdmf", w->outdir, w->base) &&
+                  path_fmt(tmp, sizeof tmp, "%s.tmp", path),
+              FSI_ERR_ARG, "XDMF path too long in '%s'", w->outdir);
+    FILE *fp = fopen(tmp, "w");
+    FSI_CHECK(fp, FSI_ERR_IO, "cannot open '%s': %s", tmp, strerror(errno));
+    fprintf(fp, "<?xml version=\"1.0\" ?>\n<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n"
+                "<Xdmf xmlns:xi=\"http://www.w3.org/2001/XInclude\" Version=\"3.0\">\n"
+                "  <Domain>\n");
+    fprintf(fp, "    <Grid Name=\"%s\" GridType=\"Collection\" CollectionType=\"Temporal\">\n",
+            w->base);
+    for (int k = 0; k < w->n_snaps; k++) {
+        const struct rec_snap *r = &w->snaps[k];
+        char file[FSI_SNAPSHOT_NAME + 32];
+        snprintf(file, sizeof file, "%s_%06ld.h5", w->base, r->step);
+        fprintf(fp,
+                "      <Grid Name=\"step_%06ld\" GridType=\"Collection\" "
+                "CollectionType=\"Spatial\">\n        <Time Value=\"%.17g\"/>\n",
+                r->step, r->t);
+        for (int s = 0; s < r->nsets; s++) {
+            if (r->sets[s].n > 0) {
+                xdmf_set(fp, file, r->t, &r->sets[s]);
+            }
+        }
+        fprintf(fp, "      </Grid>\n");
+    }
+    fprintf(fp, "    </Grid>\n  </Domain>\n</Xdmf>\n");
+    bool ok = !ferror(fp) && fflush(fp) == 0 && fsync(fileno(fp)) == 0;
+    int err = errno;
+    if (fclose(fp) != 0 && ok) {
+        ok = false;
+        err = errno;
+    }
+    if (!ok) {
+        unlink(tmp);
+        FSI_CHECK(0, FSI_ERR_IO, "cannot write '%s': %s", tmp, strerror(err));
+    }
+    if (rename(tmp, path) != 0) {
+        err = errno;
+        unlink(tmp);
+        FSI_CHECK(0, FSI_ERR_IO, "cannot rename '%s' to '%s': %s", tmp, path, strerror(err));
+    }
+    fsync_dir(w->outdir);
+    return FSI_OK;
+}
+
+/* Move the closed temporary file into place: fsync it, rename it, fsync the folder. Rank 0. */
+static fsi_err commit_file(const char *tmp, const char *path, const char *dir)
+{
+    int fd = open(tmp, O_RDONLY);
+    FSI_CHECK(fd >= 0, FSI_ERR_IO, "cannot reopen '%s': %s", tmp, strerror(errno));
+    int rc = fsync(fd);
+    int err = errno;
+    close(fd);
+    FSI_CHECK(rc == 0, FSI_ERR_IO, "cannot sync '%s': %s", tmp, strerror(err));
+    FSI_CHECK(rename(tmp, path) == 0, FSI_ERR_IO, "cannot rename '%s' to '%s': %s", tmp, path,
+              strerror(errno));
+    fsync_dir(dir);
+    return FSI_OK;
+}
+
+/* Append @p rec to the list, replacing an earlier record of the same step; takes ownership. */
+static fsi_err add_record(fsi_snapshot *w, struct rec_snap *rec)
+{
+    for (int k = 0; k < w->n_snaps; k++) {
+        if (w->snaps[k].step == rec->step) {
+            free_rec(&w->snaps[k]);
+            w->snaps[k] = *rec;
+            memset(rec, 0, sizeof(*rec));
+            return FSI_OK;
+        }
+    }
+    if (w->n_snaps == w->cap_snaps) {
+        int cap = w->cap_snaps ? 2 * w->cap_snaps : 16;
+        void *p = fsi_realloc("snapshot index", w->snaps, (size_t)cap, sizeof(*w->snaps));
+        FSI_CHECK(p, FSI_ERR_MEM, "cannot grow the snapshot index to %d entries", cap);
+        w->snaps = p;
+        w->cap_snaps = cap;
+    }
+    w->snaps[w->n_snaps++] = *rec;
+    memset(rec, 0, sizeof(*rec));
+    return FSI_OK;
+}
+
+/* ------------------------------------------------------------------------------------------ */
+/* write */
+
+fsi_err fsi_snapshot_write(fsi_snapshot *w, double t, long step, int nsets,
+                           struct fsi_particles *const *sets, const char *const *names)
+{
+    FSI_CHECK(w, FSI_ERR_ARG, "snapshot writer is NULL");
+    fsi_err e = check_args(t, step, nsets, sets, names);
+    FSI_CALL(agree(w, e));
+    FSI_CALL(check_same_layout(w, step, nsets, sets, names));
+
+    char dir[PATH_LEN], path[PATH_LEN], tmp[PATH_LEN];
+    FSI_CHECK(path_fmt(dir, sizeof dir, "%s/snapshots", w->outdir) &&
+                  path_fmt(path, sizeof path, "%s/%s_%06ld.h5", dir, w->base, step) &&
+                  path_fmt(tmp, sizeof tmp, "%s.tmp", path),
+              FSI_ERR_ARG, "snapshot path too long in '%s'", w->outdir);
+
+    /* record of what goes into the file, and the global row layout of every set */
+    struct rec_snap rec = {.t = t, .step = step, .nsets = nsets};
+    int64_t *counts = fsi_malloc("snapshot", 3 * (size_t)(nsets > 0 ? nsets : 1), sizeof(int64_t));
+    rec.sets = fsi_malloc("snapshot index", (size_t)(nsets > 0 ? nsets : 1), sizeof(*rec.sets));
+    e = counts && rec.sets ? FSI_OK : FSI_ERR_MEM;
+    for (int s = 0; e == FSI_OK && s < nsets; s++) {
+        rec.sets[s].fields =
+            fsi_malloc("snapshot index", (size_t)sets[s]->n_fields, sizeof(struct rec_field));
+        e = rec.sets[s].fields ? FSI_OK : FSI_ERR_MEM;
+        snprintf(rec.sets[s].name, sizeof rec.sets[s].name, "%s", names[s]);
+    }
+    if (e != FSI_OK) {
+        fsi_err_set(e, __FILE__, __LINE__, __func__, "cannot allocate the snapshot record");
+    }
+    FSI_CALL_GOTO(agree(w, e), e, out);
+    int64_t *n_local = counts, *n_global = counts + nsets, *offset = counts + 2 * nsets;
+    for (int s = 0; s < nsets; s++) {
+        n_local[s] = sets[s]->n_owned;
+        offset[s] = 0;
+    }
+    if (nsets > 0) {
+        FSI_CHECK_GOTO(
+            MPI_Allreduce(n_local, n_global, nsets, MPI_INT64_T, MPI_SUM, w->comm) == MPI_SUCCESS &&
+                MPI_Exscan(n_local, offset, nsets, MPI_INT64_T, MPI_SUM, w->comm) == MPI_SUCCESS,
+            e, FSI_ERR_MPI, out, "MPI reduction of particle counts failed");
+    }
+    if (w->rank == 0) {
+        for (int s = 0; s < nsets; s++) {
+            offset[s] = 0; /* MPI_Exscan leaves rank 0 undefined */
+        }
+    }
+    for (int s = 0; s < nsets; s++) {
+        rec.sets[s].n = n_global[s];
+    }
+
+    e = write_file(w, tmp, t, step, nsets, sets, names, n_global, offset, &rec);
+    if (e != FSI_OK) {
+        fsi_err_frame(__FILE__, __LINE__, __func__);
+        if (w->rank == 0) {
+            unlink(tmp);
+        }
+        goto out;
+    }
+    if (w->rank == 0) {
+        e = commit_file(tmp, path, dir);
+        if (e != FSI_OK) {
+            unlink(tmp);
+        }
+    }
+    FSI_CALL_GOTO(bcast_rank0(w, e), e, out);
+
+    /* the file is in place: list it, then rewrite the index */
+    FSI_CALL_GOTO(add_record(w, &rec), e, out);
+    if (w->rank == 0) {
+        e = write_xdmf(w);
+    }
+    FSI_CALL_GOTO(bcast_rank0(w, e), e, out);
+out:
+    free_rec(&rec);
+    fsi_free(counts);
+    return e;
+}
+
+/* ------------------------------------------------------------------------------------------ */
+/* read back */
+
+fsi_err fsi_snapshot_read_real(const char *file, const char *set, const char *field, double **data,
+                               long *n_values)
+{
+    FSI_CHECK(file && set && field && data && n_values, FSI_ERR_ARG, "NULL argument");
+    *data = NULL;
+    *n_values = 0;
+    H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+    fsi_err e = FSI_OK;
+    hid_t f = H5I_INVALID_HID, dset = H5I_INVALID_HID, space = H5I_INVALID_HID;
+    double *buf = NULL;
+    char where[2 * PATH_LEN];
+    FSI_CHECK(path_fmt(where, sizeof where, "/%s/%s", set, field), FSI_ERR_ARG,
+              "dataset path too long");
+
+    f = H5Fopen(file, H5F_ACC_RDONLY, H5P_DEFAULT);
+    H5_CHECK_GOTO(f >= 0, e, out, "cannot open snapshot file '%s'", file);
+    FSI_CHECK_GOTO(H5Lexists(f, set, H5P_DEFAULT) > 0, e, FSI_ERR_HDF5, out, "%s: no set group /%s",
+                   file, set);
+    FSI_CHECK_GOTO(H5Lexists(f, where, H5P_DEFAULT) > 0, e, FSI_ERR_HDF5, out, "%s: no dataset %s",
+                   file, where);
+    dset = H5Dopen2(f, where, H5P_DEFAULT);
+    H5_CHECK_GOTO(dset >= 0, e, out, "%s: cannot open dataset %s", file, where);
+    space = H5Dget_space(dset);
+    H5_CHECK_GOTO(space >= 0, e, out, "%s: dataset %s: cannot get dataspace", file, where);
+    hssize_t n = H5Sget_simple_extent_npoints(space);
+    H5_CHECK_GOTO(n >= 0, e, out, "%s: dataset %s: cannot get size", file, where);
+    if (n > 0) {
+        buf = fsi_malloc("snapshot read", (size_t)n, sizeof(double));
+        FSI_CHECK_GOTO(buf, e, FSI_ERR_MEM, out, "%s: dataset %s: cannot allocate %lld values",
+                       file, where, (long long)n);
+        H5_CHECK_GOTO(H5Dread(dset, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf) >= 0, e,
+                      out, "%s: cannot read dataset %s", file, where);
+    }
+    *data = buf;
+    *n_values = (long)n;
+    buf = NULL;
+out:
+    fsi_free(buf);
+    if (space >= 0) {
+        H5Sclose(space);
+    }
+    if (dset >= 0) {
+        H5Dclose(dset);
+    }
+    if (f >= 0) {
+        H5Fclose(f);
+    }
+    return e;
+}

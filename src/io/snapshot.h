@@ -1,0 +1,47 @@
+/* SPDX-License-Identifier: MIT
+ * io/snapshot.h - parallel HDF5 particle snapshots with an XDMF 3 time-series index.
+ *
+ * Each call of fsi_snapshot_write produces OUT/snapshots/<base>_<step, 6 digits>.h5 holding one
+ * group per particle set, /<set>/<field>, with one dataset per field flagged FSI_F_OUTPUT
+ * (shape (N_global, ncomp), or (N_global) for ncomp 1; particles in rank order), and then
+ * rewrites OUT/<base>.xdmf listing every snapshot written so far, which ParaView opens as a time
+ * series. 2D vectors are padded to 3 components and 2D 2x2 tensors to 3x3 so ParaView sees
+ * vectors and tensors. Both files are written under a temporary name and renamed into place, so
+ * a crash or a full disk never leaves a half-written file under a final name. The layout is
+ * documented in docs/output.md.
+ *
+ * Every function taking the writer is collective over its communicator: all ranks call it with
+ * the same sets (same names, fields and order), each passing its own owned particles.
+ * Set, field and base names may only use [A-Za-z0-9_.-] (they become HDF5 paths and XML). */
+#ifndef FSI_SNAPSHOT_H
+#define FSI_SNAPSHOT_H
+#include <mpi.h>
+
+#include "core/err.h"
+
+struct fsi_particles; /* core/particles.h */
+
+/** Longest set or base name, including the terminating NUL. */
+#define FSI_SNAPSHOT_NAME 64
+
+typedef struct fsi_snapshot fsi_snapshot; /* opaque */
+
+/** Open a writer on the existing directory @p outdir (creates outdir/snapshots) for files named
+ *  after @p base; @p comm is duplicated. Collective. */
+fsi_err fsi_snapshot_create(const char *outdir, const char *base, MPI_Comm comm,
+                            fsi_snapshot **out);
+/** Write the snapshot of time @p t [s] and step @p step (>= 0) holding the @p nsets sets
+ *  @p sets (borrowed) named @p names, then rewrite the XDMF index. Collective. Rewriting a step
+ *  already written replaces it. On failure earlier snapshots and the previous index are kept. */
+fsi_err fsi_snapshot_write(fsi_snapshot *w, double t, long step, int nsets,
+                           struct fsi_particles *const *sets, const char *const *names);
+/** Close the writer; NULL-safe; sets *w = NULL. Collective (frees the duplicated communicator). */
+void fsi_snapshot_destroy(fsi_snapshot **w);
+
+/** Read dataset /<set>/<field> of the snapshot @p file (serial, any rank) into a new
+ *  fsi_malloc'ed array *data (NULL when empty; free with fsi_free), converting integers to
+ *  double; *n_values receives the number of values (particles times components). */
+fsi_err fsi_snapshot_read_real(const char *file, const char *set, const char *field, double **data,
+                               long *n_values);
+
+#endif /* FSI_SNAPSHOT_H */

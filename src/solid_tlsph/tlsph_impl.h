@@ -1,0 +1,50 @@
+/* SPDX-License-Identifier: MIT
+ * solid_tlsph/tlsph_impl.h - private: the model struct, the view passed to stage kernels and
+ * the per-dimension stage functions (tlsph_stages.h compiled once per dimension). */
+#ifndef FSI_TLSPH_IMPL_H
+#define FSI_TLSPH_IMPL_H
+#include "solid_tlsph/tlsph.h"
+
+/* Reference bonds, CSR over owned particles (j: local index, ghosts allowed). */
+struct tlsph_bonds {
+    fsi_idx n;         /* particles */
+    fsi_idx *off;      /* [n + 1] */
+    fsi_idx *j;        /* [nb] */
+    fsi_real *g;       /* [nb * dim] grad W(X_j - X_i), uncorrected */
+    fsi_real *w0;      /* [nb] W(|X_j - X_i|) */
+    uint8_t *broken;   /* [nb] 1 once broken */
+    fsi_idx *n_intact; /* [n] intact bonds per particle */
+    fsi_idx *n_init;   /* [n] bonds at creation */
+};
+
+/* Borrowed pointers for one stage call; kernels write only to [0, n). */
+struct tlsph_view {
+    fsi_idx n;
+    const fsi_real *X, *x, *v, *m, *vol;
+    fsi_real *L, *F, *P, *B, *acc, *hist;
+    const fsi_real *fext;
+    struct tlsph_bonds *b;
+    const struct fsi_tlsph_params *prm;
+    fsi_real c0; /* P-wave speed of the material */
+};
+
+struct fsi_tlsph {
+    struct fsi_tlsph_params prm;
+    struct fsi_particles *ps;
+    struct tlsph_bonds bonds;
+    fsi_real *L, *B; /* per particle dim*dim: correction and P L */
+    int f_ref, f_acc, f_fext, f_vol, f_F, f_P, f_hist, f_disp, f_stress, f_vm, f_rho, f_dmg;
+    struct fsi_tlsph_stats stats;
+    fsi_real hg_energy; /* last hourglass energy estimate */
+};
+
+void tlsph_correction_2d(struct tlsph_view *w, const uint8_t *which);
+void tlsph_correction_3d(struct tlsph_view *w, const uint8_t *which);
+void tlsph_defgrad_2d(struct tlsph_view *w, struct fsi_tlsph_stats *st);
+void tlsph_defgrad_3d(struct tlsph_view *w, struct fsi_tlsph_stats *st);
+void tlsph_stress_2d(struct tlsph_view *w, struct fsi_tlsph_stats *st);
+void tlsph_stress_3d(struct tlsph_view *w, struct fsi_tlsph_stats *st);
+fsi_real tlsph_forces_2d(struct tlsph_view *w);
+fsi_real tlsph_forces_3d(struct tlsph_view *w);
+
+#endif /* FSI_TLSPH_IMPL_H */

@@ -1,0 +1,242 @@
+/* SPDX-License-Identifier: MIT
+ * solid_tlsph/tlsph_stages.h - TLSPH stage kernels, included once per dimension with FSI_DIM
+ * and TL_FN(name) defined (tlsph_stages2.c, tlsph_stages3.c). Plain loops over owned particles
+ * and their reference bonds; no allocation, I/O or MPI. */
+#include <math.h>
+#include <string.h>
+
+#include "core/tensor.h"
+#include "solid_tlsph/tlsph_impl.h"
+
+#define D FSI_DIM
+#define DD (FSI_DIM * FSI_DIM)
+
+/* L_i = (sum_j V0_j g_ij (x) R_ij)^-1 over intact bonds, for particles with which[i] != 0 (all
+ * if which is NULL). A particle whose moment matrix is singular (too few intact bonds, e.g. a
+ * fragment) falls back to the isotropic -I / m with m = -tr(M)/dim, or -I if no bond is left. */
+void TL_FN(tlsph_correction)(struct tlsph_view *w, const uint8_t *which)
+{
+    const struct tlsph_bonds *b = w->b;
+    for (fsi_idx i = 0; i < w->n; i++) {
+        if (which && !which[i]) {
+            continue;
+        }
+        fsi_real M[DD] = {0};
+        const fsi_real *Xi = w->X + (size_t)i * D;
+        for (fsi_idx k = b->off[i]; k < b->off[i + 1]; k++) {
+            if (b->broken[k]) {
+                continue;
+            }
+            const fsi_idx j = b->j[k];
+            const fsi_real *g = b->g + (size_t)k * D;
+            const fsi_real vj = w->vol[j];
+            for (int r = 0; r < D; r++) {
+                for (int c = 0; c < D; c++) {
+                    M[r * D + c] += vj * g[r] * (w->X[(size_t)j * D + c] - Xi[c]);
+                }
+            }
+        }
+        fsi_real *L = w->L + (size_t)i * DD;
+        fsi_real tr = fsi_mat_trace(D, M);
+        fsi_real det = fsi_mat_det(D, M);
+        /* a well-posed M is close to -I: demand |det| well above round-off of its scale */
+        fsi_real scale = pow(fabs(tr) / D, D);
+        if (tr < 0 && fabs(det) > 1e-3 * scale && fsi_mat_inv(D, M, L) != 0) {
+            continue;
+        }
+        fsi_mat_identity(D, L);
+        fsi_real m = tr < 0 ? -tr / D : 1.0;
+        for (int k = 0; k < DD; k++) {
+            L[k] *= -1.0 / m;
+        }
+    }
+}
+
+/* F_i = (sum_j V0_j (x_j - x_i) (x) g_ij) L_i^T over intact bonds; bonds whose stretch exceeds
+ * the critical value break first (the test is symmetric in i, j, so both halves of a pair break
+ * in the same call without communication). */
+void TL_FN(tlsph_defgrad)(struct tlsph_view *w, struct fsi_tlsph_stats *st)
+{
+    struct tlsph_bonds *b = w->b;
+    const fsi_real crit = w->prm->crit_stretch;
+    fsi_real max_stretch = -1;
+    fsi_idx broken_new = 0;
+    for (fsi_idx i = 0; i < w->n; i++) {
+        fsi_real A[DD] = {0};
+        const fsi_real *xi = w->x + (size_t)i * D;
+        const fsi_real *Xi = w->X + (size_t)i * D;
+        for (fsi_idx k = b->off[i]; k < b->off[i + 1]; k++) {
+            if (b->broken[k]) {
+                continue;
+            }
+            const fsi_idx j = b->j[k];
+            fsi_real dx[D], r2 = 0, R2 = 0;
+            for (int d = 0; d < D; d++) {
+                dx[d] = w->x[(size_t)j * D + d] - xi[d];
+                fsi_real dX = w->X[(size_t)j * D + d] - Xi[d];
+                r2 += dx[d] * dx[d];
+                R2 += dX * dX;
+            }
+            if (crit > 0) {
+                fsi_real s = sqrt(r2 / R2) - 1.0;
+                if (s > crit) {
+                    b->broken[k] = 1;
+                    b->n_intact[i]--;
+                    broken_new++;
+                    continue;
+                }
+                max_stretch = s > max_stretch ? s : max_stretch;
+            }
+            const fsi_real *g = b->g + (size_t)k * D;
+            const fsi_real vj = w->vol[j];
+            for (int r = 0; r < D; r++) {
+                for (int c = 0; c < D; c++) {
+                    A[r * D + c] += vj * dx[r] * g[c];
+                }
+            }
+        }
+        fsi_mat_mult(D, A, w->L + (size_t)i * DD, w->F + (size_t)i * DD);
+    }
+    st->n_broken_new = broken_new / 2; /* each pair seen from both sides */
+    st->max_stretch = max_stretch;
+}
+
+/* P_i from the material on the 3x3 completion of F (plane strain: F33 = 1), plus the initial
+ * stress S0 carried as P0 = F S0; then B_i = P_i L_i (in-plane part) for the force pass. */
+void TL_FN(tlsph_stress)(struct tlsph_view *w, struct fsi_tlsph_stats *st)
+{
+    const struct fsi_material *mat = &w->prm->mat;
+    const fsi_real *S0 = w->prm->S0;
+    bool prestress = false;
+    for (int k = 0; k < 9; k++) {
+        prestress = prestress || S0[k] != 0;
+    }
+    fsi_idx bad = 0, first_bad = -1;
+    for (fsi_idx i = 0; i < w->n; i++) {
+        const fsi_real *F = w->F + (size_t)i * DD;
+        fsi_real F3[9] = {0, 0, 0, 0, 0, 0, 0, 0, 1}, P3[9];
+        for (int r = 0; r < D; r++) {
+            for (int c = 0; c < D; c++) {
+                F3[r * 3 + c] = F[r * D + c];
+            }
+        }
+        fsi_real *hist = w->hist ? w->hist + (size_t)i * FSI_MAT_NHIST : NULL;
+        if (fsi_material_pk1(mat, F3, hist, P3) != 0) {
+            if (bad++ == 0) {
+                first_bad = i;
+            }
+        }
+        if (prestress) {
+            fsi_real FS[9];
+            fsi_mat_mul(3, F3, S0, FS);
+            for (int k = 0; k < 9; k++) {
+                P3[k] += FS[k];
+            }
+        }
+        fsi_real *P = w->P + (size_t)i * DD;
+        for (int r = 0; r < D; r++) {
+            for (int c = 0; c < D; c++) {
+                P[r * D + c] = P3[r * 3 + c];
+            }
+        }
+        fsi_mat_mul(D, P, w->L + (size_t)i * DD, w->B + (size_t)i * DD);
+    }
+    st->n_bad_det = bad;
+    st->first_bad = first_bad;
+}
+
+/* Accelerations on owned particles. Per intact bond:
+ *   stress      f_i += V0_i V0_j (B_i + B_j) g_ij                           (seed eq. 19)
+ *   hourglass   f_i -= alpha E V0_i V0_j W0_ij / |R|^2 eps_ij e_ij,
+ *               eps_ij = (1/2 (F_i + F_j) R_ij - r_ij) . e_ij               (Ganzenmueller 2015)
+ *   viscosity   f_i += m_i m_j Pi_ij |g_ij| e_ji   when approaching         (Monaghan 1992)
+ * All three are antisymmetric in i, j; the last two are central. Returns the hourglass energy
+ * estimate sum over pairs of 1/2 k eps^2. */
+fsi_real TL_FN(tlsph_forces)(struct tlsph_view *w)
+{
+    const struct tlsph_bonds *b = w->b;
+    const fsi_real hg = w->prm->hourglass * w->prm->mat.prm.young;
+    const fsi_real av_a = w->prm->av_alpha, av_b = w->prm->av_beta;
+    const fsi_real h = w->prm->h, c0 = w->c0, rho0 = w->prm->mat.prm.rho0;
+    const bool use_av = av_a > 0 || av_b > 0;
+    fsi_real e_hg = 0;
+    for (fsi_idx i = 0; i < w->n; i++) {
+        const fsi_real *xi = w->x + (size_t)i * D, *Xi = w->X + (size_t)i * D;
+        const fsi_real *vi = w->v + (size_t)i * D;
+        const fsi_real *Bi = w->B + (size_t)i * DD, *Fi = w->F + (size_t)i * DD;
+        fsi_real f[D] = {0};
+        for (fsi_idx k = b->off[i]; k < b->off[i + 1]; k++) {
+            if (b->broken[k]) {
+                continue;
+            }
+            const fsi_idx j = b->j[k];
+            const fsi_real *g = b->g + (size_t)k * D;
+            const fsi_real *Bj = w->B + (size_t)j * DD;
+            const fsi_real vj = w->vol[j];
+            for (int r = 0; r < D; r++) {
+                fsi_real acc = 0;
+                for (int c = 0; c < D; c++) {
+                    acc += (Bi[r * D + c] + Bj[r * D + c]) * g[c];
+                }
+                f[r] += vj * acc;
+            }
+            if (hg <= 0 && !use_av) {
+                continue;
+            }
+            const fsi_real *Fj = w->F + (size_t)j * DD;
+            fsi_real dx[D], dX[D], r2 = 0, R2 = 0;
+            for (int d = 0; d < D; d++) {
+                dx[d] = w->x[(size_t)j * D + d] - xi[d];
+                dX[d] = w->X[(size_t)j * D + d] - Xi[d];
+                r2 += dx[d] * dx[d];
+                R2 += dX[d] * dX[d];
+            }
+            const fsi_real r = sqrt(r2);
+            if (r <= 0) {
+                continue;
+            }
+            fsi_real fc = 0; /* central force on i along e_ij = dx / r, per V0_i */
+            if (hg > 0) {
+                fsi_real eps = 0;
+                for (int d = 0; d < D; d++) {
+                    fsi_real pred = 0;
+                    for (int c = 0; c < D; c++) {
+                        pred += 0.5 * (Fi[d * D + c] + Fj[d * D + c]) * dX[c];
+                    }
+                    eps += (pred - dx[d]) * dx[d];
+                }
+                eps /= r;
+                const fsi_real kb = hg * vj * b->w0[k] / R2;
+                fc -= kb * eps;
+                e_hg += 0.25 * w->vol[i] * kb * eps * eps;
+            }
+            if (use_av) {
+                fsi_real vr = 0;
+                for (int d = 0; d < D; d++) {
+                    vr += (w->v[(size_t)j * D + d] - vi[d]) * dx[d];
+                }
+                if (vr < 0) {
+                    const fsi_real mu = h * vr / (r2 + 0.01 * h * h);
+                    const fsi_real pi_ij = (-av_a * c0 * mu + av_b * mu * mu) / rho0;
+                    fsi_real gn = 0;
+                    for (int d = 0; d < D; d++) {
+                        gn += g[d] * g[d];
+                    }
+                    /* m_i m_j / V0_i = rho0 m_j; repulsive, so along -e_ij */
+                    fc -= rho0 * w->m[j] * pi_ij * sqrt(gn);
+                }
+            }
+            for (int d = 0; d < D; d++) {
+                f[d] += fc * dx[d] / r;
+            }
+        }
+        const fsi_real vi0 = w->vol[i], inv_m = 1.0 / w->m[i];
+        for (int d = 0; d < D; d++) {
+            w->acc[(size_t)i * D + d] = (vi0 * f[d] + w->fext[(size_t)i * D + d]) * inv_m;
+        }
+    }
+    return e_hg;
+}
+
+#undef D
+#undef DD

@@ -1,0 +1,362 @@
+/* SPDX-License-Identifier: MIT
+ * tests/unit/core/test_core.c - kernels, neighbour search, particle registry, geometry,
+ * expressions and error propagation. */
+#define _XOPEN_SOURCE 700
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <cmocka.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "core/err.h"
+#include "core/expr.h"
+#include "core/geometry.h"
+#include "core/kernel.h"
+#include "core/mem.h"
+#include "core/nlist.h"
+#include "core/particles.h"
+#include "core/tensor.h"
+
+/* sum_j V W(x_i - x_j) = 1 to 1e-3 on a regular lattice, both kernels, 2D and 3D. The lattice
+ * sum converges to 1 as h/dp grows, slower for Wendland C2: h = 1.2 dp (cubic), 2.2 dp (C2). */
+static void test_kernel_normalisation(void **state)
+{
+    (void)state;
+    for (int kind = 0; kind < 2; kind++) {
+        for (int dim = 2; dim <= 3; dim++) {
+            const double dp = 0.1, h = (kind == FSI_KERNEL_CUBIC ? 1.2 : 2.2) * dp;
+            struct fsi_kernel k = fsi_kernel_make(kind, dim, h);
+            double sum = 0, vol = dim == 2 ? dp * dp : dp * dp * dp;
+            int lim = 6;
+            for (int a = -lim; a <= lim; a++) {
+                for (int b = -lim; b <= lim; b++) {
+                    for (int c = (dim == 3 ? -lim : 0); c <= (dim == 3 ? lim : 0); c++) {
+                        double r = dp * sqrt((double)(a * a + b * b + c * c));
+                        sum += vol * fsi_kernel_w(&k, r);
+                    }
+                }
+            }
+            assert_true(fabs(sum - 1.0) < 1e-3);
+        }
+    }
+}
+
+/* dW/dr is the derivative of W (central differences) and W vanishes at the support radius */
+static void test_kernel_derivative(void **state)
+{
+    (void)state;
+    for (int kind = 0; kind < 2; kind++) {
+        for (int dim = 2; dim <= 3; dim++) {
+            struct fsi_kernel k = fsi_kernel_make(kind, dim, 0.7);
+            for (double r = 0.05; r < 1.4; r += 0.1) {
+                double e = 1e-6;
+                double fd = (fsi_kernel_w(&k, r + e) - fsi_kernel_w(&k, r - e)) / (2 * e);
+                assert_true(fabs(fd - fsi_kernel_dwdr(&k, r)) < 1e-6 * (1 + fabs(fd)));
+            }
+            assert_true(fsi_kernel_w(&k, 1.4) == 0.0);
+            assert_true(fsi_kernel_dwdr(&k, 1.4) == 0.0);
+            assert_true(fsi_kernel_w(&k, 2.0) == 0.0);
+        }
+    }
+    /* the seed's normalisation constants, cubic B-spline at r = 0: C / h^d */
+    struct fsi_kernel c2 = fsi_kernel_make(FSI_KERNEL_CUBIC, 2, 2.0);
+    assert_true(fabs(fsi_kernel_w(&c2, 0) - 10.0 / (7.0 * M_PI * 4.0)) < 1e-15);
+    struct fsi_kernel c3 = fsi_kernel_make(FSI_KERNEL_CUBIC, 3, 2.0);
+    assert_true(fabs(fsi_kernel_w(&c3, 0) - 1.0 / (M_PI * 8.0)) < 1e-15);
+}
+
+/* The corrected gradient of a linear field is exact at every lattice point, boundary included */
+static void test_corrected_gradient_linear(void **state)
+{
+    (void)state;
+    const int dim = 2;
+    const double dp = 0.1, h = 1.3 * dp;
+    struct fsi_shape box = {.kind = FSI_SHAPE_BOX, .a = {0, 0}, .b = {1.0, 0.5}};
+    double *x;
+    fsi_idx n;
+    assert_int_equal(fsi_lattice_fill(dim, dp, &box, 1, NULL, &x, &n), FSI_OK);
+    assert_int_equal(n, 50);
+    struct fsi_kernel k = fsi_kernel_make(FSI_KERNEL_WENDLAND_C2, dim, h);
+    const double gx = 2.5, gy = -1.5;
+    for (fsi_idx i = 0; i < n; i++) {
+        double M[4] = {0}, L[4] = {0}, G[2] = {0};
+        for (fsi_idx j = 0; j < n; j++) {
+            double R[2] = {x[2 * j] - x[2 * i], x[2 * j + 1] - x[2 * i + 1]};
+            double r = hypot(R[0], R[1]);
+            if (j == i || r >= 2 * h) {
+                continue;
+            }
+            double g[2] = {fsi_kernel_dwdr(&k, r) * R[0] / r, fsi_kernel_dwdr(&k, r) * R[1] / r};
+            for (int a = 0; a < 2; a++) {
+                for (int b = 0; b < 2; b++) {
+                    M[a * 2 + b] += dp * dp * g[a] * R[b];
+                }
+            }
+        }
+        assert_true(fsi_mat_inv(2, M, L) != 0);
+        for (fsi_idx j = 0; j < n; j++) {
+            double R[2] = {x[2 * j] - x[2 * i], x[2 * j + 1] - x[2 * i + 1]};
+            double r = hypot(R[0], R[1]);
+            if (j == i || r >= 2 * h) {
+                continue;
+            }
+            double g[2] = {fsi_kernel_dwdr(&k, r) * R[0] / r, fsi_kernel_dwdr(&k, r) * R[1] / r};
+            double Lg[2];
+            fsi_mat_vec(2, L, g, Lg);
+            double df = gx * R[0] + gy * R[1]; /* f_j - f_i */
+            G[0] += dp * dp * df * Lg[0];
+            G[1] += dp * dp * df * Lg[1];
+        }
+        assert_true(fabs(G[0] - gx) < 1e-10 && fabs(G[1] - gy) < 1e-10);
+    }
+    fsi_free(x);
+}
+
+static int cmp_int(const void *a, const void *b)
+{
+    return *(const fsi_idx *)a - *(const fsi_idx *)b;
+}
+
+/* Cell-list neighbours equal an O(N^2) loop, for random points in 2D and 3D, including query
+ * points outside the binned set's box and a second set. */
+static void test_nlist_bruteforce(void **state)
+{
+    (void)state;
+    srand(12345);
+    for (int dim = 2; dim <= 3; dim++) {
+        const fsi_idx nb = 700, na = 300;
+        double *xb = malloc(sizeof(double) * nb * dim), *xa = malloc(sizeof(double) * na * dim);
+        for (fsi_idx i = 0; i < nb * dim; i++) {
+            xb[i] = (double)rand() / RAND_MAX;
+        }
+        for (fsi_idx i = 0; i < na * dim; i++) {
+            xa[i] = 1.4 * (double)rand() / RAND_MAX - 0.2;
+        }
+        const double rc = 0.13;
+        struct fsi_cellgrid g = {0};
+        struct fsi_nlist nl = {0};
+        for (int self = 0; self < 2; self++) {
+            const double *q = self ? xb : xa;
+            fsi_idx nq = self ? nb : na;
+            assert_int_equal(fsi_cellgrid_build(&g, dim, xb, nb, rc), FSI_OK);
+            assert_int_equal(fsi_nlist_build(&nl, &g, q, nq, xb, rc, self), FSI_OK);
+            long total = 0;
+            for (fsi_idx i = 0; i < nq; i++) {
+                fsi_idx ref[1000], m = 0;
+                for (fsi_idx j = 0; j < nb; j++) {
+                    double r2 = 0;
+                    for (int d = 0; d < dim; d++) {
+                        r2 += (q[i * dim + d] - xb[j * dim + d]) * (q[i * dim + d] - xb[j * dim + d]);
+                    }
+                    if (r2 < rc * rc && !(self && i == j)) {
+                        ref[m++] = j;
+                    }
+                }
+                qsort(ref, (size_t)m, sizeof(fsi_idx), cmp_int);
+                assert_int_equal(nl.offset[i + 1] - nl.offset[i], m);
+                assert_memory_equal(nl.nbr + nl.offset[i], ref, sizeof(fsi_idx) * (size_t)m);
+                total += m;
+            }
+            assert_true(total > 0);
+        }
+        fsi_nlist_finalize(&nl);
+        fsi_cellgrid_finalize(&g);
+        free(xa);
+        free(xb);
+    }
+    struct fsi_cellgrid g = {0};
+    double p[2] = {0, 0};
+    assert_int_equal(fsi_cellgrid_build(&g, 2, p, 1, -1.0), FSI_ERR_ARG);
+    assert_int_equal(fsi_cellgrid_build(&g, 4, p, 1, 1.0), FSI_ERR_ARG);
+    fsi_err_clear();
+    fsi_cellgrid_finalize(&g);
+}
+
+static void test_particles_registry(void **state)
+{
+    (void)state;
+    struct fsi_particles *ps = NULL;
+    assert_int_equal(fsi_particles_create(4, 10, &ps), FSI_ERR_ARG);
+    fsi_err_clear();
+    assert_int_equal(fsi_particles_create(2, 0, &ps), FSI_OK);
+    int id;
+    assert_int_equal(fsi_particles_register(ps, "pressure", FSI_T_REAL, 1, "Pa", FSI_F_OUTPUT, &id),
+                     FSI_OK);
+    assert_int_equal(fsi_particles_register(ps, "pressure", FSI_T_REAL, 1, "Pa", 0, NULL),
+                     FSI_ERR_ARG);
+    assert_int_equal(fsi_particles_register(ps, "bad", FSI_T_REAL, 0, "1", 0, NULL), FSI_ERR_ARG);
+    fsi_err_clear();
+    assert_int_equal(fsi_particles_find(ps, "pressure"), id);
+    assert_int_equal(fsi_particles_find(ps, "nope"), -1);
+    fsi_idx first;
+    assert_int_equal(fsi_particles_add(ps, 100, &first), FSI_OK);
+    assert_int_equal(first, 0);
+    assert_int_equal(ps->n_owned, 100);
+    assert_true(ps->capacity >= 100);
+    fsi_real *x = fsi_particles_real(ps, ps->f_x), *p = fsi_particles_real(ps, id);
+    fsi_gid *gid = fsi_particles_gid(ps, ps->f_gid);
+    for (int i = 0; i < 100; i++) {
+        x[2 * i] = i;
+        x[2 * i + 1] = -i;
+        p[i] = 10.0 * i;
+        gid[i] = 1000 + i;
+    }
+    fsi_idx perm[100];
+    for (int i = 0; i < 100; i++) {
+        perm[i] = 99 - i;
+    }
+    assert_int_equal(fsi_particles_permute(ps, perm), FSI_OK);
+    x = fsi_particles_real(ps, ps->f_x);
+    p = fsi_particles_real(ps, id);
+    gid = fsi_particles_gid(ps, ps->f_gid);
+    for (int i = 0; i < 100; i++) {
+        assert_true(x[2 * i] == 99 - i && x[2 * i + 1] == -(99 - i) && p[i] == 10.0 * (99 - i));
+        assert_int_equal(gid[i], 1000 + 99 - i);
+    }
+    assert_int_equal(fsi_particles_add(ps, 5, &first), FSI_OK);
+    assert_int_equal(first, 100);
+    assert_true(fsi_particles_real(ps, id)[102] == 0.0);
+    assert_true(fsi_particles_bytes(ps) > 0);
+    fsi_particles_destroy(&ps);
+    assert_null(ps);
+    fsi_particles_destroy(&ps); /* NULL-safe */
+}
+
+static void test_geometry(void **state)
+{
+    (void)state;
+    double *x;
+    fsi_idx n;
+    /* box: exact count */
+    struct fsi_shape box = {.kind = FSI_SHAPE_BOX, .a = {0, 0, 0}, .b = {1.0, 0.1, 0.1}};
+    assert_int_equal(fsi_lattice_fill(3, 0.025, &box, 1, NULL, &x, &n), FSI_OK);
+    assert_int_equal(n, 40 * 4 * 4);
+    assert_true(fabs(x[0] - 0.0125) < 1e-12);
+    fsi_free(x);
+    /* disc: count approximates pi r^2 / dp^2 */
+    struct fsi_shape disc = {.kind = FSI_SHAPE_SPHERE, .a = {0, 0}, .r0 = 1.0};
+    assert_int_equal(fsi_lattice_fill(2, 0.01, &disc, 1, NULL, &x, &n), FSI_OK);
+    assert_true(fabs(n - M_PI * 1e4) / (M_PI * 1e4) < 5e-3);
+    fsi_free(x);
+    /* ring = annulus area */
+    struct fsi_shape ring = {.kind = FSI_SHAPE_RING, .a = {0, 0}, .r0 = 0.03, .r1 = 0.04};
+    assert_int_equal(fsi_lattice_fill(2, 0.0005, &ring, 1, NULL, &x, &n), FSI_OK);
+    double area = M_PI * (0.04 * 0.04 - 0.03 * 0.03) / (0.0005 * 0.0005);
+    assert_true(fabs(n - area) / area < 1e-2);
+    fsi_free(x);
+    /* polygon triangle, and a box with a subtracted notch */
+    struct fsi_shape tri = {.kind = FSI_SHAPE_POLYGON, .npoly = 3,
+                            .poly = {{0, 0}, {1, 0}, {0, 1}}};
+    assert_int_equal(fsi_lattice_fill(2, 0.01, &tri, 1, NULL, &x, &n), FSI_OK);
+    assert_true(fabs(n - 5000.0) / 5000.0 < 2e-2);
+    fsi_free(x);
+    struct fsi_shape two[2] = {
+        {.kind = FSI_SHAPE_BOX, .a = {0, 0}, .b = {1, 1}},
+        {.kind = FSI_SHAPE_BOX, .subtract = true, .a = {0.41, -1}, .b = {0.49, 0.5}},
+    };
+    assert_int_equal(fsi_lattice_fill(2, 0.1, two, 2, NULL, &x, &n), FSI_OK);
+    assert_int_equal(n, 100 - 5); /* column x = 0.45, rows y < 0.5 */
+    fsi_free(x);
+    /* 3D sphere and cylinder volumes */
+    struct fsi_shape sph = {.kind = FSI_SHAPE_SPHERE, .a = {0, 0, 0}, .r0 = 1.0};
+    assert_int_equal(fsi_lattice_fill(3, 0.05, &sph, 1, NULL, &x, &n), FSI_OK);
+    double vs = 4.0 / 3.0 * M_PI / (0.05 * 0.05 * 0.05);
+    assert_true(fabs(n - vs) / vs < 1e-2);
+    fsi_free(x);
+    struct fsi_shape cyl = {.kind = FSI_SHAPE_CYLINDER, .a = {0, 0, 0}, .b = {0, 0, 2}, .r0 = 0.5};
+    assert_int_equal(fsi_lattice_fill(3, 0.05, &cyl, 1, NULL, &x, &n), FSI_OK);
+    double vc = M_PI * 0.25 * 2 / (0.05 * 0.05 * 0.05);
+    assert_true(fabs(n - vc) / vc < 2e-2);
+    fsi_free(x);
+    /* half-space region */
+    struct fsi_shape hs = {.kind = FSI_SHAPE_HALFSPACE, .a = {0.5, 0}, .b = {1, 0}};
+    double p1[2] = {0.6, 3}, p2[2] = {0.4, 3};
+    assert_true(fsi_shape_contains(&hs, 2, p1, 0));
+    assert_false(fsi_shape_contains(&hs, 2, p2, 0));
+    assert_int_equal(fsi_lattice_fill(2, -1, &box, 1, NULL, &x, &n), FSI_ERR_ARG);
+    fsi_err_clear();
+}
+
+static void test_expr(void **state)
+{
+    (void)state;
+    fsi_expr *e = NULL;
+    assert_int_equal(fsi_expr_create("5*(x/1.0)^2 + sin(t)", &e), FSI_OK);
+    assert_true(fabs(fsi_expr_eval(e, 0.5, 0, 0, 0.3) - (1.25 + sin(0.3))) < 1e-14);
+    assert_false(fsi_expr_is_uniform(e));
+    fsi_expr_destroy(&e);
+    assert_null(e);
+    assert_int_equal(fsi_expr_create("t/2", &e), FSI_OK);
+    assert_true(fsi_expr_is_uniform(e));
+    fsi_expr_destroy(&e);
+    assert_int_equal(fsi_expr_create("3*q", &e), FSI_ERR_CONFIG);
+    assert_non_null(strstr(fsi_err_first(), "unknown variable 'q'"));
+    fsi_err_clear();
+    assert_int_equal(fsi_expr_create("3*(", &e), FSI_ERR_CONFIG);
+    fsi_err_clear();
+}
+
+static fsi_err inner(int v)
+{
+    FSI_CHECK(v > 0, FSI_ERR_ARG, "v = %d must be positive", v);
+    return FSI_OK;
+}
+
+static fsi_err outer(int v)
+{
+    FSI_CALL(inner(v));
+    return FSI_OK;
+}
+
+static void test_errors(void **state)
+{
+    (void)state;
+    fsi_err_clear();
+    assert_int_equal(outer(1), FSI_OK);
+    assert_int_equal(outer(-2), FSI_ERR_ARG);
+    assert_string_equal(fsi_err_first(), "v = -2 must be positive");
+    const char *m = fsi_err_message();
+    assert_non_null(strstr(m, "test_core.c"));
+    assert_non_null(strstr(m, "inner()"));
+    assert_non_null(strstr(m, "outer()"));
+    assert_string_equal(fsi_err_str(FSI_ERR_CONFIG), "invalid input deck");
+    fsi_err_clear();
+    assert_string_equal(fsi_err_message(), "");
+}
+
+static void test_tensor(void **state)
+{
+    (void)state;
+    double a[9] = {2, 1, 0, 1, 3, 1, 0, 1, 4}, inv[9], id[9];
+    double det = fsi_mat_inv(3, a, inv);
+    assert_true(fabs(det - 18.0) < 1e-14);
+    fsi_mat_mul(3, a, inv, id);
+    for (int r = 0; r < 3; r++) {
+        for (int c = 0; c < 3; c++) {
+            assert_true(fabs(id[r * 3 + c] - (r == c)) < 1e-14);
+        }
+    }
+    double s[9] = {100, 0, 0, 0, 0, 0, 0, 0, 0};
+    assert_true(fabs(fsi_von_mises3(s) - 100) < 1e-12);
+    double sh[9] = {0, 50, 0, 50, 0, 0, 0, 0, 0};
+    assert_true(fabs(fsi_von_mises3(sh) - 50 * sqrt(3)) < 1e-12);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_kernel_normalisation),
+        cmocka_unit_test(test_kernel_derivative),
+        cmocka_unit_test(test_corrected_gradient_linear),
+        cmocka_unit_test(test_nlist_bruteforce),
+        cmocka_unit_test(test_particles_registry),
+        cmocka_unit_test(test_geometry),
+        cmocka_unit_test(test_expr),
+        cmocka_unit_test(test_errors),
+        cmocka_unit_test(test_tensor),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}

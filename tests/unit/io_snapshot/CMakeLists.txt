@@ -1,0 +1,18 @@
+# SPDX-License-Identifier: MIT
+# io/snapshot: HDF5 snapshots + XDMF index. test_snapshot keeps its main output in
+# tests/snapshot_out, which test_snapshot_xdmf then checks with tools/check_xdmf.py (h5py).
+fsi_add_unit_test(test_snapshot SOURCES test_snapshot.c LIBS fsi_io)
+target_compile_definitions(test_snapshot PRIVATE
+  FSI_SNAPSHOT_OUT="${CMAKE_BINARY_DIR}/tests/snapshot_out")
+# Singleton MPI init; Open MPI refuses to start as root unless told it may.
+set_tests_properties(test_snapshot PROPERTIES
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
+  FIXTURES_SETUP snapshot_out)
+
+if(FSI_PYTHON)
+  add_test(NAME test_snapshot_xdmf
+           COMMAND ${FSI_PYTHON} ${PROJECT_SOURCE_DIR}/tools/check_xdmf.py
+                   ${CMAKE_BINARY_DIR}/tests/snapshot_out/snap.xdmf)
+  set_tests_properties(test_snapshot_xdmf PROPERTIES
+    DEPENDS test_snapshot FIXTURES_REQUIRED snapshot_out LABELS unit TIMEOUT 60)
+endif()
