@@ -12,6 +12,7 @@
 #include "core/tensor.h"
 
 #define DECK_MAX_POLY (2 * FSI_POLY_MAX)
+#define FSI_NAME_CHARS "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-."
 
 static const char *const kernel_names[] = {"cubic", "wendland_c2"};
 static const char *const integrator_names[] = {"leapfrog", "arkode_erk"};
@@ -298,6 +299,8 @@ static fsi_err read_body(struct fsi_case *c, fsi_params *p, const fsi_pnode *nod
     FSI_CALL(fsi_params_string(p, node, "name", &s));
     FSI_CALL(fsi_params_require(p, node, "name", strlen(s) > 0 && strlen(s) < FSI_NAME,
                                 "must have 1 to %d characters", FSI_NAME - 1));
+    FSI_CALL(fsi_params_require(p, node, "name", strspn(s, FSI_NAME_CHARS) == strlen(s),
+                                "'%s': a body name uses letters, digits, _ - . only", s));
     for (int k = 0; k < id; k++) {
         FSI_CALL(fsi_params_require(p, node, "name", strcmp(c->bodies[k].name, s) != 0,
                                     "body name '%s' is used twice", s));
@@ -526,9 +529,8 @@ static fsi_err read_probes(struct fsi_case *c, fsi_params *p)
         struct fsi_probe *pr = &c->probes[k];
         const char *s;
         FSI_CALL(fsi_params_string(p, pn, "name", &s));
-        bool ok = strlen(s) > 0 && strlen(s) < FSI_NAME && strspn(s,
-                  "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-.") ==
-                  strlen(s) && s[0] != '.';
+        bool ok = strlen(s) > 0 && strlen(s) < FSI_NAME && strspn(s, FSI_NAME_CHARS) == strlen(s) &&
+                  s[0] != '.';
         FSI_CALL(fsi_params_require(p, pn, "name", ok,
                                     "a probe name is a file name: letters, digits, _ - ."));
         for (int q = 0; q < k; q++) {

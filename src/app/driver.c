@@ -500,7 +500,7 @@ static fsi_err run_leapfrog(struct run *r, long max_steps, struct progress *pg)
             return e;
         }
         fsi_timer_start(FSI_TIMER_OUTPUT);
-        if (r->outdir && r->t >= next_probe * (1 - 1e-9)) {
+        if (r->outdir && (r->t >= next_probe * (1 - 1e-9) || r->t >= T * (1 - 1e-12))) {
             FSI_CALL(write_probes(r));
             while (next_probe <= r->t * (1 + 1e-12)) {
                 next_probe += c->output.probe_interval > 0 ? c->output.probe_interval : dt;
@@ -619,7 +619,8 @@ static fsi_err run_arkode(struct run *r, long max_steps, struct progress *pg)
             c->bodies[k].ext_work += hlast * ext_power(&c->bodies[k]);
         }
         FSI_CALL_GOTO(guard_finite(r), e, out);
-        if (r->outdir && r->t >= next_probe * (1 - 1e-9)) {
+        if (r->outdir && (r->t >= next_probe * (1 - 1e-9) ||
+                          r->t >= c->solver.end_time * (1 - 1e-12))) {
             FSI_CALL_GOTO(write_probes(r), e, out);
             while (next_probe <= r->t * (1 + 1e-12)) {
                 next_probe += c->output.probe_interval > 0 ? c->output.probe_interval : hlast;

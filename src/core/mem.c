@@ -11,7 +11,7 @@
 #define MAX_LABELS 128
 
 struct label_stat {
-    const char *label;
+    char label[32]; /* a copy: callers' label strings may not outlive their blocks */
     size_t current, peak;
 };
 
@@ -29,12 +29,12 @@ static size_t total_current, total_peak;
 static int slot_of(const char *label)
 {
     for (int s = 0; s < n_labels; s++) {
-        if (labels[s].label == label || strcmp(labels[s].label, label) == 0) {
+        if (strncmp(labels[s].label, label, sizeof labels[s].label - 1) == 0) {
             return s;
         }
     }
     if (n_labels < MAX_LABELS) {
-        labels[n_labels].label = label;
+        snprintf(labels[n_labels].label, sizeof labels[n_labels].label, "%s", label);
         return n_labels++;
     }
     return MAX_LABELS - 1;

@@ -131,7 +131,7 @@ fsi_err fsi_particles_add(struct fsi_particles *ps, fsi_idx n, fsi_idx *first)
         }
         FSI_CALL(fsi_particles_reserve(ps, cap));
     }
-    for (int k = 0; k < ps->n_fields; k++) {
+    for (int k = 0; k < ps->n_fields && n > 0; k++) {
         struct fsi_field *f = &ps->fields[k];
         size_t sz = type_size(f->type) * (size_t)f->ncomp;
         memset((char *)f->data + sz * (size_t)start, 0, sz * (size_t)n);

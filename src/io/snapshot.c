@@ -345,11 +345,12 @@ static uint64_t fnv(uint64_t h, const void *p, size_t n)
     return h;
 }
 
-/* Collective: every rank must pass the same sets with the same written fields. */
-static fsi_err check_same_layout(const fsi_snapshot *w, long step, int nsets,
+/* Collective: every rank must pass the same time, step and sets with the same written fields. */
+static fsi_err check_same_layout(const fsi_snapshot *w, double t, long step, int nsets,
                                  struct fsi_particles *const *sets, const char *const *names)
 {
     uint64_t h = 14695981039346656037ULL;
+    h = fnv(h, &t, sizeof t);
     h = fnv(h, &step, sizeof step);
     h = fnv(h, &nsets, sizeof nsets);
     for (int s = 0; s < nsets; s++) {
@@ -369,7 +370,7 @@ static fsi_err check_same_layout(const fsi_snapshot *w, long step, int nsets,
     FSI_CHECK(MPI_Allreduce(mine, all, 2, MPI_UINT64_T, MPI_MAX, w->comm) == MPI_SUCCESS,
               FSI_ERR_MPI, "MPI_Allreduce failed in the snapshot writer");
     FSI_CHECK(all[0] == h && all[1] == ~h, FSI_ERR_ARG,
-              "snapshot step %ld: ranks passed different sets, fields or steps", step);
+              "snapshot step %ld: ranks passed different times, steps, sets or fields", step);
     return FSI_OK;
 }
 
@@ -553,7 +554,7 @@ static fsi_err write_set(fsi_snapshot *w, hid_t file, hid_t dxpl, const char *pa
         const struct fsi_field *f = &ps->fields[k];
         const int nfile = file_ncomp(ps->dim, f->ncomp);
         const void *data = f->data;
-        if (nfile != f->ncomp) {
+        if (nfile != f->ncomp && n > 0) {
             e = reserve_buf(w, (size_t)n * (size_t)nfile * type_size(f->type));
             if (e == FSI_OK) {
                 pack(f, n, nfile, w->buf);
@@ -803,7 +804,7 @@ fsi_err fsi_snapshot_write(fsi_snapshot *w, double t, long step, int nsets,
     FSI_CHECK(w, FSI_ERR_ARG, "snapshot writer is NULL");
     fsi_err e = check_args(t, step, nsets, sets, names);
     FSI_CALL(agree(w, e));
-    FSI_CALL(check_same_layout(w, step, nsets, sets, names));
+    FSI_CALL(check_same_layout(w, t, step, nsets, sets, names));
 
     char dir[PATH_LEN], path[PATH_LEN], tmp[PATH_LEN];
     FSI_CHECK(path_fmt(dir, sizeof dir, "%s/snapshots", w->outdir) &&
@@ -863,7 +864,8 @@ fsi_err fsi_snapshot_write(fsi_snapshot *w, double t, long step, int nsets,
     FSI_CALL_GOTO(bcast_rank0(w, e), e, out);
 
     /* the file is in place: list it, then rewrite the index */
-    FSI_CALL_GOTO(add_record(w, &rec), e, out);
+    e = add_record(w, &rec);
+    FSI_CALL_GOTO(agree(w, e), e, out); /* every rank keeps the same list */
     if (w->rank == 0) {
         e = write_xdmf(w);
     }

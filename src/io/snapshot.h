@@ -12,7 +12,10 @@
  *
  * Every function taking the writer is collective over its communicator: all ranks call it with
  * the same sets (same names, fields and order), each passing its own owned particles.
- * Set, field and base names may only use [A-Za-z0-9_.-] (they become HDF5 paths and XML). */
+ * Set, field and base names may only use [A-Za-z0-9_.-] (they become HDF5 paths and XML).
+ * Position is always written (it is the XDMF geometry), with or without FSI_F_OUTPUT; every set
+ * group also holds a dataset "connectivity" (0..N-1, the XDMF topology), so no field may have
+ * that name. */
 #ifndef FSI_SNAPSHOT_H
 #define FSI_SNAPSHOT_H
 #include <mpi.h>

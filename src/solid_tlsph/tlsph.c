@@ -344,6 +344,14 @@ void fsi_tlsph_compute_energy(const fsi_tlsph *t, struct fsi_tlsph_energy *e)
             }
         }
         es += vol[i] * fsi_material_energy(&t->prm.mat, F3, hist + (size_t)i * FSI_MAT_NHIST);
+        /* the initial stress adds S0 : E to the stored energy (its derivative is F S0) */
+        fsi_real C[9];
+        fsi_mat_tmul(3, F3, F3, C);
+        fsi_real s0e = 0;
+        for (int k = 0; k < 9; k++) {
+            s0e += t->prm.S0[k] * 0.5 * (C[k] - (k % 4 == 0));
+        }
+        es += vol[i] * s0e;
     }
     e->kinetic = ek;
     e->strain = es;

@@ -121,7 +121,21 @@ void TL_FN(tlsph_stress)(struct tlsph_view *w, struct fsi_tlsph_stats *st)
             }
         }
         fsi_real *hist = w->hist ? w->hist + (size_t)i * FSI_MAT_NHIST : NULL;
+        const bool damaged = w->b->n_intact[i] < w->b->n_init[i];
+        fsi_real *P = w->P + (size_t)i * DD;
+        if (damaged && w->b->n_intact[i] <= D) {
+            /* too few bonds left to define a gradient: failed material carries no stress */
+            memset(P, 0, sizeof(fsi_real) * DD);
+            memset(w->B + (size_t)i * DD, 0, sizeof(fsi_real) * DD);
+            continue;
+        }
         if (fsi_material_pk1(mat, F3, hist, P3) != 0) {
+            if (damaged) {
+                /* a crack-face particle whose remaining bonds invert: failed, stress-free */
+                memset(P, 0, sizeof(fsi_real) * DD);
+                memset(w->B + (size_t)i * DD, 0, sizeof(fsi_real) * DD);
+                continue;
+            }
             if (bad++ == 0) {
                 first_bad = i;
             }
@@ -133,7 +147,6 @@ void TL_FN(tlsph_stress)(struct tlsph_view *w, struct fsi_tlsph_stats *st)
                 P3[k] += FS[k];
             }
         }
-        fsi_real *P = w->P + (size_t)i * DD;
         for (int r = 0; r < D; r++) {
             for (int c = 0; c < D; c++) {
                 P[r * D + c] = P3[r * 3 + c];

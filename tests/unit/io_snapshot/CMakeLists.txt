@@ -4,10 +4,19 @@
 fsi_add_unit_test(test_snapshot SOURCES test_snapshot.c LIBS fsi_io)
 target_compile_definitions(test_snapshot PRIVATE
   FSI_SNAPSHOT_OUT="${CMAKE_BINARY_DIR}/tests/snapshot_out")
-# Singleton MPI init; Open MPI refuses to start as root unless told it may.
-set_tests_properties(test_snapshot PROPERTIES
-  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
-  FIXTURES_SETUP snapshot_out)
+
+# Singleton MPI init (no mpirun); Open MPI refuses to start as root unless told it may.
+set(snapshot_env "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+if(FSI_SANITIZE)
+  # Open MPI keeps allocations until exit: suppress leaks inside the MPI runtime only
+  # (tests/lsan.supp). The slow unwinder lets the stacks reach those libraries, and keeping MCA
+  # components loaded lets their frames be symbolized.
+  list(APPEND snapshot_env
+    "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan.supp:fast_unwind_on_malloc=0"
+    "OMPI_MCA_mca_base_component_disable_dlclose=1")
+endif()
+set_tests_properties(test_snapshot PROPERTIES ENVIRONMENT "${snapshot_env}"
+                     FIXTURES_SETUP snapshot_out)
 
 if(FSI_PYTHON)
   add_test(NAME test_snapshot_xdmf

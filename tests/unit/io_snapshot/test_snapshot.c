@@ -188,7 +188,11 @@ static struct fsi_particles *make_set(int s)
 {
     const int dim = s == PLATE ? 2 : 3;
     struct fsi_particles *ps = NULL;
-    assert_int_equal(fsi_particles_create(dim, 0, &ps), FSI_OK);
+    /* Storage up front: growing a set from capacity 0 labels its allocations with the field
+     * name inside the set, which core/mem.c keeps after the set is freed (use after free).
+     * The empty set gets no storage at all (NULL field arrays, which the writer must accept). */
+    const fsi_idx n = n_local(s, g_rank);
+    assert_int_equal(fsi_particles_create(dim, n > 0 ? 16 : 0, &ps), FSI_OK);
     const int out = FSI_F_OUTPUT;
     if (s == PLATE) {
         assert_int_equal(fsi_particles_register(ps, "stress", FSI_T_REAL, 4, "Pa", out, NULL),
@@ -210,9 +214,9 @@ static struct fsi_particles *make_set(int s)
                          FSI_OK);
     }
     /* fsi_particles_add(ps, 0) on a set without storage memsets NULL (UBSan): skip it */
-    if (n_local(s, g_rank) > 0) {
+    if (n > 0) {
         fsi_idx first = -1;
-        assert_int_equal(fsi_particles_add(ps, n_local(s, g_rank), &first), FSI_OK);
+        assert_int_equal(fsi_particles_add(ps, n, &first), FSI_OK);
         assert_int_equal(first, 0);
     }
     return ps;
@@ -322,6 +326,7 @@ static void write_snapshot(fsi_snapshot *w, struct fsi_particles **sets, double 
 static void test_write_read(void **state)
 {
     (void)state;
+    const size_t mem0 = fsi_mem_current();
     char dir[4096];
     if (g_out) {
         FORMAT_FIT(dir, "%s", g_out);
@@ -417,6 +422,7 @@ static void test_write_read(void **state)
     if (!g_out && g_rank == 0) {
         rm_tree(dir);
     }
+    assert_int_equal(fsi_mem_current(), mem0); /* writer and reads freed everything */
 }
 
 static void test_bad_arguments(void **state)
@@ -516,6 +522,7 @@ static void test_readonly_dir(void **state)
 static void test_failure_keeps_previous(void **state)
 {
     (void)state;
+    const size_t mem0 = fsi_mem_current();
     char dir[4096], xdmf[4200], sdir[4200], f1[4200], f2[4200], f2tmp[4200], xtmp[4200];
     make_tmpdir(dir, sizeof dir);
     FORMAT_FIT(xdmf, "%s/" BASE ".xdmf", dir);
@@ -592,6 +599,7 @@ static void test_failure_keeps_previous(void **state)
     for (int s = 0; s < NSETS; s++) {
         fsi_particles_destroy(&sets[s]);
     }
+    assert_int_equal(fsi_mem_current(), mem0); /* failed writes freed their buffers too */
 }
 
 int main(int argc, char **argv)

@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# run_case.sh SPHFSI OUTDIR DECK CHECK.py [--set k=v ...] -- [check args]
+# Runs the deck into a fresh OUTDIR, then the check script on it.
+set -euo pipefail
+sphfsi=$1 out=$2 deck=$3 check=$4
+shift 4
+run_args=()
+while [ $# -gt 0 ] && [ "$1" != "--" ]; do run_args+=("$1"); shift; done
+[ $# -gt 0 ] && shift
+rm -rf "$out"
+"$sphfsi" run "$deck" --out "$out" --quiet "${run_args[@]}"
+exec "${FSI_PYTHON:-/usr/bin/python3}" "$check" "$out" "$@"
