@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # scripts/test.sh - set up (packages, build) and run the whole test suite: the Release build with
 # -Werror, then the same suite under AddressSanitizer + UndefinedBehaviorSanitizer.
+# Tests labelled `slow` (the heavier 3D refinement studies) run in the Release pass only.
 # Usage: scripts/test.sh [--no-asan] [extra ctest arguments]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -14,7 +15,8 @@ scripts/setup.sh
 if [ $asan = 1 ]; then
   FSI_BUILD_DIR=build-asan scripts/setup.sh -DCMAKE_BUILD_TYPE=Debug -DFSI_SANITIZE=ON -DFSI_WERROR=ON
   # Open MPI and HDF5 keep some allocations to process exit; those are suppressed by name only
-  export LSAN_OPTIONS="suppressions=$PWD/tests/lsan.supp:print_suppressions=0"
+  export LSAN_OPTIONS="suppressions=$PWD/tests/lsan.supp:print_suppressions=0:fast_unwind_on_malloc=0"
+  export OMPI_MCA_mca_base_component_disable_dlclose=1
   export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0"
   export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
   (cd build-asan && ctest --output-on-failure -j2 -LE slow "$@")

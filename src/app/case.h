@@ -31,17 +31,17 @@ struct fsi_region {
 };
 
 struct fsi_constraint {
-    int region;            /* index into the body's regions */
-    int fixed[FSI_MAXDIM]; /* component held at zero velocity */
+    int region;                /* index into the body's regions */
+    int fixed[FSI_MAXDIM];     /* component held at zero velocity */
     fsi_expr *vel[FSI_MAXDIM]; /* prescribed velocity component v(t) or NULL */
 };
 
 struct fsi_load {
-    int region;                /* -1: whole body */
-    int kind;                  /* enum fsi_load_kind */
+    int region;                 /* -1: whole body */
+    int kind;                   /* enum fsi_load_kind */
     fsi_real value[FSI_MAXDIM]; /* traction [Pa], total force [N], or acceleration [m/s^2] */
-    fsi_expr *ramp;            /* factor of t (NULL = 1) */
-    fsi_idx count;             /* particles in the region */
+    fsi_expr *ramp;             /* factor of t (NULL = 1) */
+    fsi_idx count;              /* particles in the region */
 };
 
 struct fsi_body {

@@ -17,7 +17,7 @@
 static const char *const kernel_names[] = {"cubic", "wendland_c2"};
 static const char *const integrator_names[] = {"leapfrog", "arkode_erk"};
 static const char *const load_names[] = {"traction", "force", "body_force"};
-static const char *const probe_names[] = {"point", "energy", "reaction",
+static const char *const probe_names[] = {"point", "energy",   "reaction",
                                           "bonds", "momentum", "stress"};
 static const char *const quantity_names[] = {"displacement", "velocity", "position"};
 static const char *const body_kind_names[] = {"tlsph_solid"};
@@ -27,8 +27,8 @@ static const char *const model_names[] = {"linear_elastic", "svk", "neo_hookean"
 static fsi_err which_key(const fsi_params *p, const fsi_pnode *node, const char *const *names,
                          int n, const char *what, int *out)
 {
-    FSI_CALL(fsi_params_require(p, node, NULL, fsi_pnode_is_map(node), "%s must be a mapping",
-                                what));
+    FSI_CALL(
+        fsi_params_require(p, node, NULL, fsi_pnode_is_map(node), "%s must be a mapping", what));
     int found = -1, count = 0;
     for (int k = 0; k < fsi_pnode_map_len(node); k++) {
         const char *key = fsi_pnode_map_key(node, k);
@@ -46,8 +46,8 @@ static fsi_err which_key(const fsi_params *p, const fsi_pnode *node, const char 
             strncat(list, ", ", sizeof list - strlen(list) - 1);
         }
     }
-    FSI_CALL(fsi_params_require(p, node, NULL, count == 1, "%s needs exactly one of: %s", what,
-                                list));
+    FSI_CALL(
+        fsi_params_require(p, node, NULL, count == 1, "%s needs exactly one of: %s", what, list));
     *out = found;
     return FSI_OK;
 }
@@ -55,8 +55,8 @@ static fsi_err which_key(const fsi_params *p, const fsi_pnode *node, const char 
 static fsi_err read_shape(fsi_params *p, const fsi_pnode *node, int dim, bool region,
                           struct fsi_shape *s)
 {
-    static const char *const names[] = {"box",     "sphere", "disc", "cylinder",
-                                        "ring",    "polygon", "plane", "all"};
+    static const char *const names[] = {"box",  "sphere",  "disc",  "cylinder",
+                                        "ring", "polygon", "plane", "all"};
     const int n_names = region ? 8 : 6;
     int k;
     FSI_CALL(which_key(p, node, names, n_names, region ? "a region" : "a geometry entry", &k));
@@ -103,8 +103,8 @@ static fsi_err read_shape(fsi_params *p, const fsi_pnode *node, int dim, bool re
         FSI_CALL(fsi_params_real(p, m, "inner", &s->r0));
         FSI_CALL(fsi_params_real(p, m, "outer", &s->r1));
         FSI_CALL(fsi_params_require(p, m, "inner", s->r0 >= 0, "must be >= 0, got %g", s->r0));
-        FSI_CALL(fsi_params_require(p, m, "outer", s->r1 > s->r0,
-                                    "must exceed inner = %g, got %g", s->r0, s->r1));
+        FSI_CALL(fsi_params_require(p, m, "outer", s->r1 > s->r0, "must exceed inner = %g, got %g",
+                                    s->r0, s->r1));
         break;
     case 5: {
         FSI_CALL(fsi_params_require(p, node, names[k], dim == 2, "polygons exist in 2D only"));
@@ -113,8 +113,7 @@ static fsi_err read_shape(fsi_params *p, const fsi_pnode *node, int dim, bool re
         int np = 0;
         FSI_CALL(fsi_params_realseq(p, m, "points", DECK_MAX_POLY, pts, &np));
         FSI_CALL(fsi_params_require(p, m, "points", np >= 6 && np % 2 == 0,
-                                    "needs x, y pairs of at least 3 vertices, got %d numbers",
-                                    np));
+                                    "needs x, y pairs of at least 3 vertices, got %d numbers", np));
         s->npoly = np / 2;
         for (int v = 0; v < s->npoly; v++) {
             s->poly[v][0] = pts[2 * v];
@@ -219,11 +218,10 @@ static fsi_err read_material(fsi_params *p, const fsi_pnode *body, struct fsi_ma
                                 "must lie in (-1, 0.5), got %g", mp.poisson));
     if (mp.model == FSI_MAT_J2) {
         FSI_CALL(fsi_params_real(p, m, "yield", &mp.yield));
-        FSI_CALL(fsi_params_require(p, m, "yield", mp.yield > 0, "must be > 0, got %g",
-                                    mp.yield));
+        FSI_CALL(fsi_params_require(p, m, "yield", mp.yield > 0, "must be > 0, got %g", mp.yield));
         FSI_CALL(fsi_params_real_opt(p, m, "hardening", 0.0, &mp.hardening));
-        FSI_CALL(fsi_params_require(p, m, "hardening", mp.hardening >= 0,
-                                    "must be >= 0, got %g", mp.hardening));
+        FSI_CALL(fsi_params_require(p, m, "hardening", mp.hardening >= 0, "must be >= 0, got %g",
+                                    mp.hardening));
     }
     FSI_CALL(fsi_material_init(&mp, mat));
     return FSI_OK;
@@ -239,18 +237,17 @@ static fsi_err build_particles(struct fsi_case *c, fsi_params *p, const fsi_pnod
     if (n == 0) {
         fsi_free(x);
         FSI_CALL(fsi_params_require(p, node, "geometry", 0,
-                                    "body '%s' has no particles at spacing %g", b->name,
-                                    b->tp.dp));
+                                    "body '%s' has no particles at spacing %g", b->name, b->tp.dp));
     }
     fsi_err e;
     FSI_CALL_GOTO(fsi_particles_create(dim, n, &b->ps), e, out);
     FSI_CALL_GOTO(fsi_particles_add(b->ps, n, NULL), e, out);
-    FSI_CALL_GOTO(fsi_particles_register(b->ps, "body", FSI_T_INT, 1, "1", FSI_F_OUTPUT | FSI_F_HALO,
-                                         &b->f_body),
+    FSI_CALL_GOTO(fsi_particles_register(b->ps, "body", FSI_T_INT, 1, "1",
+                                         FSI_F_OUTPUT | FSI_F_HALO, &b->f_body),
                   e, out);
-    FSI_CALL_GOTO(fsi_particles_register(b->ps, "boundary", FSI_T_INT, 1, "1", FSI_F_OUTPUT,
-                                         &b->f_boundary),
-                  e, out);
+    FSI_CALL_GOTO(
+        fsi_particles_register(b->ps, "boundary", FSI_T_INT, 1, "1", FSI_F_OUTPUT, &b->f_boundary),
+        e, out);
     memcpy(fsi_particles_real(b->ps, b->ps->f_x), x, sizeof(fsi_real) * (size_t)n * dim);
     fsi_gid *gid = fsi_particles_gid(b->ps, b->ps->f_gid);
     fsi_real *m = fsi_particles_real(b->ps, b->ps->f_m);
@@ -367,8 +364,8 @@ static fsi_err read_body(struct fsi_case *c, fsi_params *p, const fsi_pnode *nod
         for (fsi_idx i = 0; i < b->ps->n_owned; i++) {
             cnt += in_region(b, r, x + (size_t)i * dim, dim);
         }
-        FSI_CALL(fsi_params_require(p, regs, rname, cnt > 0, "region '%s' selects no particle",
-                                    rname));
+        FSI_CALL(
+            fsi_params_require(p, regs, rname, cnt > 0, "region '%s' selects no particle", rname));
     }
 
     /* constraints */
@@ -592,8 +589,8 @@ fsi_err fsi_case_create(const char *deck, int nsets, char *const *sets, struct f
     FSI_CALL_GOTO(fsi_params_require(p, sol, "end_time", c->solver.end_time > 0,
                                      "must be > 0, got %g", c->solver.end_time),
                   e, fail);
-    FSI_CALL_GOTO(fsi_params_enum_opt(p, sol, "integrator", integrator_names, 2,
-                                      FSI_INT_LEAPFROG, &c->solver.integrator),
+    FSI_CALL_GOTO(fsi_params_enum_opt(p, sol, "integrator", integrator_names, 2, FSI_INT_LEAPFROG,
+                                      &c->solver.integrator),
                   e, fail);
     FSI_CALL_GOTO(fsi_params_real_opt(p, sol, "cfl", 0.3, &c->solver.cfl), e, fail);
     FSI_CALL_GOTO(fsi_params_require(p, sol, "cfl", c->solver.cfl > 0 && c->solver.cfl <= 1,
@@ -605,8 +602,7 @@ fsi_err fsi_case_create(const char *deck, int nsets, char *const *sets, struct f
                   e, fail);
     int max_steps;
     FSI_CALL_GOTO(fsi_params_int_opt(p, sol, "max_steps", 100000000, &max_steps), e, fail);
-    FSI_CALL_GOTO(fsi_params_require(p, sol, "max_steps", max_steps > 0, "must be > 0"), e,
-                  fail);
+    FSI_CALL_GOTO(fsi_params_require(p, sol, "max_steps", max_steps > 0, "must be > 0"), e, fail);
     c->solver.max_steps = max_steps;
     if (c->solver.integrator == FSI_INT_ARKODE_ERK) {
         FSI_CALL_GOTO(fsi_params_real_opt(p, sol, "rtol", 1e-6, &c->solver.rtol), e, fail);
@@ -630,8 +626,7 @@ fsi_err fsi_case_create(const char *deck, int nsets, char *const *sets, struct f
     FSI_CALL_GOTO(fsi_params_real_opt(p, outn, "probe_interval", c->solver.end_time / 1000,
                                       &c->output.probe_interval),
                   e, fail);
-    FSI_CALL_GOTO(fsi_params_require(p, outn, "snapshot_interval",
-                                     c->output.snapshot_interval >= 0,
+    FSI_CALL_GOTO(fsi_params_require(p, outn, "snapshot_interval", c->output.snapshot_interval >= 0,
                                      "must be >= 0 (0 = no snapshots)"),
                   e, fail);
     FSI_CALL_GOTO(fsi_params_require(p, outn, "probe_interval", c->output.probe_interval >= 0,
@@ -645,8 +640,7 @@ fsi_err fsi_case_create(const char *deck, int nsets, char *const *sets, struct f
     const fsi_pnode *bodies;
     FSI_CALL_GOTO(fsi_params_seq(p, root, "bodies", &bodies), e, fail);
     c->n_bodies = fsi_pnode_seq_len(bodies);
-    FSI_CALL_GOTO(fsi_params_require(p, root, "bodies", c->n_bodies > 0,
-                                     "needs at least one body"),
+    FSI_CALL_GOTO(fsi_params_require(p, root, "bodies", c->n_bodies > 0, "needs at least one body"),
                   e, fail);
     c->bodies = fsi_malloc("case", (size_t)c->n_bodies, sizeof(*c->bodies));
     FSI_CHECK_GOTO(c->bodies, e, FSI_ERR_MEM, fail, "cannot allocate bodies");

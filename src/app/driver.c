@@ -431,8 +431,8 @@ static void progress_line(struct progress *pg, const struct run *r, fsi_real dt,
     const double eta = frac > 0 ? wall * (1 - frac) / frac : 0;
     char line[256];
     snprintf(line, sizeof line,
-             "step %8ld  t %.5e s  dt %.3e s  %5.1f%%  %.3g particle-steps/s  ETA %.0f s",
-             r->step, r->t, dt, 100 * frac, rate, eta);
+             "step %8ld  t %.5e s  dt %.3e s  %5.1f%%  %.3g particle-steps/s  ETA %.0f s", r->step,
+             r->t, dt, 100 * frac, rate, eta);
     if (pg->tty) {
         printf("\r%s%s", line, final ? "\n" : "");
     } else {
@@ -605,8 +605,8 @@ static fsi_err run_arkode(struct run *r, long max_steps, struct progress *pg)
         fsi_timer_stop(FSI_TIMER_INTEGRATE);
         if (flag < 0) {
             FSI_CALL_GOTO(guard_finite(r), e, out);
-            FSI_CHECK_GOTO(0, e, FSI_ERR_SUNDIALS, out, "ERKStepEvolve failed with flag %d at t = %.6e s",
-                           flag, tret);
+            FSI_CHECK_GOTO(0, e, FSI_ERR_SUNDIALS, out,
+                           "ERKStepEvolve failed with flag %d at t = %.6e s", flag, tret);
         }
         sunrealtype hlast = 0;
         ERKStepGetLastStep(mem, &hlast);
@@ -619,8 +619,8 @@ static fsi_err run_arkode(struct run *r, long max_steps, struct progress *pg)
             c->bodies[k].ext_work += hlast * ext_power(&c->bodies[k]);
         }
         FSI_CALL_GOTO(guard_finite(r), e, out);
-        if (r->outdir && (r->t >= next_probe * (1 - 1e-9) ||
-                          r->t >= c->solver.end_time * (1 - 1e-12))) {
+        if (r->outdir &&
+            (r->t >= next_probe * (1 - 1e-9) || r->t >= c->solver.end_time * (1 - 1e-12))) {
             FSI_CALL_GOTO(write_probes(r), e, out);
             while (next_probe <= r->t * (1 + 1e-12)) {
                 next_probe += c->output.probe_interval > 0 ? c->output.probe_interval : hlast;
@@ -651,7 +651,8 @@ fsi_err fsi_run(struct fsi_case *c, const char *outdir, long max_steps, bool qui
 {
     FSI_CHECK(c, FSI_ERR_ARG, "NULL case");
     struct run r = {.c = c, .outdir = outdir, .last_snap = -1};
-    struct progress pg = {.tty = isatty(STDOUT_FILENO), .quiet = quiet, .np = fsi_case_particles(c)};
+    struct progress pg = {
+        .tty = isatty(STDOUT_FILENO), .quiet = quiet, .np = fsi_case_particles(c)};
     fsi_err e = FSI_OK;
     if (outdir) {
         FSI_CALL_GOTO(open_output(&r), e, out);

@@ -91,8 +91,8 @@ static int cmd_check(struct fsi_case *c)
                " bonds/particle = %.1f, material = %s, E = %g Pa, nu = %g, rho0 = %g kg/m^3,"
                " c0 = %.6g m/s\n",
                k, b->name, (int)b->ps->n_owned, b->tp.dp, b->tp.h, per,
-               fsi_material_name(b->tp.mat.prm.model), b->tp.mat.prm.young,
-               b->tp.mat.prm.poisson, b->tp.mat.prm.rho0, b->tp.mat.c0);
+               fsi_material_name(b->tp.mat.prm.model), b->tp.mat.prm.young, b->tp.mat.prm.poisson,
+               b->tp.mat.prm.rho0, b->tp.mat.c0);
         bytes += fsi_particles_bytes(b->ps) + fsi_tlsph_bytes(b->tl);
     }
     const fsi_real dt = fsi_case_stable_dt(c);
@@ -237,6 +237,16 @@ int main(int argc, char **argv)
             printf(" %s %.2f s%s", fsi_timer_name(k), fsi_timer_get(k),
                    k + 1 < FSI_TIMER_COUNT ? "," : "\n");
         }
+        double per = 0;
+        for (int k = 0; k < c->n_bodies; k++) {
+            fsi_real m;
+            fsi_tlsph_bond_counts(c->bodies[k].tl, NULL, &m);
+            per += m * c->bodies[k].ps->n_owned;
+        }
+        const double np = (double)fsi_case_particles(c);
+        printf("sphfsi: neighbours (bonds) per particle %.1f, memory peak %.2f MiB = %.0f "
+               "bytes/particle\n",
+               per / np, fsi_mem_peak() / 1048576.0, (double)fsi_mem_peak() / np);
         printf("sphfsi: ParaView index: %s/%s.xdmf\n", outdir, c->output.base);
     }
 free_case:

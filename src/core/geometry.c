@@ -43,8 +43,7 @@ static bool in_polygon(const struct fsi_shape *s, const fsi_real *x, fsi_real to
     for (int i = 0, j = n - 1; i < n; j = i++) {
         fsi_real xi = s->poly[i][0], yi = s->poly[i][1];
         fsi_real xj = s->poly[j][0], yj = s->poly[j][1];
-        if (((yi > x[1]) != (yj > x[1])) &&
-            (x[0] < (xj - xi) * (x[1] - yi) / (yj - yi) + xi)) {
+        if (((yi > x[1]) != (yj > x[1])) && (x[0] < (xj - xi) * (x[1] - yi) / (yj - yi) + xi)) {
             in = !in;
         }
     }
@@ -218,12 +217,11 @@ fsi_err fsi_lattice_fill(int dim, fsi_real dp, const struct fsi_shape *shapes, i
                     continue;
                 }
                 if (cnt == cap) {
-                    fsi_real *q = fsi_realloc("lattice", buf, (size_t)cap * 2 * dim,
-                                              sizeof(fsi_real));
+                    fsi_real *q =
+                        fsi_realloc("lattice", buf, (size_t)cap * 2 * dim, sizeof(fsi_real));
                     if (!q) {
                         fsi_free(buf);
-                        FSI_CHECK(0, FSI_ERR_MEM, "cannot grow lattice to %d points",
-                                  (int)cap * 2);
+                        FSI_CHECK(0, FSI_ERR_MEM, "cannot grow lattice to %d points", (int)cap * 2);
                     }
                     buf = q;
                     cap *= 2;

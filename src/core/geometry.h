@@ -10,20 +10,20 @@
 #include "core/types.h"
 
 enum fsi_shape_kind {
-    FSI_SHAPE_BOX = 0,     /* a = lower corner, b = upper corner */
-    FSI_SHAPE_SPHERE,      /* a = centre, r0 = radius (a disc in 2D) */
-    FSI_SHAPE_CYLINDER,    /* a, b = axis end points, r0 = radius (3D); in 2D a disc at a */
-    FSI_SHAPE_RING,        /* a = centre, r0 = inner, r1 = outer radius; 3D: tube from a to b */
-    FSI_SHAPE_POLYGON,     /* 2D only: poly[0..npoly) vertices in order */
-    FSI_SHAPE_HALFSPACE,   /* regions only: (x - a) . b >= 0, b = normal */
-    FSI_SHAPE_ALL,         /* regions only: every particle */
+    FSI_SHAPE_BOX = 0,   /* a = lower corner, b = upper corner */
+    FSI_SHAPE_SPHERE,    /* a = centre, r0 = radius (a disc in 2D) */
+    FSI_SHAPE_CYLINDER,  /* a, b = axis end points, r0 = radius (3D); in 2D a disc at a */
+    FSI_SHAPE_RING,      /* a = centre, r0 = inner, r1 = outer radius; 3D: tube from a to b */
+    FSI_SHAPE_POLYGON,   /* 2D only: poly[0..npoly) vertices in order */
+    FSI_SHAPE_HALFSPACE, /* regions only: (x - a) . b >= 0, b = normal */
+    FSI_SHAPE_ALL,       /* regions only: every particle */
 };
 
 #define FSI_POLY_MAX 64
 
 struct fsi_shape {
-    int kind;                /* enum fsi_shape_kind */
-    bool subtract;           /* remove points inside (body generation) */
+    int kind;      /* enum fsi_shape_kind */
+    bool subtract; /* remove points inside (body generation) */
     fsi_real a[FSI_MAXDIM], b[FSI_MAXDIM];
     fsi_real r0, r1;
     int npoly;

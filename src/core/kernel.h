@@ -93,7 +93,8 @@ static inline fsi_real fsi_kernel_w(const struct fsi_kernel *k, fsi_real r)
 static inline fsi_real fsi_kernel_dwdr(const struct fsi_kernel *k, fsi_real r)
 {
     fsi_real q = r / k->h;
-    return k->norm / k->h * (k->kind == FSI_KERNEL_CUBIC ? fsi_cubic_dwdq(q) : fsi_wendland_dwdq(q));
+    return k->norm / k->h *
+           (k->kind == FSI_KERNEL_CUBIC ? fsi_cubic_dwdq(q) : fsi_wendland_dwdq(q));
 }
 
 /** Support radius [m]. */

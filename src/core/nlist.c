@@ -61,8 +61,7 @@ fsi_err fsi_cellgrid_build(struct fsi_cellgrid *g, int dim, const fsi_real *x, f
     for (fsi_idx i = 0; i < n; i++) {
         for (int d = 0; d < dim; d++) {
             fsi_real v = x[i * dim + d];
-            FSI_CHECK(isfinite(v), FSI_ERR_NUMERIC, "point %d has a non-finite coordinate",
-                      (int)i);
+            FSI_CHECK(isfinite(v), FSI_ERR_NUMERIC, "point %d has a non-finite coordinate", (int)i);
             lo[d] = v < lo[d] ? v : lo[d];
             hi[d] = v > hi[d] ? v : hi[d];
         }
@@ -177,7 +176,9 @@ fsi_err fsi_nlist_build(struct fsi_nlist *nl, const struct fsi_cellgrid *g, cons
                 }
             }
         }
-        qsort(nl->nbr + first, (size_t)(k - first), sizeof(fsi_idx), cmp_idx);
+        if (k > first) {
+            qsort(nl->nbr + first, (size_t)(k - first), sizeof(fsi_idx), cmp_idx);
+        }
         nl->offset[i + 1] = k;
     }
     return FSI_OK;

@@ -109,10 +109,9 @@ fsi_err fsi_particles_reserve(struct fsi_particles *ps, fsi_idx capacity)
     }
     for (int k = 0; k < ps->n_fields; k++) {
         struct fsi_field *f = &ps->fields[k];
-        void *p = fsi_realloc(f->name, f->data, (size_t)capacity * (size_t)f->ncomp,
-                              type_size(f->type));
-        FSI_CHECK(p, FSI_ERR_MEM, "cannot grow field '%s' to %d particles", f->name,
-                  (int)capacity);
+        void *p =
+            fsi_realloc(f->name, f->data, (size_t)capacity * (size_t)f->ncomp, type_size(f->type));
+        FSI_CHECK(p, FSI_ERR_MEM, "cannot grow field '%s' to %d particles", f->name, (int)capacity);
         f->data = p;
     }
     ps->capacity = capacity;

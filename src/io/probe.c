@@ -15,8 +15,8 @@ struct fsi_probe_file {
     char path[4096];
 };
 
-fsi_err fsi_probe_file_open(const char *outdir, const char *name, int ncol,
-                            const char *const *cols, fsi_probe_file **out)
+fsi_err fsi_probe_file_open(const char *outdir, const char *name, int ncol, const char *const *cols,
+                            fsi_probe_file **out)
 {
     FSI_CHECK(outdir && name && out && ncol >= 0, FSI_ERR_ARG, "bad arguments");
     char dir[2048];

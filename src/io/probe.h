@@ -9,8 +9,8 @@
 typedef struct fsi_probe_file fsi_probe_file;
 
 /** Create OUT/probes/<name>.csv with columns t, cols[0..ncol). */
-fsi_err fsi_probe_file_open(const char *outdir, const char *name, int ncol,
-                            const char *const *cols, fsi_probe_file **out);
+fsi_err fsi_probe_file_open(const char *outdir, const char *name, int ncol, const char *const *cols,
+                            fsi_probe_file **out);
 /** Append one row: t then ncol values (printed with 17 significant digits). */
 fsi_err fsi_probe_file_row(fsi_probe_file *f, fsi_real t, const fsi_real *vals);
 /** Close; NULL-safe; sets *f = NULL. */

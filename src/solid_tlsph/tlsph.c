@@ -37,6 +37,7 @@ static struct tlsph_view view_of(fsi_tlsph *t)
         .F = fsi_particles_real(ps, t->f_F),
         .P = fsi_particles_real(ps, t->f_P),
         .B = t->B,
+        .failed = t->failed,
         .acc = fsi_particles_real(ps, t->f_acc),
         .hist = t->prm.mat.prm.model == FSI_MAT_J2 ? fsi_particles_real(ps, t->f_hist) : NULL,
         .fext = fsi_particles_real(ps, t->f_fext),
@@ -158,7 +159,9 @@ fsi_err fsi_tlsph_create(const struct fsi_tlsph_params *prm, struct fsi_particle
     }
     t->L = fsi_malloc("tlsph scratch", (size_t)ps->capacity * dd, sizeof(fsi_real));
     t->B = fsi_malloc("tlsph scratch", (size_t)ps->capacity * dd, sizeof(fsi_real));
-    FSI_CHECK_GOTO(t->L && t->B, e, FSI_ERR_MEM, fail, "cannot allocate TLSPH scratch");
+    t->failed = fsi_malloc("tlsph scratch", (size_t)ps->capacity, 1);
+    FSI_CHECK_GOTO(t->L && t->B && t->failed, e, FSI_ERR_MEM, fail,
+                   "cannot allocate TLSPH scratch");
     FSI_CALL_GOTO(build_bonds(t), e, fail);
     struct tlsph_view w = view_of(t);
     if (dim == 2) {
@@ -190,6 +193,7 @@ void fsi_tlsph_destroy(fsi_tlsph **tp)
     fsi_free(b->n_init);
     fsi_free(t->L);
     fsi_free(t->B);
+    fsi_free(t->failed);
     fsi_free(t);
     *tp = NULL;
 }
@@ -272,7 +276,11 @@ fsi_err fsi_tlsph_compute_output(fsi_tlsph *t)
         }
         /* re-evaluate on a copy of the history so output never advances plasticity */
         memcpy(h7, hist + (size_t)i * FSI_MAT_NHIST, sizeof h7);
-        fsi_material_pk1(&t->prm.mat, F3, h7, P3);
+        if (tlsph_failed(&t->bonds, i, dim, F3)) {
+            memset(P3, 0, sizeof P3); /* stress-free, as in the stress stage */
+        } else {
+            fsi_material_pk1(&t->prm.mat, F3, h7, P3);
+        }
         fsi_real FS[9];
         fsi_mat_mul(3, F3, t->prm.S0, FS);
         for (int k = 0; k < 9; k++) {
@@ -342,6 +350,9 @@ void fsi_tlsph_compute_energy(const fsi_tlsph *t, struct fsi_tlsph_energy *e)
             for (int c = 0; c < dim; c++) {
                 F3[r * 3 + c] = F[(size_t)i * dd + r * dim + c];
             }
+        }
+        if (tlsph_failed(&t->bonds, i, dim, F3)) {
+            continue; /* failed material stores no energy */
         }
         es += vol[i] * fsi_material_energy(&t->prm.mat, F3, hist + (size_t)i * FSI_MAT_NHIST);
         /* the initial stress adds S0 : E to the stored energy (its derivative is F S0) */

@@ -68,17 +68,17 @@ void fsi_tlsph_bond_counts(const fsi_tlsph *t, int64_t *n_pairs, fsi_real *mean_
 size_t fsi_tlsph_bytes(const fsi_tlsph *t);
 
 /* Field names registered by fsi_tlsph_create (besides the core ones). */
-#define FSI_TLSPH_F_REF "reference"         /* X, dim */
-#define FSI_TLSPH_F_ACC "acceleration"      /* dim */
-#define FSI_TLSPH_F_FEXT "fext"             /* external force, dim */
-#define FSI_TLSPH_F_VOL "volume0"           /* V0 */
-#define FSI_TLSPH_F_DEFGRAD "defgrad"       /* F, dim*dim */
-#define FSI_TLSPH_F_PK1 "pk1"               /* P in-plane, dim*dim */
-#define FSI_TLSPH_F_HIST "plastic_history"  /* FSI_MAT_NHIST */
-#define FSI_TLSPH_F_DISP "displacement"     /* dim, output */
-#define FSI_TLSPH_F_STRESS "stress"         /* Cauchy 3x3, output */
-#define FSI_TLSPH_F_VM "von_mises"          /* output */
-#define FSI_TLSPH_F_RHO "density"           /* output */
-#define FSI_TLSPH_F_DAMAGE "damage"         /* output */
+#define FSI_TLSPH_F_REF "reference"        /* X, dim */
+#define FSI_TLSPH_F_ACC "acceleration"     /* dim */
+#define FSI_TLSPH_F_FEXT "fext"            /* external force, dim */
+#define FSI_TLSPH_F_VOL "volume0"          /* V0 */
+#define FSI_TLSPH_F_DEFGRAD "defgrad"      /* F, dim*dim */
+#define FSI_TLSPH_F_PK1 "pk1"              /* P in-plane, dim*dim */
+#define FSI_TLSPH_F_HIST "plastic_history" /* FSI_MAT_NHIST */
+#define FSI_TLSPH_F_DISP "displacement"    /* dim, output */
+#define FSI_TLSPH_F_STRESS "stress"        /* Cauchy 3x3, output */
+#define FSI_TLSPH_F_VM "von_mises"         /* output */
+#define FSI_TLSPH_F_RHO "density"          /* output */
+#define FSI_TLSPH_F_DAMAGE "damage"        /* output */
 
 #endif /* FSI_TLSPH_H */

@@ -3,6 +3,8 @@
  * the per-dimension stage functions (tlsph_stages.h compiled once per dimension). */
 #ifndef FSI_TLSPH_IMPL_H
 #define FSI_TLSPH_IMPL_H
+#include <math.h>
+
 #include "solid_tlsph/tlsph.h"
 
 /* Reference bonds, CSR over owned particles (j: local index, ghosts allowed). */
@@ -22,6 +24,7 @@ struct tlsph_view {
     fsi_idx n;
     const fsi_real *X, *x, *v, *m, *vol;
     fsi_real *L, *F, *P, *B, *acc, *hist;
+    uint8_t *failed; /* [n] set by the stress stage: 1 if the particle carries no stress */
     const fsi_real *fext;
     struct tlsph_bonds *b;
     const struct fsi_tlsph_params *prm;
@@ -33,10 +36,28 @@ struct fsi_tlsph {
     struct fsi_particles *ps;
     struct tlsph_bonds bonds;
     fsi_real *L, *B; /* per particle dim*dim: correction and P L */
+    uint8_t *failed; /* per particle: failed material (see tlsph_failed) */
     int f_ref, f_acc, f_fext, f_vol, f_F, f_P, f_hist, f_disp, f_stress, f_vm, f_rho, f_dmg;
     struct fsi_tlsph_stats stats;
     fsi_real hg_energy; /* last hourglass energy estimate */
 };
+
+/* A particle that lost bonds fails (carries no stress, stores no energy) when too few bonds are
+ * left to define a gradient or its remaining bonds give an inverted F (F3: 3x3 completion). */
+static inline bool tlsph_failed(const struct tlsph_bonds *b, fsi_idx i, int dim,
+                                const fsi_real F3[9])
+{
+    if (b->n_intact[i] >= b->n_init[i]) {
+        return false;
+    }
+    if (b->n_intact[i] <= dim) {
+        return true;
+    }
+    const fsi_real J = F3[0] * (F3[4] * F3[8] - F3[5] * F3[7]) -
+                       F3[1] * (F3[3] * F3[8] - F3[5] * F3[6]) +
+                       F3[2] * (F3[3] * F3[7] - F3[4] * F3[6]);
+    return !(J > 0 && isfinite(J));
+}
 
 void tlsph_correction_2d(struct tlsph_view *w, const uint8_t *which);
 void tlsph_correction_3d(struct tlsph_view *w, const uint8_t *which);

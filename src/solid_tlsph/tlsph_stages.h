@@ -121,21 +121,15 @@ void TL_FN(tlsph_stress)(struct tlsph_view *w, struct fsi_tlsph_stats *st)
             }
         }
         fsi_real *hist = w->hist ? w->hist + (size_t)i * FSI_MAT_NHIST : NULL;
-        const bool damaged = w->b->n_intact[i] < w->b->n_init[i];
         fsi_real *P = w->P + (size_t)i * DD;
-        if (damaged && w->b->n_intact[i] <= D) {
-            /* too few bonds left to define a gradient: failed material carries no stress */
+        w->failed[i] = tlsph_failed(w->b, i, D, F3);
+        if (w->failed[i]) {
+            /* too few bonds left, or inverted crack-face bonds: failed, stress-free */
             memset(P, 0, sizeof(fsi_real) * DD);
             memset(w->B + (size_t)i * DD, 0, sizeof(fsi_real) * DD);
             continue;
         }
         if (fsi_material_pk1(mat, F3, hist, P3) != 0) {
-            if (damaged) {
-                /* a crack-face particle whose remaining bonds invert: failed, stress-free */
-                memset(P, 0, sizeof(fsi_real) * DD);
-                memset(w->B + (size_t)i * DD, 0, sizeof(fsi_real) * DD);
-                continue;
-            }
             if (bad++ == 0) {
                 first_bad = i;
             }
@@ -209,12 +203,15 @@ fsi_real TL_FN(tlsph_forces)(struct tlsph_view *w)
                 continue;
             }
             fsi_real fc = 0; /* central force on i along e_ij = dx / r, per V0_i */
-            if (hg > 0) {
+            const bool oki = !w->failed[i], okj = !w->failed[j];
+            if (hg > 0 && (oki || okj)) {
+                /* predict the bond from the healthy ends only (symmetric in i, j) */
+                const fsi_real *Fa = oki ? Fi : Fj, *Fb = okj ? Fj : Fi;
                 fsi_real eps = 0;
                 for (int d = 0; d < D; d++) {
                     fsi_real pred = 0;
                     for (int c = 0; c < D; c++) {
-                        pred += 0.5 * (Fi[d * D + c] + Fj[d * D + c]) * dX[c];
+                        pred += 0.5 * (Fa[d * D + c] + Fb[d * D + c]) * dX[c];
                     }
                     eps += (pred - dx[d]) * dx[d];
                 }

@@ -9,4 +9,5 @@ while [ $# -gt 0 ] && [ "$1" != "--" ]; do run_args+=("$1"); shift; done
 [ $# -gt 0 ] && shift
 rm -rf "$out"
 "$sphfsi" run "$deck" --out "$out" --quiet "${run_args[@]}"
+export FSI_SPHFSI="$sphfsi" FSI_DECK="$deck"
 exec "${FSI_PYTHON:-/usr/bin/python3}" "$check" "$out" "$@"

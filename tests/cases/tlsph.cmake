@@ -6,3 +6,6 @@ fsi_add_case_test(free_body DECK cases/free_body/free_body.yml CHECK check_free_
 fsi_add_case_test(perturbed_bar_tension DECK cases/perturbed_bar/perturbed_bar.yml
   CHECK check_perturbed_bar.py SET output.snapshot_interval=0)
 fsi_add_case_test(notched_strip DECK cases/notched_strip/notched_strip.yml CHECK check_notched_strip.py)
+fsi_add_case_test(cantilever_3d DECK cases/cantilever_3d/cantilever_3d.yml CHECK check_cantilever_3d.py
+  SET bodies.0.spacing=0.025 output.snapshot_interval=0 ARGS --refine 0.0166666667 0.0125
+  LABELS slow)

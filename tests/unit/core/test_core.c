@@ -149,7 +149,8 @@ static void test_nlist_bruteforce(void **state)
                 for (fsi_idx j = 0; j < nb; j++) {
                     double r2 = 0;
                     for (int d = 0; d < dim; d++) {
-                        r2 += (q[i * dim + d] - xb[j * dim + d]) * (q[i * dim + d] - xb[j * dim + d]);
+                        r2 +=
+                            (q[i * dim + d] - xb[j * dim + d]) * (q[i * dim + d] - xb[j * dim + d]);
                     }
                     if (r2 < rc * rc && !(self && i == j)) {
                         ref[m++] = j;
@@ -248,8 +249,8 @@ static void test_geometry(void **state)
     assert_true(fabs(n - area) / area < 1e-2);
     fsi_free(x);
     /* polygon triangle, and a box with a subtracted notch */
-    struct fsi_shape tri = {.kind = FSI_SHAPE_POLYGON, .npoly = 3,
-                            .poly = {{0, 0}, {1, 0}, {0, 1}}};
+    struct fsi_shape tri = {
+        .kind = FSI_SHAPE_POLYGON, .npoly = 3, .poly = {{0, 0}, {1, 0}, {0, 1}}};
     assert_int_equal(fsi_lattice_fill(2, 0.01, &tri, 1, NULL, &x, &n), FSI_OK);
     assert_true(fabs(n - 5000.0) / 5000.0 < 2e-2);
     fsi_free(x);

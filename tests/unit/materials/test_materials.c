@@ -204,8 +204,8 @@ static void test_init_rejects(void **state)
     };
     for (size_t c = 0; c < sizeof cases / sizeof cases[0]; c++) {
         const struct bad_case *b = &cases[c];
-        struct fsi_material_params prm = {b->model, b->rho0, b->young, b->poisson, b->yield,
-                                          b->hardening};
+        struct fsi_material_params prm = {b->model,   b->rho0,  b->young,
+                                          b->poisson, b->yield, b->hardening};
         struct fsi_material mat;
         fsi_err_clear();
         const fsi_err e = fsi_material_init(&prm, &mat);
@@ -246,9 +246,9 @@ static void test_invalid_deformation(void **state)
 {
     (void)state;
     double bad[5][9];
-    diag(-1, 1, 1, bad[0]);                         /* reflection, det -1 */
-    memset(bad[1], 0, sizeof bad[1]);               /* collapsed */
-    diag(1, 1, 0, bad[2]);                          /* flattened, det 0 */
+    diag(-1, 1, 1, bad[0]);           /* reflection, det -1 */
+    memset(bad[1], 0, sizeof bad[1]); /* collapsed */
+    diag(1, 1, 0, bad[2]);            /* flattened, det 0 */
     memcpy(bad[3], I9, sizeof bad[3]);
     bad[3][5] = NAN;
     memcpy(bad[4], I9, sizeof bad[4]);
