@@ -13,14 +13,14 @@ output:
   probe_interval: 1.0e-5
 bodies:
   - name: bar
-    spacing: 0.025
+    spacing: 0.01
     h_factor: 1.3
     material: {model: svk, density: 7800, young: 2.0e11, poisson: 0.3}
     geometry:
       - box: {min: [0, 0, 0], max: [1.0, 0.1, 0.1]}
     regions:
-      roller: {box: {min: [-1, -1, -1], max: [0.025, 1, 1]}}
-      end: {box: {min: [0.975, -1, -1], max: [2, 1, 1]}}
+      roller: {box: {min: [-1, -1, -1], max: [0.01, 1, 1]}}   # one layer: x = dp/2
+      end: {box: {min: [0.99, -1, -1], max: [2, 1, 1]}}      # one layer: x = L - dp/2
     constraints:
       - {region: roller, fixed: [1, 0, 0]}
     loads:

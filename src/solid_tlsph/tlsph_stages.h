@@ -41,7 +41,7 @@ void TL_FN(tlsph_correction)(struct tlsph_view *w, const uint8_t *which)
         fsi_real det = fsi_mat_det(D, M);
         /* a well-posed M is close to -I: demand |det| well above round-off of its scale */
         fsi_real scale = pow(fabs(tr) / D, D);
-        if (tr < 0 && fabs(det) > 1e-3 * scale && fsi_mat_inv(D, M, L) != 0) {
+        if (tr < 0 && fabs(det) > 0.05 * scale && fsi_mat_inv(D, M, L) != 0) {
             continue;
         }
         fsi_mat_identity(D, L);

@@ -32,6 +32,11 @@ for fn in snaps:
     if first is None and np.any(dmg > 0):
         first = (X[dmg > 0], fn)
     last = (X, dmg)
+with h5py.File(snaps[-1], "r") as f:
+    speed = np.linalg.norm(f["strip/velocity"][:], axis=1)
+    det = f["strip/damage"][:] >= 1
+print(f"info: {det.sum()} fully detached particles, fastest {speed[det].max() if det.any() else 0:.3g} m/s "
+      f"(intact material: {speed[~det].max():.3g} m/s)")
 Xd, fn = first
 r0 = np.max(np.hypot(Xd[:, 0] - xn, Xd[:, 1] - yt)) / dp
 cl.check("first damage: max distance from the notch tip [dp]", r0, r0 <= 5, "<= 5")
