@@ -70,14 +70,17 @@ void TL_FN(tlsph_defgrad)(struct tlsph_view *w, struct fsi_tlsph_stats *st)
                 continue;
             }
             const fsi_idx j = b->j[k];
-            fsi_real dx[D], r2 = 0, R2 = 0;
+            fsi_real dx[D];
             for (int d = 0; d < D; d++) {
                 dx[d] = w->x[(size_t)j * D + d] - xi[d];
-                fsi_real dX = w->X[(size_t)j * D + d] - Xi[d];
-                r2 += dx[d] * dx[d];
-                R2 += dX * dX;
             }
             if (crit > 0) {
+                fsi_real r2 = 0, R2 = 0;
+                for (int d = 0; d < D; d++) {
+                    fsi_real dX = w->X[(size_t)j * D + d] - Xi[d];
+                    r2 += dx[d] * dx[d];
+                    R2 += dX * dX;
+                }
                 fsi_real s = sqrt(r2 / R2) - 1.0;
                 if (s > crit) {
                     b->broken[k] = 1;
