@@ -328,6 +328,10 @@ static fsi_err read_body(struct fsi_case *c, fsi_params *p, const fsi_pnode *nod
     FSI_CALL(fsi_params_real_opt(p, frac, "critical_stretch", 0.0, &tp->crit_stretch));
     FSI_CALL(fsi_params_require(p, frac, "critical_stretch", tp->crit_stretch >= 0,
                                 "must be >= 0 (0 = no fracture)"));
+    FSI_CALL(fsi_params_bool_opt(p, node, "stress_points", false, &tp->stress_points));
+    FSI_CALL(fsi_params_require(p, node, "stress_points",
+                                !(tp->stress_points && tp->crit_stretch > 0),
+                                "stress points cannot be combined with fracture yet"));
 
     /* geometry */
     const fsi_pnode *geo;

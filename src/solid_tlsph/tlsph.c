@@ -20,6 +20,8 @@ static fsi_err check_params(const struct fsi_tlsph_params *p)
     FSI_CHECK(p->hourglass >= 0 && p->av_alpha >= 0 && p->av_beta >= 0, FSI_ERR_ARG,
               "hourglass and viscosity coefficients must be >= 0");
     FSI_CHECK(p->mat.c0 > 0, FSI_ERR_ARG, "material not initialised");
+    FSI_CHECK(!(p->stress_points && p->crit_stretch > 0), FSI_ERR_ARG,
+              "stress points and fracture cannot be combined (stress-point bonds do not break)");
     return FSI_OK;
 }
 
@@ -42,6 +44,7 @@ static struct tlsph_view view_of(fsi_tlsph *t)
         .hist = t->prm.mat.prm.model == FSI_MAT_J2 ? fsi_particles_real(ps, t->f_hist) : NULL,
         .fext = fsi_particles_real(ps, t->f_fext),
         .b = &t->bonds,
+        .sp = t->spoints.n > 0 ? &t->spoints : NULL,
         .prm = &t->prm,
         .c0 = t->prm.mat.c0,
     };
@@ -100,6 +103,177 @@ out:
     fsi_nlist_finalize(&nl);
     fsi_cellgrid_finalize(&grid);
     return e;
+}
+
+/* Stress points at the centres of the lattice cells whose 2^dim corners are all particles, their
+ * reference weights G_sj, the transpose lists and the particle quadrature fractions q_i (see
+ * tlsph_impl.h). */
+static fsi_err build_spoints(fsi_tlsph *t)
+{
+    struct fsi_particles *ps = t->ps;
+    struct tlsph_spoints *sp = &t->spoints;
+    const int dim = ps->dim, dd = dim * dim, ncorner = dim == 2 ? 4 : 8;
+    const fsi_idx n = ps->n_owned;
+    const fsi_real dp = t->prm.dp;
+    const fsi_real *X = fsi_particles_real(ps, t->f_ref);
+    const fsi_real *vol = fsi_particles_real(ps, t->f_vol);
+    struct fsi_kernel ker = fsi_kernel_make(t->prm.kernel, dim, t->prm.h);
+    const fsi_real rc = fsi_kernel_support(&ker);
+    struct fsi_cellgrid grid = {0};
+    struct fsi_nlist nl = {0};
+    fsi_real *cand = fsi_malloc("tlsph stress points", (size_t)n * dim, sizeof(fsi_real));
+    fsi_idx *corners = fsi_malloc("tlsph stress points", (size_t)n, sizeof(fsi_idx));
+    fsi_err e = FSI_OK;
+    FSI_CHECK_GOTO(cand && corners, e, FSI_ERR_MEM, out, "cannot allocate stress points");
+    for (fsi_idx i = 0; i < (fsi_idx)n * dim; i++) {
+        cand[i] = X[i] + 0.5 * dp;
+    }
+    /* a cell centre is 0.5 sqrt(dim) dp from its corners and >= 1.5 dp from other lattice
+     * points: the neighbours within 0.9 dp are exactly the corners present */
+    FSI_CALL_GOTO(fsi_cellgrid_build(&grid, dim, X, n, rc), e, out);
+    FSI_CALL_GOTO(fsi_nlist_build(&nl, &grid, cand, n, X, 0.9 * dp, false), e, out);
+    sp->n = 0;
+    for (fsi_idx i = 0; i < n; i++) {
+        if (nl.offset[i + 1] - nl.offset[i] == ncorner) {
+            for (int d = 0; d < dim; d++) {
+                cand[(size_t)sp->n * dim + d] = cand[(size_t)i * dim + d];
+            }
+            for (fsi_idx k = nl.offset[i]; k < nl.offset[i + 1]; k++) {
+                corners[nl.nbr[k]]++;
+            }
+            sp->n++;
+        }
+    }
+    FSI_CHECK_GOTO(sp->n > 0, e, FSI_ERR_ARG, out,
+                   "the body has no full lattice cell: no stress point can be placed");
+    sp->X = fsi_malloc("tlsph stress points", (size_t)sp->n * dim, sizeof(fsi_real));
+    sp->q = fsi_malloc("tlsph stress points", (size_t)ps->capacity, sizeof(fsi_real));
+    FSI_CHECK_GOTO(sp->X && sp->q, e, FSI_ERR_MEM, out, "cannot allocate stress points");
+    memcpy(sp->X, cand, sizeof(fsi_real) * (size_t)sp->n * dim);
+    sp->vol = TLSPH_SP_ALPHA * (dim == 2 ? dp * dp : dp * dp * dp);
+    for (fsi_idx i = 0; i < n; i++) {
+        sp->q[i] = 1.0 - TLSPH_SP_ALPHA * (fsi_real)corners[i] / ncorner;
+    }
+    /* support lists of the points and their weights */
+    FSI_CALL_GOTO(fsi_nlist_build(&nl, &grid, sp->X, sp->n, X, rc, false), e, out);
+    const fsi_idx nb = nl.offset[sp->n];
+    sp->off = fsi_malloc("tlsph stress points", (size_t)sp->n + 1, sizeof(fsi_idx));
+    sp->j = fsi_malloc("tlsph stress points", (size_t)nb, sizeof(fsi_idx));
+    sp->G = fsi_malloc("tlsph stress points", (size_t)nb * dim, sizeof(fsi_real));
+    sp->F = fsi_malloc("tlsph stress points", (size_t)sp->n * dd, sizeof(fsi_real));
+    sp->P = fsi_malloc("tlsph stress points", (size_t)sp->n * dd, sizeof(fsi_real));
+    sp->hist = fsi_malloc("tlsph stress points", (size_t)sp->n * FSI_MAT_NHIST, sizeof(fsi_real));
+    sp->toff = fsi_malloc("tlsph stress points", (size_t)n + 1, sizeof(fsi_idx));
+    sp->tk = fsi_malloc("tlsph stress points", (size_t)nb, sizeof(fsi_idx));
+    sp->ts = fsi_malloc("tlsph stress points", (size_t)nb, sizeof(fsi_idx));
+    FSI_CHECK_GOTO(sp->off && sp->j && sp->G && sp->F && sp->P && sp->hist && sp->toff && sp->tk &&
+                       sp->ts,
+                   e, FSI_ERR_MEM, out, "cannot allocate %d stress-point bonds", (int)nb);
+    for (fsi_idx s = 0; s <= sp->n; s++) {
+        sp->off[s] = nl.offset[s];
+    }
+    for (fsi_idx s = 0; s < sp->n; s++) {
+        const fsi_real *Xs = sp->X + (size_t)s * dim;
+        fsi_real wsum = 0, Xt[FSI_MAXDIM] = {0, 0, 0};
+        for (fsi_idx k = nl.offset[s]; k < nl.offset[s + 1]; k++) {
+            const fsi_idx j = nl.nbr[k];
+            fsi_real r2 = 0;
+            for (int d = 0; d < dim; d++) {
+                fsi_real R = X[(size_t)j * dim + d] - Xs[d];
+                r2 += R * R;
+            }
+            const fsi_real w = vol[j] * fsi_kernel_w(&ker, sqrt(r2));
+            wsum += w;
+            for (int d = 0; d < dim; d++) {
+                Xt[d] += w * X[(size_t)j * dim + d];
+            }
+        }
+        for (int d = 0; d < dim; d++) {
+            Xt[d] /= wsum;
+        }
+        fsi_real M[9] = {0}, L[9], c[FSI_MAXDIM] = {0, 0, 0};
+        for (fsi_idx k = nl.offset[s]; k < nl.offset[s + 1]; k++) {
+            const fsi_idx j = nl.nbr[k];
+            fsi_real R[FSI_MAXDIM], r2 = 0;
+            for (int d = 0; d < dim; d++) {
+                R[d] = X[(size_t)j * dim + d] - Xs[d];
+                r2 += R[d] * R[d];
+            }
+            const fsi_real r = sqrt(r2);
+            const fsi_real dw = r > 0 ? fsi_kernel_dwdr(&ker, r) / r : 0;
+            sp->j[k] = j;
+            for (int a = 0; a < dim; a++) {
+                const fsi_real g = dw * R[a];
+                sp->G[(size_t)k * dim + a] = g; /* g_sj for now */
+                for (int b = 0; b < dim; b++) {
+                    M[a * dim + b] += vol[j] * g * (X[(size_t)j * dim + b] - Xt[b]);
+                }
+            }
+        }
+        FSI_CHECK_GOTO(fsi_mat_inv(dim, M, L) != 0, e, FSI_ERR_NUMERIC, out,
+                       "stress point %d: singular moment matrix", (int)s);
+        for (fsi_idx k = nl.offset[s]; k < nl.offset[s + 1]; k++) {
+            fsi_real Lg[FSI_MAXDIM];
+            fsi_mat_vec(dim, L, sp->G + (size_t)k * dim, Lg);
+            for (int a = 0; a < dim; a++) {
+                sp->G[(size_t)k * dim + a] = vol[sp->j[k]] * Lg[a];
+                c[a] += sp->G[(size_t)k * dim + a];
+            }
+        }
+        for (fsi_idx k = nl.offset[s]; k < nl.offset[s + 1]; k++) {
+            const fsi_idx j = sp->j[k];
+            fsi_real r2 = 0;
+            for (int d = 0; d < dim; d++) {
+                fsi_real R = X[(size_t)j * dim + d] - Xs[d];
+                r2 += R * R;
+            }
+            const fsi_real phi = vol[j] * fsi_kernel_w(&ker, sqrt(r2)) / wsum;
+            for (int a = 0; a < dim; a++) {
+                sp->G[(size_t)k * dim + a] -= phi * c[a];
+            }
+        }
+    }
+    /* transpose: for each particle the slots that reference it */
+    memset(sp->toff, 0, sizeof(fsi_idx) * ((size_t)n + 1));
+    for (fsi_idx k = 0; k < nb; k++) {
+        sp->toff[sp->j[k] + 1]++;
+    }
+    for (fsi_idx i = 0; i < n; i++) {
+        sp->toff[i + 1] += sp->toff[i];
+    }
+    for (fsi_idx s = 0; s < sp->n; s++) {
+        for (fsi_idx k = sp->off[s]; k < sp->off[s + 1]; k++) {
+            const fsi_idx slot = sp->toff[sp->j[k]]++;
+            sp->tk[slot] = k;
+            sp->ts[slot] = s;
+        }
+    }
+    for (fsi_idx i = n; i > 0; i--) {
+        sp->toff[i] = sp->toff[i - 1];
+    }
+    sp->toff[0] = 0;
+out:
+    fsi_free(cand);
+    fsi_free(corners);
+    fsi_nlist_finalize(&nl);
+    fsi_cellgrid_finalize(&grid);
+    return e;
+}
+
+static void free_spoints(struct tlsph_spoints *sp)
+{
+    fsi_free(sp->X);
+    fsi_free(sp->q);
+    fsi_free(sp->off);
+    fsi_free(sp->j);
+    fsi_free(sp->G);
+    fsi_free(sp->F);
+    fsi_free(sp->P);
+    fsi_free(sp->hist);
+    fsi_free(sp->toff);
+    fsi_free(sp->tk);
+    fsi_free(sp->ts);
+    memset(sp, 0, sizeof(*sp));
 }
 
 fsi_err fsi_tlsph_create(const struct fsi_tlsph_params *prm, struct fsi_particles *ps,
@@ -163,6 +337,9 @@ fsi_err fsi_tlsph_create(const struct fsi_tlsph_params *prm, struct fsi_particle
     FSI_CHECK_GOTO(t->L && t->B && t->failed, e, FSI_ERR_MEM, fail,
                    "cannot allocate TLSPH scratch");
     FSI_CALL_GOTO(build_bonds(t), e, fail);
+    if (prm->stress_points) {
+        FSI_CALL_GOTO(build_spoints(t), e, fail);
+    }
     struct tlsph_view w = view_of(t);
     if (dim == 2) {
         tlsph_correction_2d(&w, NULL);
@@ -191,6 +368,7 @@ void fsi_tlsph_destroy(fsi_tlsph **tp)
     fsi_free(b->broken);
     fsi_free(b->n_intact);
     fsi_free(b->n_init);
+    free_spoints(&t->spoints);
     fsi_free(t->L);
     fsi_free(t->B);
     fsi_free(t->failed);
@@ -235,6 +413,13 @@ fsi_err fsi_tlsph_compute_stress(fsi_tlsph *t)
     } else {
         tlsph_stress_3d(&w, &t->stats);
     }
+    if (w.sp) {
+        if (dim == 2) {
+            tlsph_sp_stress_2d(&w, &t->stats);
+        } else {
+            tlsph_sp_stress_3d(&w, &t->stats);
+        }
+    }
     FSI_CHECK(t->stats.n_bad_det == 0, FSI_ERR_NUMERIC,
               "%d particle(s) with det F <= 0 or non-finite F, first at local index %d",
               (int)t->stats.n_bad_det, (int)t->stats.first_bad);
@@ -246,6 +431,13 @@ fsi_err fsi_tlsph_compute_accel(fsi_tlsph *t)
     FSI_CHECK(t, FSI_ERR_ARG, "NULL model");
     struct tlsph_view w = view_of(t);
     t->hg_energy = t->ps->dim == 2 ? tlsph_forces_2d(&w) : tlsph_forces_3d(&w);
+    if (w.sp) {
+        if (t->ps->dim == 2) {
+            tlsph_sp_forces_2d(&w);
+        } else {
+            tlsph_sp_forces_3d(&w);
+        }
+    }
     return FSI_OK;
 }
 
@@ -329,6 +521,24 @@ const struct fsi_tlsph_stats *fsi_tlsph_get_stats(const fsi_tlsph *t)
     return &t->stats;
 }
 
+/* Stored energy density at one quadrature point: the material's plus S0 : E for the initial
+ * stress (its derivative is F S0). */
+static fsi_real point_energy(const fsi_tlsph *t, const fsi_real F3[9], const fsi_real *hist)
+{
+    fsi_real w = fsi_material_energy(&t->prm.mat, F3, hist);
+    fsi_real C[9];
+    fsi_mat_tmul(3, F3, F3, C);
+    for (int k = 0; k < 9; k++) {
+        w += t->prm.S0[k] * 0.5 * (C[k] - (k % 4 == 0));
+    }
+    return w;
+}
+
+fsi_idx fsi_tlsph_stress_point_count(const fsi_tlsph *t)
+{
+    return t->spoints.n;
+}
+
 void fsi_tlsph_compute_energy(const fsi_tlsph *t, struct fsi_tlsph_energy *e)
 {
     const struct fsi_particles *ps = t->ps;
@@ -354,15 +564,18 @@ void fsi_tlsph_compute_energy(const fsi_tlsph *t, struct fsi_tlsph_energy *e)
         if (tlsph_failed(&t->bonds, i, dim, F3)) {
             continue; /* failed material stores no energy */
         }
-        es += vol[i] * fsi_material_energy(&t->prm.mat, F3, hist + (size_t)i * FSI_MAT_NHIST);
-        /* the initial stress adds S0 : E to the stored energy (its derivative is F S0) */
-        fsi_real C[9];
-        fsi_mat_tmul(3, F3, F3, C);
-        fsi_real s0e = 0;
-        for (int k = 0; k < 9; k++) {
-            s0e += t->prm.S0[k] * 0.5 * (C[k] - (k % 4 == 0));
+        const fsi_real q = t->spoints.n > 0 ? t->spoints.q[i] : 1.0;
+        es += q * vol[i] * point_energy(t, F3, hist + (size_t)i * FSI_MAT_NHIST);
+    }
+    const struct tlsph_spoints *sp = &t->spoints;
+    for (fsi_idx q = 0; q < sp->n; q++) {
+        fsi_real F3[9] = {0, 0, 0, 0, 0, 0, 0, 0, 1};
+        for (int r = 0; r < dim; r++) {
+            for (int c = 0; c < dim; c++) {
+                F3[r * 3 + c] = sp->F[(size_t)q * dd + r * dim + c];
+            }
         }
-        es += vol[i] * s0e;
+        es += sp->vol * point_energy(t, F3, sp->hist + (size_t)q * FSI_MAT_NHIST);
     }
     e->kinetic = ek;
     e->strain = es;
@@ -388,5 +601,12 @@ size_t fsi_tlsph_bytes(const fsi_tlsph *t)
     size_t b = (n + 1) * sizeof(fsi_idx) + 2 * n * sizeof(fsi_idx);
     b += nb * (sizeof(fsi_idx) + (size_t)dim * sizeof(fsi_real) + sizeof(fsi_real) + 1);
     b += 2 * (size_t)t->ps->capacity * (size_t)(dim * dim) * sizeof(fsi_real);
+    const struct tlsph_spoints *sp = &t->spoints;
+    if (sp->n > 0) {
+        const size_t ns = (size_t)sp->n, nsb = (size_t)sp->off[sp->n];
+        b += ns * (size_t)(dim + 2 * dim * dim + FSI_MAT_NHIST) * sizeof(fsi_real);
+        b += nsb * ((size_t)dim * sizeof(fsi_real) + 3 * sizeof(fsi_idx));
+        b += (ns + n + 2) * sizeof(fsi_idx) + (size_t)t->ps->capacity * sizeof(fsi_real);
+    }
     return b;
 }

@@ -19,6 +19,33 @@ struct tlsph_bonds {
     fsi_idx *n_init;   /* [n] bonds at creation */
 };
 
+/* Stress points (Dyka 1995; Rabczuk, Belytschko & Xiao 2004) in total-Lagrangian form: a second
+ * set of quadrature points at the centres of the particle lattice's full cells. Each carries
+ *   F_s = sum_j x_j (x) G_sj,  G_sj = V_j L_s g_sj - phi_sj c_s,  c_s = sum_k V_k L_s g_sk,
+ * with g_sj = grad W(X_j - X_s), Shepard weights phi_sj = V_j W_sj / sum_k V_k W_sk and
+ * L_s = (sum_j V_j g_sj (x) (X_j - Xs~))^-1, Xs~ = sum_j phi_sj X_j. This F is exact for linear
+ * motions (sum_j G_sj = 0, sum_j X_j (x) G_sj = I). The internal force is the derivative of the
+ * quadrature of the stored energy, f_j = -sum_s w_s P_s G_sj, so momentum and angular momentum
+ * stay exact. Quadrature weights: w_s = alpha dp^dim per point and q_i V0_i per particle with
+ * q_i = 1 - alpha n_i / 2^dim (n_i: points at the corners of particle i's cells), so the weights
+ * sum to the body's volume; alpha = 1/2. G depends on the reference configuration only. */
+#define TLSPH_SP_ALPHA 0.5
+
+struct tlsph_spoints {
+    fsi_idx n;       /* stress points */
+    fsi_real *X;     /* [n * dim] reference positions */
+    fsi_real vol;    /* quadrature weight of each point [m^dim] */
+    fsi_idx *off;    /* [n + 1] CSR over points */
+    fsi_idx *j;      /* [nb] particles within the support */
+    fsi_real *G;     /* [nb * dim] */
+    fsi_idx *toff;   /* [n_particles + 1] transpose: particle j -> slots */
+    fsi_idx *tk;     /* [nb] bond slot k (of point ts[..]) */
+    fsi_idx *ts;     /* [nb] the point owning that slot */
+    fsi_real *F, *P; /* [n * dim * dim] */
+    fsi_real *hist;  /* [n * FSI_MAT_NHIST] */
+    fsi_real *q;     /* [n_particles] particle quadrature fraction q_i */
+};
+
 /* Borrowed pointers for one stage call; kernels write only to [0, n). */
 struct tlsph_view {
     fsi_idx n;
@@ -27,6 +54,7 @@ struct tlsph_view {
     uint8_t *failed; /* [n] set by the stress stage: 1 if the particle carries no stress */
     const fsi_real *fext;
     struct tlsph_bonds *b;
+    struct tlsph_spoints *sp; /* NULL without stress points */
     const struct fsi_tlsph_params *prm;
     fsi_real c0; /* P-wave speed of the material */
 };
@@ -35,8 +63,9 @@ struct fsi_tlsph {
     struct fsi_tlsph_params prm;
     struct fsi_particles *ps;
     struct tlsph_bonds bonds;
-    fsi_real *L, *B; /* per particle dim*dim: correction and P L */
-    uint8_t *failed; /* per particle: failed material (see tlsph_failed) */
+    struct tlsph_spoints spoints; /* n = 0 without stress points */
+    fsi_real *L, *B;              /* per particle dim*dim: correction and q P L */
+    uint8_t *failed;              /* per particle: failed material (see tlsph_failed) */
     int f_ref, f_acc, f_fext, f_vol, f_F, f_P, f_hist, f_disp, f_stress, f_vm, f_rho, f_dmg;
     struct fsi_tlsph_stats stats;
     fsi_real hg_energy; /* last hourglass energy estimate */
@@ -66,6 +95,10 @@ void tlsph_defgrad_3d(struct tlsph_view *w, struct fsi_tlsph_stats *st);
 void tlsph_stress_2d(struct tlsph_view *w, struct fsi_tlsph_stats *st);
 void tlsph_stress_3d(struct tlsph_view *w, struct fsi_tlsph_stats *st);
 fsi_real tlsph_forces_2d(struct tlsph_view *w);
+void tlsph_sp_stress_2d(struct tlsph_view *w, struct fsi_tlsph_stats *st);
+void tlsph_sp_stress_3d(struct tlsph_view *w, struct fsi_tlsph_stats *st);
+void tlsph_sp_forces_2d(struct tlsph_view *w);
+void tlsph_sp_forces_3d(struct tlsph_view *w);
 fsi_real tlsph_forces_3d(struct tlsph_view *w);
 
 #endif /* FSI_TLSPH_IMPL_H */

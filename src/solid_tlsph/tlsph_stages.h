@@ -104,8 +104,35 @@ void TL_FN(tlsph_defgrad)(struct tlsph_view *w, struct fsi_tlsph_stats *st)
     st->max_stretch = max_stretch;
 }
 
-/* P_i from the material on the 3x3 completion of F (plane strain: F33 = 1), plus the initial
- * stress S0 carried as P0 = F S0; then B_i = P_i L_i (in-plane part) for the force pass. */
+/* P (in-plane, dim x dim) from the material on the 3x3 completion of F (plane strain: F33 = 1)
+ * plus the initial stress S0 carried as P0 = F S0. Returns the material's status (0 = valid). */
+static inline int TL_FN(point_pk1)(const struct fsi_material *mat, const fsi_real *S0,
+                                   bool prestress, const fsi_real *F, fsi_real *hist, fsi_real *P)
+{
+    fsi_real F3[9] = {0, 0, 0, 0, 0, 0, 0, 0, 1}, P3[9];
+    for (int r = 0; r < D; r++) {
+        for (int c = 0; c < D; c++) {
+            F3[r * 3 + c] = F[r * D + c];
+        }
+    }
+    int status = fsi_material_pk1(mat, F3, hist, P3);
+    if (prestress) {
+        fsi_real FS[9];
+        fsi_mat_mul(3, F3, S0, FS);
+        for (int k = 0; k < 9; k++) {
+            P3[k] += FS[k];
+        }
+    }
+    for (int r = 0; r < D; r++) {
+        for (int c = 0; c < D; c++) {
+            P[r * D + c] = P3[r * 3 + c];
+        }
+    }
+    return status;
+}
+
+/* P_i from the material (see point_pk1), then B_i = q_i P_i L_i for the force pass (q_i = 1
+ * without stress points). Failed particles carry no stress. */
 void TL_FN(tlsph_stress)(struct tlsph_view *w, struct fsi_tlsph_stats *st)
 {
     const struct fsi_material *mat = &w->prm->mat;
@@ -117,7 +144,7 @@ void TL_FN(tlsph_stress)(struct tlsph_view *w, struct fsi_tlsph_stats *st)
     fsi_idx bad = 0, first_bad = -1;
     for (fsi_idx i = 0; i < w->n; i++) {
         const fsi_real *F = w->F + (size_t)i * DD;
-        fsi_real F3[9] = {0, 0, 0, 0, 0, 0, 0, 0, 1}, P3[9];
+        fsi_real F3[9] = {0, 0, 0, 0, 0, 0, 0, 0, 1};
         for (int r = 0; r < D; r++) {
             for (int c = 0; c < D; c++) {
                 F3[r * 3 + c] = F[r * D + c];
@@ -132,24 +159,18 @@ void TL_FN(tlsph_stress)(struct tlsph_view *w, struct fsi_tlsph_stats *st)
             memset(w->B + (size_t)i * DD, 0, sizeof(fsi_real) * DD);
             continue;
         }
-        if (fsi_material_pk1(mat, F3, hist, P3) != 0) {
+        if (TL_FN(point_pk1)(mat, S0, prestress, F, hist, P) != 0) {
             if (bad++ == 0) {
                 first_bad = i;
             }
         }
-        if (prestress) {
-            fsi_real FS[9];
-            fsi_mat_mul(3, F3, S0, FS);
-            for (int k = 0; k < 9; k++) {
-                P3[k] += FS[k];
+        fsi_real *B = w->B + (size_t)i * DD;
+        fsi_mat_mul(D, P, w->L + (size_t)i * DD, B);
+        if (w->sp) {
+            for (int k = 0; k < DD; k++) {
+                B[k] *= w->sp->q[i];
             }
         }
-        for (int r = 0; r < D; r++) {
-            for (int c = 0; c < D; c++) {
-                P[r * D + c] = P3[r * 3 + c];
-            }
-        }
-        fsi_mat_mul(D, P, w->L + (size_t)i * DD, w->B + (size_t)i * DD);
     }
     st->n_bad_det = bad;
     st->first_bad = first_bad;
@@ -249,6 +270,68 @@ fsi_real TL_FN(tlsph_forces)(struct tlsph_view *w)
         }
     }
     return e_hg;
+}
+
+/* Stress points: F_s = sum_j (x_j - x_j0) (x) G_sj (x_j0 the first neighbour, for round-off;
+ * sum_j G_sj = 0), then P_s from the material. */
+void TL_FN(tlsph_sp_stress)(struct tlsph_view *w, struct fsi_tlsph_stats *st)
+{
+    struct tlsph_spoints *sp = w->sp;
+    const fsi_real *S0 = w->prm->S0;
+    bool prestress = false;
+    for (int k = 0; k < 9; k++) {
+        prestress = prestress || S0[k] != 0;
+    }
+    fsi_idx bad = 0;
+    for (fsi_idx s = 0; s < sp->n; s++) {
+        fsi_real F[DD] = {0};
+        const fsi_real *x0 = w->x + (size_t)sp->j[sp->off[s]] * D;
+        for (fsi_idx k = sp->off[s]; k < sp->off[s + 1]; k++) {
+            const fsi_real *xj = w->x + (size_t)sp->j[k] * D;
+            const fsi_real *G = sp->G + (size_t)k * D;
+            for (int r = 0; r < D; r++) {
+                const fsi_real dx = xj[r] - x0[r];
+                for (int c = 0; c < D; c++) {
+                    F[r * D + c] += dx * G[c];
+                }
+            }
+        }
+        memcpy(sp->F + (size_t)s * DD, F, sizeof F);
+        fsi_real *hist = w->hist ? sp->hist + (size_t)s * FSI_MAT_NHIST : NULL;
+        if (TL_FN(point_pk1)(&w->prm->mat, S0, prestress, F, hist, sp->P + (size_t)s * DD) != 0) {
+            bad++;
+        }
+    }
+    if (bad > 0 && st->n_bad_det == 0) {
+        st->first_bad = -1; /* a stress point, not a particle */
+    }
+    st->n_bad_det += bad;
+}
+
+/* Stress-point forces on owned particles, gathered through the transpose lists:
+ *   a_j -= sum_s w_s P_s G_sj / m_j. */
+void TL_FN(tlsph_sp_forces)(struct tlsph_view *w)
+{
+    const struct tlsph_spoints *sp = w->sp;
+    const fsi_real ws = sp->vol;
+    for (fsi_idx j = 0; j < w->n; j++) {
+        fsi_real f[D] = {0};
+        for (fsi_idx t = sp->toff[j]; t < sp->toff[j + 1]; t++) {
+            const fsi_real *P = sp->P + (size_t)sp->ts[t] * DD;
+            const fsi_real *G = sp->G + (size_t)sp->tk[t] * D;
+            for (int r = 0; r < D; r++) {
+                fsi_real acc = 0;
+                for (int c = 0; c < D; c++) {
+                    acc += P[r * D + c] * G[c];
+                }
+                f[r] += acc;
+            }
+        }
+        const fsi_real s = ws / w->m[j];
+        for (int d = 0; d < D; d++) {
+            w->acc[(size_t)j * D + d] -= s * f[d];
+        }
+    }
 }
 
 #undef D
