@@ -650,6 +650,17 @@ fsi_err fsi_case_create(const char *deck, int nsets, char *const *sets, struct f
     FSI_CHECK_GOTO(c->bodies, e, FSI_ERR_MEM, fail, "cannot allocate bodies");
     for (int b = 0; b < c->n_bodies; b++) {
         FSI_CALL_GOTO(read_body(c, p, fsi_pnode_seq_at(bodies, b), b), e, fail);
+        const struct fsi_tlsph_params *tp = &c->bodies[b].tp;
+        /* ARKODE evaluates forces at trial stages: history (bonds, plastic strain) would be
+         * committed at states the integrator may reject */
+        FSI_CALL_GOTO(
+            fsi_params_require(p, sol, "integrator",
+                               c->solver.integrator != FSI_INT_ARKODE_ERK ||
+                                   (tp->crit_stretch <= 0 && tp->mat.prm.model != FSI_MAT_J2),
+                               "arkode_erk cannot integrate body '%s' (fracture or j2 "
+                               "plasticity update history at every stage); use leapfrog",
+                               c->bodies[b].name),
+            e, fail);
     }
     FSI_CALL_GOTO(read_probes(c, p), e, fail);
     FSI_CALL_GOTO(fsi_params_check_unused(p), e, fail);

@@ -230,8 +230,9 @@ int main(int argc, char **argv)
         goto free_case;
     }
     if (!quiet) {
-        printf("sphfsi: done: %ld steps to t = %.6e s in %.2f s wall (%.3g particle-steps/s)\n",
-               st.steps, st.t_end, st.wall, st.particle_steps_per_s);
+        printf("sphfsi: done: %ld steps (%ld force evaluations) to t = %.6e s in %.2f s wall "
+               "(%.3g particle-steps/s)\n",
+               st.steps, st.rhs_evals, st.t_end, st.wall, st.particle_steps_per_s);
         printf("sphfsi: time split:");
         for (int k = 0; k < FSI_TIMER_COUNT; k++) {
             printf(" %s %.2f s%s", fsi_timer_name(k), fsi_timer_get(k),

@@ -9,3 +9,5 @@ fsi_add_case_test(notched_strip DECK cases/notched_strip/notched_strip.yml CHECK
 fsi_add_case_test(cantilever_3d DECK cases/cantilever_3d/cantilever_3d.yml CHECK check_cantilever_3d.py
   SET bodies.0.spacing=0.025 output.snapshot_interval=0 ARGS --refine 0.0166666667 0.0125
   LABELS slow)
+fsi_add_case_test(free_body_arkode DECK cases/free_body/free_body.yml CHECK check_free_body.py
+  SET solver.integrator=arkode_erk solver.dt=0 ARGS --angular-tol 1e-8 --compare-leapfrog)
