@@ -27,3 +27,17 @@ add_test(NAME deck_errors COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bad_decks/run_bad_
          $<TARGET_FILE:sphfsi> ${CMAKE_CURRENT_SOURCE_DIR}/bad_decks ${CMAKE_BINARY_DIR}/tests/bad_decks)
 set_tests_properties(deck_errors PROPERTIES LABELS "unit;deck" TIMEOUT 300
                      ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+
+# ParaView reads the XDMF index as a time series (only where pvbatch is installed: Debian's
+# paraview + python3-paraview packages; scripts/setup.sh does not install them).
+find_program(FSI_PVBATCH pvbatch)
+if(FSI_PVBATCH)
+  add_test(NAME xdmf_paraview
+           COMMAND sh -c "rm -rf '${CMAKE_BINARY_DIR}/tests/xdmf_paraview' && \
+'$<TARGET_FILE:sphfsi>' run '${PROJECT_SOURCE_DIR}/cases/perturbed_bar/perturbed_bar.yml' \
+--out '${CMAKE_BINARY_DIR}/tests/xdmf_paraview' --quiet && \
+'${FSI_PVBATCH}' --force-offscreen-rendering '${PROJECT_SOURCE_DIR}/tools/pv_open.py' \
+'${CMAKE_BINARY_DIR}/tests/xdmf_paraview/snapshot.xdmf' 1000 11")
+  set_tests_properties(xdmf_paraview PROPERTIES LABELS "unit;io" TIMEOUT 300
+                       ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+endif()

@@ -350,6 +350,15 @@ static fsi_err open_output(struct run *r)
 
 static fsi_err write_probes(struct run *r)
 {
+    /* stress probes read the output fields: refresh them for the bodies that have one */
+    for (int b = 0; b < r->c->n_bodies; b++) {
+        for (int k = 0; k < r->c->n_probes; k++) {
+            if (r->c->probes[k].kind == FSI_PROBE_STRESS && r->c->probes[k].body == b) {
+                FSI_CALL(fsi_tlsph_compute_output(r->c->bodies[b].tl));
+                break;
+            }
+        }
+    }
     for (int k = 0; k < r->c->n_probes; k++) {
         fsi_real val[16];
         probe_values(r->c, &r->c->probes[k], val);
