@@ -8,11 +8,12 @@
 #include "core/geometry.h"
 #include "core/particles.h"
 #include "io/params.h"
+#include "fluid_sph/wcsph.h"
 #include "solid_tlsph/tlsph.h"
 
 #define FSI_NAME 64
 
-enum fsi_body_kind { FSI_BODY_TLSPH = 0 };
+enum fsi_body_kind { FSI_BODY_TLSPH = 0, FSI_BODY_FLUID = 1, FSI_BODY_WALL = 2 };
 enum fsi_integrator { FSI_INT_LEAPFROG = 0, FSI_INT_ARKODE_ERK = 1 };
 enum fsi_load_kind { FSI_LOAD_TRACTION = 0, FSI_LOAD_FORCE = 1, FSI_LOAD_BODY = 2 };
 enum fsi_probe_kind {
@@ -22,6 +23,9 @@ enum fsi_probe_kind {
     FSI_PROBE_BONDS,     /* broken bonds and largest stretch */
     FSI_PROBE_MOMENTUM,  /* linear and angular momentum */
     FSI_PROBE_STRESS,    /* Cauchy stress of the particle nearest a point */
+    FSI_PROBE_PRESSURE,  /* fluid: kernel-interpolated pressure at a point */
+    FSI_PROBE_FRONT,     /* fluid: largest x . dir over the fluid particles (surge front) */
+    FSI_PROBE_MASS,      /* fluid: total mass */
 };
 enum fsi_point_quantity { FSI_Q_DISPLACEMENT = 0, FSI_Q_VELOCITY, FSI_Q_POSITION };
 
@@ -46,10 +50,16 @@ struct fsi_load {
 
 struct fsi_body {
     char name[FSI_NAME];
-    int id, kind;
+    int id, kind;  /* enum fsi_body_kind */
+    fsi_real dp;   /* lattice spacing [m] */
+    fsi_real rho0; /* reference density [kg/m^3] (walls: that of the fluid they bound) */
     struct fsi_particles *ps;
-    fsi_tlsph *tl;
+    fsi_tlsph *tl; /* TLSPH solids */
     struct fsi_tlsph_params tp;
+    fsi_wcsph *wc; /* fluids */
+    struct fsi_wcsph_params wp;
+    int wall;               /* fluids: index of the wall body (-1: none) */
+    int f_x0, f_v0, f_rho0; /* fluids: step-start copies for the predictor-corrector */
     int f_body, f_boundary;
     int n_regions;
     struct fsi_region *regions;
@@ -66,8 +76,8 @@ struct fsi_body {
 struct fsi_probe {
     char name[FSI_NAME];
     int kind, body, region, quantity;
-    fsi_real point[FSI_MAXDIM];
-    fsi_idx particle; /* nearest particle (point probes) */
+    fsi_real point[FSI_MAXDIM]; /* point probes; the direction for front probes */
+    fsi_idx particle;           /* nearest particle (point probes) */
 };
 
 struct fsi_case {

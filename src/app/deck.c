@@ -10,6 +10,7 @@
 #include "core/mem.h"
 #include "core/nlist.h"
 #include "core/tensor.h"
+#include "fluid_sph/wcsph_eos.h"
 
 #define DECK_MAX_POLY (2 * FSI_POLY_MAX)
 #define FSI_NAME_CHARS "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-."
@@ -17,10 +18,11 @@
 static const char *const kernel_names[] = {"cubic", "wendland_c2"};
 static const char *const integrator_names[] = {"leapfrog", "arkode_erk"};
 static const char *const load_names[] = {"traction", "force", "body_force"};
-static const char *const probe_names[] = {"point", "energy",   "reaction",
-                                          "bonds", "momentum", "stress"};
+/* in the order of enum fsi_probe_kind */
+static const char *const probe_names[] = {"point",  "energy",   "reaction", "bonds", "momentum",
+                                          "stress", "pressure", "front",    "mass"};
 static const char *const quantity_names[] = {"displacement", "velocity", "position"};
-static const char *const body_kind_names[] = {"tlsph_solid"};
+static const char *const body_kind_names[] = {"tlsph_solid", "fluid", "wall"};
 static const char *const model_names[] = {"linear_elastic", "svk", "neo_hookean", "j2"};
 
 /* The single shape key of @p node (one of names), or -1 with an error. */
@@ -200,7 +202,7 @@ static fsi_err region_ref(fsi_params *p, const fsi_pnode *map, const struct fsi_
 
 static bool in_region(const struct fsi_body *b, int r, const fsi_real *X, int dim)
 {
-    return r < 0 || fsi_shape_contains(&b->regions[r].shape, dim, X, 1e-9 * b->tp.dp);
+    return r < 0 || fsi_shape_contains(&b->regions[r].shape, dim, X, 1e-9 * b->dp);
 }
 
 static fsi_err read_material(fsi_params *p, const fsi_pnode *body, struct fsi_material *mat)
@@ -233,11 +235,11 @@ static fsi_err build_particles(struct fsi_case *c, fsi_params *p, const fsi_pnod
     const int dim = c->dim;
     fsi_real *x = NULL;
     fsi_idx n = 0;
-    FSI_CALL(fsi_lattice_fill(dim, b->tp.dp, shapes, nshapes, NULL, &x, &n));
+    FSI_CALL(fsi_lattice_fill(dim, b->dp, shapes, nshapes, NULL, &x, &n));
     if (n == 0) {
         fsi_free(x);
         FSI_CALL(fsi_params_require(p, node, "geometry", 0,
-                                    "body '%s' has no particles at spacing %g", b->name, b->tp.dp));
+                                    "body '%s' has no particles at spacing %g", b->name, b->dp));
     }
     fsi_err e;
     FSI_CALL_GOTO(fsi_particles_create(dim, n, &b->ps), e, out);
@@ -252,10 +254,10 @@ static fsi_err build_particles(struct fsi_case *c, fsi_params *p, const fsi_pnod
     fsi_gid *gid = fsi_particles_gid(b->ps, b->ps->f_gid);
     fsi_real *m = fsi_particles_real(b->ps, b->ps->f_m);
     int32_t *bid = fsi_particles_int(b->ps, b->f_body);
-    const fsi_real vol = dim == 2 ? b->tp.dp * b->tp.dp : b->tp.dp * b->tp.dp * b->tp.dp;
+    const fsi_real vol = dim == 2 ? b->dp * b->dp : b->dp * b->dp * b->dp;
     for (fsi_idx i = 0; i < n; i++) {
         gid[i] = i;
-        m[i] = b->tp.mat.prm.rho0 * vol;
+        m[i] = b->rho0 * vol;
         bid[i] = b->id;
     }
     e = FSI_OK;
@@ -273,7 +275,7 @@ static void flag_boundary(struct fsi_body *b)
     int32_t *flag = fsi_particles_int(ps, b->f_boundary);
     /* on a lattice, a particle with fewer than the full count of nearest neighbours at dp is on
      * the surface */
-    const fsi_real dp = b->tp.dp;
+    const fsi_real dp = b->dp;
     struct fsi_cellgrid g = {0};
     struct fsi_nlist nl = {0};
     if (fsi_cellgrid_build(&g, dim, x, ps->n_owned, 1.01 * dp) == FSI_OK &&
@@ -285,6 +287,138 @@ static void flag_boundary(struct fsi_body *b)
     fsi_err_clear();
     fsi_nlist_finalize(&nl);
     fsi_cellgrid_finalize(&g);
+}
+
+/* The body's geometry list, its particles (mass rho0 dp^dim) and the boundary flag. */
+static fsi_err read_geometry(struct fsi_case *c, fsi_params *p, const fsi_pnode *node,
+                             struct fsi_body *b)
+{
+    const fsi_pnode *geo;
+    FSI_CALL(fsi_params_seq(p, node, "geometry", &geo));
+    const int ns = fsi_pnode_seq_len(geo);
+    FSI_CALL(fsi_params_require(p, node, "geometry", ns > 0, "needs at least one shape"));
+    struct fsi_shape *shapes = fsi_malloc("deck", (size_t)ns, sizeof(*shapes));
+    FSI_CHECK(shapes, FSI_ERR_MEM, "cannot allocate shapes");
+    fsi_err e = FSI_OK;
+    for (int k = 0; k < ns && e == FSI_OK; k++) {
+        e = read_shape(p, fsi_pnode_seq_at(geo, k), c->dim, false, &shapes[k]);
+    }
+    if (e == FSI_OK) {
+        e = build_particles(c, p, node, b, shapes, ns);
+    }
+    fsi_free(shapes);
+    FSI_CALL(e);
+    flag_boundary(b);
+    return FSI_OK;
+}
+
+/* A weakly-compressible fluid (fluid_sph/wcsph.h). The model is created once every body is read
+ * (it needs the wall set); here: parameters, particles, initial density and velocity. */
+static fsi_err read_fluid(struct fsi_case *c, fsi_params *p, const fsi_pnode *node,
+                          struct fsi_body *b)
+{
+    const int dim = c->dim;
+    struct fsi_wcsph_params *wp = &b->wp;
+    fsi_wcsph_params_default(wp);
+    wp->dp = b->dp;
+    double hf;
+    FSI_CALL(fsi_params_real_opt(p, node, "h_factor", 1.3, &hf));
+    FSI_CALL(fsi_params_require(p, node, "h_factor", hf >= 0.6 && hf <= 3,
+                                "must lie in [0.6, 3], got %g", hf));
+    wp->h = hf * b->dp;
+    FSI_CALL(fsi_params_enum_opt(p, node, "kernel", kernel_names, 2, FSI_KERNEL_WENDLAND_C2,
+                                 &wp->kernel));
+    const fsi_pnode *m;
+    FSI_CALL(fsi_params_map(p, node, "material", &m));
+    FSI_CALL(fsi_params_real(p, m, "density", &wp->rho0));
+    FSI_CALL(fsi_params_require(p, m, "density", wp->rho0 > 0, "must be > 0, got %g", wp->rho0));
+    FSI_CALL(fsi_params_real(p, m, "sound_speed", &wp->c0));
+    FSI_CALL(fsi_params_require(p, m, "sound_speed", wp->c0 > 0, "must be > 0, got %g", wp->c0));
+    FSI_CALL(fsi_params_real_opt(p, m, "gamma", 7.0, &wp->gamma));
+    FSI_CALL(fsi_params_require(p, m, "gamma", wp->gamma >= 1, "must be >= 1, got %g", wp->gamma));
+    FSI_CALL(fsi_params_real_opt(p, m, "background_pressure", 0.0, &wp->p_b));
+    FSI_CALL(fsi_params_require(p, m, "background_pressure", wp->p_b >= 0, "must be >= 0"));
+    FSI_CALL(fsi_params_real_opt(p, m, "viscosity", 0.0, &wp->nu));
+    FSI_CALL(fsi_params_require(p, m, "viscosity", wp->nu >= 0, "must be >= 0 [m^2/s]"));
+    FSI_CALL(fsi_params_real_opt(p, node, "artificial_viscosity", 0.02, &wp->alpha));
+    FSI_CALL(fsi_params_require(p, node, "artificial_viscosity", wp->alpha >= 0, "must be >= 0"));
+    FSI_CALL(fsi_params_real_opt(p, node, "delta_sph", 0.1, &wp->delta));
+    FSI_CALL(fsi_params_require(p, node, "delta_sph", wp->delta >= 0, "must be >= 0"));
+    FSI_CALL(fsi_params_real_opt(p, node, "cfl", 0.25, &wp->cfl));
+    FSI_CALL(fsi_params_require(p, node, "cfl", wp->cfl > 0 && wp->cfl <= 1, "must lie in (0, 1]"));
+    for (int d = 0; d < dim; d++) {
+        wp->gravity[d] = c->gravity[d];
+    }
+    b->rho0 = wp->rho0;
+    FSI_CALL(read_geometry(c, p, node, b));
+    struct fsi_particles *ps = b->ps;
+    int f_rho;
+    FSI_CALL(fsi_particles_register(ps, FSI_WCSPH_F_RHO, FSI_T_REAL, 1, "kg/m^3",
+                                    FSI_F_OUTPUT | FSI_F_RESTART | FSI_F_HALO, &f_rho));
+    FSI_CALL(fsi_particles_register(ps, "x_start", FSI_T_REAL, dim, "m", 0, &b->f_x0));
+    FSI_CALL(fsi_particles_register(ps, "v_start", FSI_T_REAL, dim, "m/s", 0, &b->f_v0));
+    FSI_CALL(fsi_particles_register(ps, "rho_start", FSI_T_REAL, 1, "kg/m^3", 0, &b->f_rho0));
+    /* initial density: hydrostatic below the highest particle (+ dp/2) along gravity, or rho0 */
+    const fsi_pnode *init;
+    FSI_CALL(fsi_params_map_opt(p, node, "initial", &init));
+    fsi_real g = 0;
+    for (int d = 0; d < dim; d++) {
+        g += c->gravity[d] * c->gravity[d];
+    }
+    g = sqrt(g);
+    bool hydro;
+    FSI_CALL(fsi_params_bool_opt(p, init, "hydrostatic", g > 0, &hydro));
+    FSI_CALL(fsi_params_require(p, init, "hydrostatic", !hydro || g > 0,
+                                "a hydrostatic start needs gravity"));
+    const fsi_real *x = fsi_particles_real(ps, ps->f_x);
+    fsi_real *rho = fsi_particles_real(ps, f_rho), *mass = fsi_particles_real(ps, ps->f_m);
+    const fsi_real vol = dim == 2 ? b->dp * b->dp : b->dp * b->dp * b->dp;
+    fsi_real top = -INFINITY;
+    for (fsi_idx i = 0; hydro && i < ps->n_owned; i++) {
+        fsi_real up = 0;
+        for (int d = 0; d < dim; d++) {
+            up -= x[(size_t)i * dim + d] * c->gravity[d] / g;
+        }
+        top = fmax(top, up);
+    }
+    const struct fsi_wcsph_eos eos = fsi_wcsph_eos_make(wp->rho0, wp->c0, wp->gamma, wp->p_b);
+    for (fsi_idx i = 0; i < ps->n_owned; i++) {
+        rho[i] = wp->rho0;
+        if (hydro) {
+            fsi_real up = 0;
+            for (int d = 0; d < dim; d++) {
+                up -= x[(size_t)i * dim + d] * c->gravity[d] / g;
+            }
+            rho[i] = fsi_wcsph_eos_hydrostatic_density(&eos, g, top + 0.5 * b->dp - up);
+        }
+        mass[i] = rho[i] * vol;
+    }
+    if (fsi_pnode_child(init, "velocity")) {
+        fsi_expr *ve[FSI_MAXDIM] = {NULL, NULL, NULL};
+        fsi_err e = read_exprs(p, init, "velocity", dim, ve);
+        fsi_real *v = fsi_particles_real(ps, ps->f_v);
+        for (fsi_idx i = 0; e == FSI_OK && i < ps->n_owned; i++) {
+            const fsi_real *xi = x + (size_t)i * dim;
+            for (int d = 0; d < dim; d++) {
+                v[(size_t)i * dim + d] =
+                    fsi_expr_eval(ve[d], xi[0], xi[1], dim == 3 ? xi[2] : 0, 0);
+            }
+        }
+        for (int d = 0; d < dim; d++) {
+            fsi_expr_destroy(&ve[d]);
+        }
+        FSI_CALL(e);
+    }
+    return FSI_OK;
+}
+
+/* Fixed wall particles (dummy particles for the fluids, Adami et al. 2012). */
+static fsi_err read_wall(struct fsi_case *c, fsi_params *p, const fsi_pnode *node,
+                         struct fsi_body *b)
+{
+    b->rho0 = 1; /* set to the fluid's density when the fluid model is built */
+    FSI_CALL(read_geometry(c, p, node, b));
+    return FSI_OK;
 }
 
 static fsi_err read_body(struct fsi_case *c, fsi_params *p, const fsi_pnode *node, int id)
@@ -303,10 +437,18 @@ static fsi_err read_body(struct fsi_case *c, fsi_params *p, const fsi_pnode *nod
                                     "body name '%s' is used twice", s));
     }
     snprintf(b->name, sizeof b->name, "%s", s);
-    FSI_CALL(fsi_params_enum_opt(p, node, "kind", body_kind_names, 1, 0, &b->kind));
+    FSI_CALL(fsi_params_enum_opt(p, node, "kind", body_kind_names, 3, FSI_BODY_TLSPH, &b->kind));
+    b->wall = -1;
+    FSI_CALL(fsi_params_real(p, node, "spacing", &b->dp));
+    FSI_CALL(fsi_params_require(p, node, "spacing", b->dp > 0, "must be > 0, got %g", b->dp));
+    if (b->kind == FSI_BODY_FLUID) {
+        return read_fluid(c, p, node, b);
+    }
+    if (b->kind == FSI_BODY_WALL) {
+        return read_wall(c, p, node, b);
+    }
     struct fsi_tlsph_params *tp = &b->tp;
-    FSI_CALL(fsi_params_real(p, node, "spacing", &tp->dp));
-    FSI_CALL(fsi_params_require(p, node, "spacing", tp->dp > 0, "must be > 0, got %g", tp->dp));
+    tp->dp = b->dp;
     double hf;
     FSI_CALL(fsi_params_real_opt(p, node, "h_factor", 1.3, &hf));
     FSI_CALL(fsi_params_require(p, node, "h_factor", hf >= 0.6 && hf <= 3,
@@ -315,6 +457,7 @@ static fsi_err read_body(struct fsi_case *c, fsi_params *p, const fsi_pnode *nod
     FSI_CALL(fsi_params_enum_opt(p, node, "kernel", kernel_names, 2, FSI_KERNEL_WENDLAND_C2,
                                  &tp->kernel));
     FSI_CALL(read_material(p, node, &tp->mat));
+    b->rho0 = tp->mat.prm.rho0;
     FSI_CALL(fsi_params_real_opt(p, node, "hourglass", 0.05, &tp->hourglass));
     FSI_CALL(fsi_params_require(p, node, "hourglass", tp->hourglass >= 0, "must be >= 0"));
     const fsi_pnode *visc;
@@ -333,23 +476,8 @@ static fsi_err read_body(struct fsi_case *c, fsi_params *p, const fsi_pnode *nod
                                 !(tp->stress_points && tp->crit_stretch > 0),
                                 "stress points cannot be combined with fracture yet"));
 
-    /* geometry */
-    const fsi_pnode *geo;
-    FSI_CALL(fsi_params_seq(p, node, "geometry", &geo));
-    const int ns = fsi_pnode_seq_len(geo);
-    FSI_CALL(fsi_params_require(p, node, "geometry", ns > 0, "needs at least one shape"));
-    struct fsi_shape *shapes = fsi_malloc("deck", (size_t)ns, sizeof(*shapes));
-    FSI_CHECK(shapes, FSI_ERR_MEM, "cannot allocate shapes");
+    FSI_CALL(read_geometry(c, p, node, b));
     fsi_err e = FSI_OK;
-    for (int k = 0; k < ns && e == FSI_OK; k++) {
-        e = read_shape(p, fsi_pnode_seq_at(geo, k), dim, false, &shapes[k]);
-    }
-    if (e == FSI_OK) {
-        e = build_particles(c, p, node, b, shapes, ns);
-    }
-    fsi_free(shapes);
-    FSI_CALL(e);
-    flag_boundary(b);
 
     /* regions */
     const fsi_pnode *regs;
@@ -539,7 +667,7 @@ static fsi_err read_probes(struct fsi_case *c, fsi_params *p)
                                         "probe name '%s' is used twice", s));
         }
         snprintf(pr->name, sizeof pr->name, "%s", s);
-        FSI_CALL(fsi_params_enum(p, pn, "type", probe_names, 6, &pr->kind));
+        FSI_CALL(fsi_params_enum(p, pn, "type", probe_names, 9, &pr->kind));
         FSI_CALL(fsi_params_string(p, pn, "body", &s));
         pr->body = -1;
         for (int b = 0; b < c->n_bodies; b++) {
@@ -549,6 +677,25 @@ static fsi_err read_probes(struct fsi_case *c, fsi_params *p)
         }
         FSI_CALL(fsi_params_require(p, pn, "body", pr->body >= 0, "no body named '%s'", s));
         const struct fsi_body *b = &c->bodies[pr->body];
+        const bool solid_only = pr->kind == FSI_PROBE_POINT || pr->kind == FSI_PROBE_STRESS ||
+                                pr->kind == FSI_PROBE_REACTION || pr->kind == FSI_PROBE_BONDS;
+        const bool fluid_only = pr->kind == FSI_PROBE_PRESSURE || pr->kind == FSI_PROBE_FRONT ||
+                                pr->kind == FSI_PROBE_MASS;
+        FSI_CALL(fsi_params_require(p, pn, "body", b->kind != FSI_BODY_WALL,
+                                    "'%s' is a wall: walls have no probes", b->name));
+        FSI_CALL(fsi_params_require(p, pn, "type", !solid_only || b->kind == FSI_BODY_TLSPH,
+                                    "a %s probe needs a TLSPH body; '%s' is not one",
+                                    probe_names[pr->kind], b->name));
+        FSI_CALL(fsi_params_require(p, pn, "type", !fluid_only || b->kind == FSI_BODY_FLUID,
+                                    "a %s probe needs a fluid body; '%s' is not one",
+                                    probe_names[pr->kind], b->name));
+        if (pr->kind == FSI_PROBE_PRESSURE) {
+            FSI_CALL(fsi_params_vec(p, pn, "point", c->dim, pr->point));
+        }
+        if (pr->kind == FSI_PROBE_FRONT) {
+            const double ex[3] = {1, 0, 0};
+            FSI_CALL(fsi_params_vec_opt(p, pn, "direction", c->dim, ex, pr->point));
+        }
         pr->region = -1;
         if (pr->kind == FSI_PROBE_POINT || pr->kind == FSI_PROBE_STRESS) {
             FSI_CALL(fsi_params_vec(p, pn, "point", c->dim, pr->point));
@@ -560,6 +707,50 @@ static fsi_err read_probes(struct fsi_case *c, fsi_params *p)
         if (pr->kind == FSI_PROBE_REACTION) {
             FSI_CALL(region_ref(p, pn, b, false, &pr->region));
         }
+    }
+    return FSI_OK;
+}
+
+/* The fluid models, once every body exists: each fluid takes the wall body as its wall set. One
+ * fluid and one wall body per case for now (a wall set carries one fluid's extrapolated
+ * pressure). */
+static fsi_err build_fluids(struct fsi_case *c, fsi_params *p)
+{
+    const fsi_pnode *bodies = fsi_pnode_child(fsi_params_root(p), "bodies");
+    int nf = 0, nw = 0, wall = -1;
+    for (int k = 0; k < c->n_bodies; k++) {
+        nf += c->bodies[k].kind == FSI_BODY_FLUID;
+        if (c->bodies[k].kind == FSI_BODY_WALL) {
+            nw++;
+            wall = k;
+        }
+    }
+    FSI_CALL(fsi_params_require(p, fsi_params_root(p), "bodies", nf <= 1 && nw <= 1,
+                                "one fluid and one wall body per deck for now (got %d and %d)", nf,
+                                nw));
+    FSI_CALL(fsi_params_require(p, fsi_params_root(p), "bodies", nw == 0 || nf == 1,
+                                "a wall body needs a fluid body"));
+    for (int k = 0; k < c->n_bodies; k++) {
+        struct fsi_body *b = &c->bodies[k];
+        if (b->kind != FSI_BODY_FLUID) {
+            continue;
+        }
+        struct fsi_particles *ws = NULL;
+        if (wall >= 0) {
+            struct fsi_body *w = &c->bodies[wall];
+            FSI_CALL(fsi_params_require(p, fsi_pnode_seq_at(bodies, wall), "spacing",
+                                        fabs(w->dp - b->dp) <= 1e-9 * b->dp,
+                                        "a wall's spacing must equal its fluid's (%g)", b->dp));
+            w->rho0 = b->rho0;
+            fsi_real *m = fsi_particles_real(w->ps, w->ps->f_m);
+            const fsi_real vol = c->dim == 2 ? w->dp * w->dp : w->dp * w->dp * w->dp;
+            for (fsi_idx i = 0; i < w->ps->n_owned; i++) {
+                m[i] = w->rho0 * vol;
+            }
+            ws = w->ps;
+            b->wall = wall;
+        }
+        FSI_CALL(fsi_wcsph_create(&b->wp, b->ps, ws, &b->wc));
     }
     return FSI_OK;
 }
@@ -650,6 +841,12 @@ fsi_err fsi_case_create(const char *deck, int nsets, char *const *sets, struct f
     FSI_CHECK_GOTO(c->bodies, e, FSI_ERR_MEM, fail, "cannot allocate bodies");
     for (int b = 0; b < c->n_bodies; b++) {
         FSI_CALL_GOTO(read_body(c, p, fsi_pnode_seq_at(bodies, b), b), e, fail);
+        FSI_CALL_GOTO(fsi_params_require(p, sol, "integrator",
+                                         c->solver.integrator != FSI_INT_ARKODE_ERK ||
+                                             c->bodies[b].kind == FSI_BODY_TLSPH,
+                                         "arkode_erk integrates TLSPH bodies only; '%s' is not one",
+                                         c->bodies[b].name),
+                      e, fail);
         const struct fsi_tlsph_params *tp = &c->bodies[b].tp;
         /* ARKODE evaluates forces at trial stages: history (bonds, plastic strain) would be
          * committed at states the integrator may reject */
@@ -662,6 +859,7 @@ fsi_err fsi_case_create(const char *deck, int nsets, char *const *sets, struct f
                                c->bodies[b].name),
             e, fail);
     }
+    FSI_CALL_GOTO(build_fluids(c, p), e, fail);
     FSI_CALL_GOTO(read_probes(c, p), e, fail);
     FSI_CALL_GOTO(fsi_params_check_unused(p), e, fail);
     *out = c;
@@ -680,6 +878,7 @@ void fsi_case_destroy(struct fsi_case **cp)
     for (int k = 0; c->bodies && k < c->n_bodies; k++) {
         struct fsi_body *b = &c->bodies[k];
         fsi_tlsph_destroy(&b->tl);
+        fsi_wcsph_destroy(&b->wc);
         fsi_particles_destroy(&b->ps);
         for (int q = 0; b->constraints && q < b->n_constraints; q++) {
             for (int d = 0; d < FSI_MAXDIM; d++) {
@@ -715,7 +914,12 @@ fsi_real fsi_case_stable_dt(const struct fsi_case *c)
 {
     fsi_real dt = INFINITY;
     for (int b = 0; b < c->n_bodies; b++) {
-        dt = fmin(dt, fsi_tlsph_stable_dt(c->bodies[b].tl, c->solver.cfl));
+        if (c->bodies[b].tl) {
+            dt = fmin(dt, fsi_tlsph_stable_dt(c->bodies[b].tl, c->solver.cfl));
+        }
+        if (c->bodies[b].wc) {
+            dt = fmin(dt, fsi_wcsph_stable_dt(c->bodies[b].wc));
+        }
     }
     if (c->solver.dt > 0) {
         dt = c->solver.dt;

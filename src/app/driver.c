@@ -149,11 +149,33 @@ static fsi_real ext_power(const struct fsi_body *b)
 }
 
 /* Forces at time t for every body: loads, F, stress, accelerations, constraints. */
-static fsi_err compute_forces(struct run *r, fsi_real t, fsi_real dt)
+enum { FORCES_ALL = 0, FORCES_FLUIDS = 1 };
+
+/* Forces at time t: for TLSPH bodies loads, F, stress, accelerations and constraints; for fluids
+ * the WCSPH rates (neighbour search included). @p which: FORCES_ALL or FORCES_FLUIDS. */
+static fsi_err compute_forces(struct run *r, fsi_real t, fsi_real dt, int which)
 {
     struct fsi_case *c = r->c;
     for (int k = 0; k < c->n_bodies; k++) {
         struct fsi_body *b = &c->bodies[k];
+        if (b->kind == FSI_BODY_FLUID) {
+            fsi_timer_start(FSI_TIMER_FORCES);
+            fsi_err e = fsi_wcsph_compute_rates(b->wc);
+            fsi_timer_stop(FSI_TIMER_FORCES);
+            if (e != FSI_OK) {
+                const struct fsi_wcsph_stats *st = fsi_wcsph_get_stats(b->wc);
+                fsi_err_clear(); /* the located message below is the one to read */
+                FSI_CHECK(st->first_bad < 0, FSI_ERR_NUMERIC,
+                          "body '%s', particle %lld, step %ld (t = %.6e s): non-positive or "
+                          "non-finite density or rate",
+                          b->name, (long long)st->first_bad, r->step, t);
+                return e;
+            }
+            continue;
+        }
+        if (b->kind != FSI_BODY_TLSPH || which == FORCES_FLUIDS) {
+            continue;
+        }
         apply_loads(c, b, t);
         fsi_timer_start(FSI_TIMER_DEFGRAD);
         fsi_err e = fsi_tlsph_compute_stress(b->tl);
@@ -161,11 +183,15 @@ static fsi_err compute_forces(struct run *r, fsi_real t, fsi_real dt)
         if (e != FSI_OK) {
             const struct fsi_tlsph_stats *st = fsi_tlsph_get_stats(b->tl);
             const fsi_gid *gid = fsi_particles_gid(b->ps, b->ps->f_gid);
+            fsi_err_clear(); /* the located message below is the one to read */
             FSI_CHECK(st->first_bad < 0, FSI_ERR_NUMERIC,
                       "body '%s', particle %lld, step %ld (t = %.6e s): the deformation "
                       "gradient is inverted or not finite",
                       b->name, (long long)gid[st->first_bad], r->step, t);
-            FSI_CALL(e);
+            FSI_CHECK(0, FSI_ERR_NUMERIC,
+                      "body '%s', a stress point, step %ld (t = %.6e s): the deformation "
+                      "gradient is inverted or not finite",
+                      b->name, r->step, t);
         }
         fsi_timer_start(FSI_TIMER_FORCES);
         FSI_CALL(fsi_tlsph_compute_accel(b->tl));
@@ -174,6 +200,53 @@ static fsi_err compute_forces(struct run *r, fsi_real t, fsi_real dt)
     }
     r->rhs_evals++;
     return FSI_OK;
+}
+
+/* Fluid predictor (symplectic predictor-corrector as in DualSPHysics; kick-drift-kick with the
+ * density kicked alongside the velocity is unstable for WCSPH):
+ *   x' = x + dt/2 v,  v' = v + dt/2 a,  rho' = rho + dt/2 drho;   rates at t + dt/2;
+ *   v = v0 + dt a',   x = x' + dt/2 v,  rho = rho0 + dt drho'.
+ * The step-start copies are registered fields, so the re-sort inside the rate call keeps them. */
+static void fluid_predict(struct fsi_body *b, fsi_real dt)
+{
+    struct fsi_particles *ps = b->ps;
+    const int dim = ps->dim;
+    const fsi_idx n = ps->n_owned;
+    fsi_real *x = fsi_particles_real(ps, ps->f_x), *v = fsi_particles_real(ps, ps->f_v);
+    fsi_real *rho = fsi_particles_real(ps, fsi_particles_find(ps, FSI_WCSPH_F_RHO));
+    const fsi_real *a = fsi_particles_real(ps, fsi_particles_find(ps, FSI_WCSPH_F_ACC));
+    const fsi_real *dr = fsi_particles_real(ps, fsi_particles_find(ps, FSI_WCSPH_F_DRHO));
+    fsi_real *x0 = fsi_particles_real(ps, b->f_x0), *v0 = fsi_particles_real(ps, b->f_v0);
+    fsi_real *r0 = fsi_particles_real(ps, b->f_rho0);
+    for (size_t q = 0; q < (size_t)n * dim; q++) {
+        x0[q] = x[q];
+        v0[q] = v[q];
+        x[q] += 0.5 * dt * v[q];
+        v[q] += 0.5 * dt * a[q];
+    }
+    for (fsi_idx i = 0; i < n; i++) {
+        r0[i] = rho[i];
+        rho[i] += 0.5 * dt * dr[i];
+    }
+}
+
+static void fluid_correct(struct fsi_body *b, fsi_real dt)
+{
+    struct fsi_particles *ps = b->ps;
+    const int dim = ps->dim;
+    const fsi_idx n = ps->n_owned;
+    fsi_real *x = fsi_particles_real(ps, ps->f_x), *v = fsi_particles_real(ps, ps->f_v);
+    fsi_real *rho = fsi_particles_real(ps, fsi_particles_find(ps, FSI_WCSPH_F_RHO));
+    const fsi_real *a = fsi_particles_real(ps, fsi_particles_find(ps, FSI_WCSPH_F_ACC));
+    const fsi_real *dr = fsi_particles_real(ps, fsi_particles_find(ps, FSI_WCSPH_F_DRHO));
+    const fsi_real *v0 = fsi_particles_real(ps, b->f_v0), *r0 = fsi_particles_real(ps, b->f_rho0);
+    for (size_t q = 0; q < (size_t)n * dim; q++) {
+        v[q] = v0[q] + dt * a[q];
+        x[q] += 0.5 * dt * v[q];
+    }
+    for (fsi_idx i = 0; i < n; i++) {
+        rho[i] = r0[i] + dt * dr[i];
+    }
 }
 
 /* --- output ----------------------------------------------------------------------------------- */
@@ -203,11 +276,22 @@ static int probe_columns(const struct fsi_case *c, const struct fsi_probe *pr, c
     }
     case FSI_PROBE_ENERGY: {
         const char *e[] = {"kinetic", "strain", "hourglass", "external_work", "total"};
-        for (int k = 0; k < 5; k++) {
-            snprintf(cols[n++], 16, "%s", e[k]);
+        const char *ef[] = {"kinetic", "potential", "internal", "total"};
+        const bool fluid = c->bodies[pr->body].kind == FSI_BODY_FLUID;
+        for (int k = 0; k < (fluid ? 4 : 5); k++) {
+            snprintf(cols[n++], 16, "%s", fluid ? ef[k] : e[k]);
         }
         break;
     }
+    case FSI_PROBE_PRESSURE:
+        snprintf(cols[n++], 16, "p");
+        break;
+    case FSI_PROBE_FRONT:
+        snprintf(cols[n++], 16, "front");
+        break;
+    case FSI_PROBE_MASS:
+        snprintf(cols[n++], 16, "mass");
+        break;
     case FSI_PROBE_REACTION:
         for (int d = 0; d < dim; d++) {
             snprintf(cols[n++], 16, "r_%s", ax[d]);
@@ -243,7 +327,8 @@ static int probe_values(const struct fsi_case *c, const struct fsi_probe *pr, fs
     const fsi_real *x = fsi_particles_real(ps, ps->f_x);
     const fsi_real *v = fsi_particles_real(ps, ps->f_v);
     const fsi_real *m = fsi_particles_real(ps, ps->f_m);
-    const fsi_real *X = fsi_particles_real(ps, fsi_particles_find(ps, FSI_TLSPH_F_REF));
+    const int f_ref = fsi_particles_find(ps, FSI_TLSPH_F_REF); /* TLSPH bodies only */
+    const fsi_real *X = f_ref >= 0 ? fsi_particles_real(ps, f_ref) : NULL;
     int n = 0;
     const size_t i = (size_t)pr->particle;
     switch (pr->kind) {
@@ -266,6 +351,15 @@ static int probe_values(const struct fsi_case *c, const struct fsi_probe *pr, fs
         break;
     }
     case FSI_PROBE_ENERGY: {
+        if (b->kind == FSI_BODY_FLUID) {
+            struct fsi_wcsph_energy ef;
+            fsi_wcsph_compute_energy(b->wc, &ef);
+            val[n++] = ef.kinetic;
+            val[n++] = ef.potential;
+            val[n++] = ef.internal;
+            val[n++] = ef.kinetic + ef.potential + ef.internal;
+            break;
+        }
         struct fsi_tlsph_energy e;
         fsi_tlsph_compute_energy(b->tl, &e);
         val[n++] = e.kinetic;
@@ -275,6 +369,15 @@ static int probe_values(const struct fsi_case *c, const struct fsi_probe *pr, fs
         val[n++] = e.kinetic + e.strain + e.hourglass - b->ext_work;
         break;
     }
+    case FSI_PROBE_PRESSURE:
+        val[n++] = fsi_wcsph_probe_pressure(b->wc, pr->point);
+        break;
+    case FSI_PROBE_FRONT:
+        val[n++] = fsi_wcsph_front(b->wc, pr->point);
+        break;
+    case FSI_PROBE_MASS:
+        val[n++] = fsi_wcsph_total_mass(b->wc);
+        break;
     case FSI_PROBE_REACTION: {
         fsi_real r3[FSI_MAXDIM] = {0, 0, 0};
         for (fsi_idx k = 0; k < ps->n_owned; k++) {
@@ -378,7 +481,9 @@ static fsi_err write_snapshot(struct run *r)
     const char *names[64];
     FSI_CHECK(c->n_bodies <= 64, FSI_ERR_ARG, "at most 64 bodies can be written");
     for (int k = 0; k < c->n_bodies; k++) {
-        FSI_CALL(fsi_tlsph_compute_output(c->bodies[k].tl));
+        if (c->bodies[k].tl) {
+            FSI_CALL(fsi_tlsph_compute_output(c->bodies[k].tl));
+        }
         sets[k] = c->bodies[k].ps;
         names[k] = c->bodies[k].name;
     }
@@ -466,9 +571,17 @@ static fsi_err run_leapfrog(struct run *r, long max_steps, struct progress *pg)
             dt = T - r->t;
         }
         fsi_timer_start(FSI_TIMER_INTEGRATE);
-        fsi_real p1 = 0;
+        bool fluids = false;
         for (int k = 0; k < c->n_bodies; k++) {
             struct fsi_body *b = &c->bodies[k];
+            if (b->kind == FSI_BODY_FLUID) {
+                fluid_predict(b, dt);
+                fluids = true;
+                continue;
+            }
+            if (b->kind != FSI_BODY_TLSPH) {
+                continue;
+            }
             struct fsi_particles *ps = b->ps;
             const size_t nd = (size_t)ps->n_owned * ps->dim;
             fsi_real *x = fsi_particles_real(ps, ps->f_x);
@@ -481,16 +594,26 @@ static fsi_err run_leapfrog(struct run *r, long max_steps, struct progress *pg)
             for (size_t q = 0; q < nd; q++) {
                 x[q] += dt * v[q];
             }
-            p1 = ext_power(b);
-            b->ext_work += 0.5 * dt * p1;
+            b->ext_work += 0.5 * dt * ext_power(b);
         }
         fsi_timer_stop(FSI_TIMER_INTEGRATE);
+        if (fluids) {
+            FSI_CALL(compute_forces(r, r->t + 0.5 * dt, dt, FORCES_FLUIDS));
+            for (int k = 0; k < c->n_bodies; k++) {
+                if (c->bodies[k].kind == FSI_BODY_FLUID) {
+                    fluid_correct(&c->bodies[k], dt);
+                }
+            }
+        }
         r->t += dt;
         r->step++;
-        FSI_CALL(compute_forces(r, r->t, dt));
+        FSI_CALL(compute_forces(r, r->t, dt, FORCES_ALL));
         fsi_timer_start(FSI_TIMER_INTEGRATE);
         for (int k = 0; k < c->n_bodies; k++) {
             struct fsi_body *b = &c->bodies[k];
+            if (b->kind != FSI_BODY_TLSPH) {
+                continue;
+            }
             struct fsi_particles *ps = b->ps;
             const size_t nd = (size_t)ps->n_owned * ps->dim;
             fsi_real *v = fsi_particles_real(ps, ps->f_v);
@@ -550,7 +673,7 @@ static int erk_rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *user)
     for (int k = 0; k < c->n_bodies; k++) {
         constrain_velocity(&c->bodies[k], t);
     }
-    if (compute_forces(r, t, 0) != FSI_OK) {
+    if (compute_forces(r, t, 0, FORCES_ALL) != FSI_OK) {
         return -1; /* unrecoverable: the message stays recorded */
     }
     sunrealtype *yd = N_VGetArrayPointer(ydot);
@@ -623,7 +746,7 @@ static fsi_err run_arkode(struct run *r, long max_steps, struct progress *pg)
         r->t = tret;
         r->step++;
         unpack(c, N_VGetArrayPointer(y));
-        FSI_CALL_GOTO(compute_forces(r, r->t, 0), e, out);
+        FSI_CALL_GOTO(compute_forces(r, r->t, 0, FORCES_ALL), e, out);
         for (int k = 0; k < c->n_bodies; k++) {
             c->bodies[k].ext_work += hlast * ext_power(&c->bodies[k]);
         }
@@ -667,9 +790,11 @@ fsi_err fsi_run(struct fsi_case *c, const char *outdir, long max_steps, bool qui
         FSI_CALL_GOTO(open_output(&r), e, out);
     }
     for (int k = 0; k < c->n_bodies; k++) {
-        constrain_velocity(&c->bodies[k], 0);
+        if (c->bodies[k].kind == FSI_BODY_TLSPH) {
+            constrain_velocity(&c->bodies[k], 0);
+        }
     }
-    FSI_CALL_GOTO(compute_forces(&r, 0, fsi_case_stable_dt(c)), e, out);
+    FSI_CALL_GOTO(compute_forces(&r, 0, fsi_case_stable_dt(c), FORCES_ALL), e, out);
     if (outdir) {
         FSI_CALL_GOTO(write_probes(&r), e, out);
         FSI_CALL_GOTO(write_snapshot(&r), e, out);

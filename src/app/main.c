@@ -82,18 +82,30 @@ static int cmd_check(struct fsi_case *c)
     }
     printf("dimension: %d%s\n", c->dim, c->dim == 2 ? " (plane strain)" : "");
     size_t bytes = 0;
+    static const char *const kinds[] = {"tlsph_solid", "fluid", "wall"};
     for (int k = 0; k < c->n_bodies; k++) {
         const struct fsi_body *b = &c->bodies[k];
-        int64_t pairs;
-        fsi_real per;
-        fsi_tlsph_bond_counts(b->tl, &pairs, &per);
-        printf("body %d: name = %s, kind = tlsph_solid, particles = %d, spacing = %g m, h = %g m,"
-               " bonds/particle = %.1f, material = %s, E = %g Pa, nu = %g, rho0 = %g kg/m^3,"
-               " c0 = %.6g m/s\n",
-               k, b->name, (int)b->ps->n_owned, b->tp.dp, b->tp.h, per,
-               fsi_material_name(b->tp.mat.prm.model), b->tp.mat.prm.young, b->tp.mat.prm.poisson,
-               b->tp.mat.prm.rho0, b->tp.mat.c0);
-        bytes += fsi_particles_bytes(b->ps) + fsi_tlsph_bytes(b->tl);
+        printf("body %d: name = %s, kind = %s, particles = %d, spacing = %g m", k, b->name,
+               kinds[b->kind], (int)b->ps->n_owned, b->dp);
+        if (b->tl) {
+            int64_t pairs;
+            fsi_real per;
+            fsi_tlsph_bond_counts(b->tl, &pairs, &per);
+            printf(
+                ", h = %g m, bonds/particle = %.1f, stress points = %d, material = %s, E = %g Pa,"
+                " nu = %g, rho0 = %g kg/m^3, c0 = %.6g m/s",
+                b->tp.h, per, (int)fsi_tlsph_stress_point_count(b->tl),
+                fsi_material_name(b->tp.mat.prm.model), b->tp.mat.prm.young, b->tp.mat.prm.poisson,
+                b->tp.mat.prm.rho0, b->tp.mat.c0);
+            bytes += fsi_tlsph_bytes(b->tl);
+        }
+        if (b->wc) {
+            printf(", h = %g m, rho0 = %g kg/m^3, c0 = %g m/s, mass = %g kg%s", b->wp.h, b->wp.rho0,
+                   b->wp.c0, fsi_wcsph_total_mass(b->wc), c->dim == 2 ? "/m" : "");
+            bytes += fsi_wcsph_bytes(b->wc);
+        }
+        printf("\n");
+        bytes += fsi_particles_bytes(b->ps);
     }
     const fsi_real dt = fsi_case_stable_dt(c);
     const double steps = ceil(c->solver.end_time / dt);
@@ -238,16 +250,21 @@ int main(int argc, char **argv)
             printf(" %s %.2f s%s", fsi_timer_name(k), fsi_timer_get(k),
                    k + 1 < FSI_TIMER_COUNT ? "," : "\n");
         }
-        double per = 0;
+        double per = 0, ntl = 0;
         for (int k = 0; k < c->n_bodies; k++) {
-            fsi_real m;
-            fsi_tlsph_bond_counts(c->bodies[k].tl, NULL, &m);
-            per += m * c->bodies[k].ps->n_owned;
+            if (c->bodies[k].tl) {
+                fsi_real m;
+                fsi_tlsph_bond_counts(c->bodies[k].tl, NULL, &m);
+                per += m * c->bodies[k].ps->n_owned;
+                ntl += c->bodies[k].ps->n_owned;
+            }
         }
         const double np = (double)fsi_case_particles(c);
-        printf("sphfsi: neighbours (bonds) per particle %.1f, memory peak %.2f MiB = %.0f "
-               "bytes/particle\n",
-               per / np, fsi_mem_peak() / 1048576.0, (double)fsi_mem_peak() / np);
+        if (ntl > 0) {
+            printf("sphfsi: TLSPH bonds per particle %.1f\n", per / ntl);
+        }
+        printf("sphfsi: memory peak %.2f MiB = %.0f bytes/particle\n", fsi_mem_peak() / 1048576.0,
+               (double)fsi_mem_peak() / np);
         printf("sphfsi: ParaView index: %s/%s.xdmf\n", outdir, c->output.base);
     }
 free_case:
