@@ -707,6 +707,9 @@ static fsi_err read_probes(struct fsi_case *c, fsi_params *p)
         if (pr->kind == FSI_PROBE_REACTION) {
             FSI_CALL(region_ref(p, pn, b, false, &pr->region));
         }
+        if (pr->kind == FSI_PROBE_BONDS) {
+            fsi_tlsph_set_track_stretch(b->tl, true);
+        }
     }
     return FSI_OK;
 }
@@ -801,12 +804,13 @@ fsi_err fsi_case_create(const char *deck, int nsets, char *const *sets, struct f
     c->solver.max_steps = max_steps;
     if (c->solver.integrator == FSI_INT_ARKODE_ERK) {
         FSI_CALL_GOTO(fsi_params_real_opt(p, sol, "rtol", 1e-6, &c->solver.rtol), e, fail);
-        FSI_CALL_GOTO(fsi_params_real_opt(p, sol, "atol", 1e-12, &c->solver.atol), e, fail);
+        FSI_CALL_GOTO(fsi_params_real_opt(p, sol, "atol", 0.0, &c->solver.atol), e, fail);
         FSI_CALL_GOTO(fsi_params_int_opt(p, sol, "order", 3, &c->solver.order), e, fail);
         FSI_CALL_GOTO(fsi_params_require(p, sol, "rtol", c->solver.rtol > 0, "must be > 0"), e,
                       fail);
-        FSI_CALL_GOTO(fsi_params_require(p, sol, "atol", c->solver.atol > 0, "must be > 0"), e,
-                      fail);
+        FSI_CALL_GOTO(fsi_params_require(p, sol, "atol", c->solver.atol >= 0,
+                                         "must be >= 0 (0 = scaled per component)"),
+                      e, fail);
         FSI_CALL_GOTO(fsi_params_require(p, sol, "order",
                                          c->solver.order >= 2 && c->solver.order <= 5,
                                          "must lie in [2, 5]"),

@@ -701,6 +701,7 @@ static fsi_err run_arkode(struct run *r, long max_steps, struct progress *pg)
               "SUNContext_Create failed");
     fsi_err e = FSI_OK;
     void *mem = NULL;
+    N_Vector atol = NULL;
     N_Vector y = N_VNew_Serial((sunindextype)ny, ctx);
     FSI_CHECK_GOTO(y, e, FSI_ERR_SUNDIALS, out, "cannot allocate the ARKODE state");
     {
@@ -720,11 +721,34 @@ static fsi_err run_arkode(struct run *r, long max_steps, struct progress *pg)
                                                ARKODE_BOGACKI_SHAMPINE_4_2_3,
                                                ARKODE_ZONNEVELD_5_3_4, ARKODE_CASH_KARP_6_4_5};
     FSI_CHECK_GOTO(ERKStepSetTableNum(mem, tables[c->solver.order - 2]) == ARK_SUCCESS &&
-                       ERKStepSStolerances(mem, c->solver.rtol, c->solver.atol) == ARK_SUCCESS &&
+
                        ERKStepSetUserData(mem, r) == ARK_SUCCESS &&
                        ERKStepSetMaxNumSteps(mem, -1) == ARK_SUCCESS &&
                        ERKStepSetStopTime(mem, c->solver.end_time) == ARK_SUCCESS,
                    e, FSI_ERR_SUNDIALS, out, "ERKStep configuration failed");
+    /* absolute tolerances: the deck's scalar, or per component rtol dp for positions and
+     * rtol 0.01 c0 for velocities (the velocity of a 1% strain wave), so that components that
+     * are near zero do not force tiny steps */
+    if (c->solver.atol > 0) {
+        FSI_CHECK_GOTO(ERKStepSStolerances(mem, c->solver.rtol, c->solver.atol) == ARK_SUCCESS, e,
+                       FSI_ERR_SUNDIALS, out, "ERKStepSStolerances failed");
+    } else {
+        atol = N_VClone(y);
+        FSI_CHECK_GOTO(atol, e, FSI_ERR_SUNDIALS, out, "cannot allocate tolerances");
+        sunrealtype *ap = N_VGetArrayPointer(atol);
+        size_t off = 0;
+        for (int k = 0; k < c->n_bodies; k++) {
+            const struct fsi_body *b = &c->bodies[k];
+            const size_t nd = (size_t)b->ps->n_owned * b->ps->dim;
+            for (size_t q = 0; q < nd; q++) {
+                ap[off + q] = c->solver.rtol * b->dp;
+                ap[off + nd + q] = c->solver.rtol * 0.01 * b->tp.mat.c0;
+            }
+            off += 2 * nd;
+        }
+        FSI_CHECK_GOTO(ERKStepSVtolerances(mem, c->solver.rtol, atol) == ARK_SUCCESS, e,
+                       FSI_ERR_SUNDIALS, out, "ERKStepSVtolerances failed");
+    }
     /* explicit RK on an elastic body is stability-limited: cap the step at a few times the
      * leapfrog CFL step so the controller does not waste rejected steps finding it */
     FSI_CHECK_GOTO(ERKStepSetMaxStep(mem, 4 * fsi_case_stable_dt(c)) == ARK_SUCCESS, e,
@@ -773,6 +797,9 @@ out:
     }
     if (y) {
         N_VDestroy(y);
+    }
+    if (atol) {
+        N_VDestroy(atol);
     }
     SUNContext_Free(&ctx);
     return e;

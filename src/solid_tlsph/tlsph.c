@@ -534,6 +534,11 @@ static fsi_real point_energy(const fsi_tlsph *t, const fsi_real F3[9], const fsi
     return w;
 }
 
+void fsi_tlsph_set_track_stretch(fsi_tlsph *t, bool on)
+{
+    t->prm.track_stretch = on;
+}
+
 fsi_idx fsi_tlsph_stress_point_count(const fsi_tlsph *t)
 {
     return t->spoints.n;

@@ -26,6 +26,7 @@ struct fsi_tlsph_params {
     fsi_real av_beta;        /* quadratic term */
     fsi_real crit_stretch;   /* bond breaks when |x_ij|/|X_ij| - 1 exceeds this (<= 0: never) */
     bool stress_points;      /* add stress points at the lattice cell centres (no fracture) */
+    bool track_stretch;      /* measure the largest bond stretch even without fracture */
     fsi_real S0[9];          /* initial (pre-)stress, 2nd Piola-Kirchhoff, 3x3 [Pa] */
 };
 
@@ -65,6 +66,8 @@ const struct fsi_tlsph_stats *fsi_tlsph_get_stats(const fsi_tlsph *t);
 void fsi_tlsph_compute_energy(const fsi_tlsph *t, struct fsi_tlsph_energy *e);
 /** Total number of bonds (each pair counted once) and mean bonds per particle. */
 void fsi_tlsph_bond_counts(const fsi_tlsph *t, int64_t *n_pairs, fsi_real *mean_per_particle);
+/** Measure the largest bond stretch every step (stats.max_stretch) even without fracture. */
+void fsi_tlsph_set_track_stretch(fsi_tlsph *t, bool on);
 /** Number of stress points (0 without). */
 fsi_idx fsi_tlsph_stress_point_count(const fsi_tlsph *t);
 /** Bytes held by the model (bonds and scratch), excluding the particle fields. */

@@ -59,6 +59,7 @@ void TL_FN(tlsph_defgrad)(struct tlsph_view *w, struct fsi_tlsph_stats *st)
 {
     struct tlsph_bonds *b = w->b;
     const fsi_real crit = w->prm->crit_stretch;
+    const bool measure = crit > 0 || w->prm->track_stretch;
     fsi_real max_stretch = -1;
     fsi_idx broken_new = 0;
     for (fsi_idx i = 0; i < w->n; i++) {
@@ -74,7 +75,7 @@ void TL_FN(tlsph_defgrad)(struct tlsph_view *w, struct fsi_tlsph_stats *st)
             for (int d = 0; d < D; d++) {
                 dx[d] = w->x[(size_t)j * D + d] - xi[d];
             }
-            if (crit > 0) {
+            if (measure) {
                 fsi_real r2 = 0, R2 = 0;
                 for (int d = 0; d < D; d++) {
                     fsi_real dX = w->X[(size_t)j * D + d] - Xi[d];
@@ -82,7 +83,7 @@ void TL_FN(tlsph_defgrad)(struct tlsph_view *w, struct fsi_tlsph_stats *st)
                     R2 += dX * dX;
                 }
                 fsi_real s = sqrt(r2 / R2) - 1.0;
-                if (s > crit) {
+                if (crit > 0 && s > crit) {
                     b->broken[k] = 1;
                     b->n_intact[i]--;
                     broken_new++;

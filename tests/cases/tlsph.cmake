@@ -10,7 +10,7 @@ fsi_add_case_test(cantilever_3d DECK cases/cantilever_3d/cantilever_3d.yml CHECK
   SET bodies.0.spacing=0.025 output.snapshot_interval=0 ARGS --refine 0.0166666667 0.0125
   LABELS slow)
 fsi_add_case_test(free_body_arkode DECK cases/free_body/free_body.yml CHECK check_free_body.py
-  SET solver.integrator=arkode_erk solver.dt=0 ARGS --angular-tol 1e-8 --compare-leapfrog)
+  SET solver.integrator=arkode_erk solver.dt=0 solver.rtol=1e-8 ARGS --angular-tol 1e-8 --compare-leapfrog)
 fsi_add_case_test(plastic_bar DECK cases/plastic_bar/plastic_bar.yml CHECK check_plastic_bar.py)
 fsi_add_case_test(free_body_gravity DECK cases/free_body/free_body.yml CHECK check_free_body.py
   SET "gravity=[0,0,-9.81]")
