@@ -43,8 +43,8 @@ with h5py.File(last, "r") as h:
 pen = max(-x[:, 0].min(), -x[:, 1].min(), x[:, 0].max() - 4 * A, 0.0) / dp
 cl.check("deepest penetration behind a wall surface [dp]", pen, pen < 0.5,
          "< 0.5: no particle reaches the first wall layer")
-ref = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "shared", "reference")
-mm = np.loadtxt(os.path.join(ref, "dam_break_martin_moyce", "pysph_martin_moyce_1952_n2_a2.25in.csv"),
+ref = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "cases", "dam_break_2d", "reference")
+mm = np.loadtxt(os.path.join(ref, "pysph_martin_moyce_1952_n2_a2.25in.csv"),
                 delimiter=",", skiprows=1)
 for Zq in [1.5, 2.0, 2.5, 3.0]:
     ts, tm = np.interp(Zq, Z, T), np.interp(Zq, mm[:, 1], mm[:, 0])
@@ -56,10 +56,10 @@ if a.png:
     fig, ax = plt.subplots(figsize=(7, 4.2))
     ax.plot(T, Z, label=f"sphfsi WCSPH, dp = a/{A / dp:.0f}")
     ax.plot(mm[:, 0], mm[:, 1], "ks", label="Martin & Moyce 1952, a = 2.25 in")
-    mm1 = np.loadtxt(os.path.join(ref, "dam_break_martin_moyce", "pysph_martin_moyce_1952_n2_a1.125in.csv"),
+    mm1 = np.loadtxt(os.path.join(ref, "pysph_martin_moyce_1952_n2_a1.125in.csv"),
                      delimiter=",", skiprows=1)
     ax.plot(mm1[:, 0], mm1[:, 1], "k^", mfc="none", label="Martin & Moyce 1952, a = 1.125 in")
-    kop = os.path.join(ref, "dam_break_koshizuka_oka", "pysph_koshizuka_oka_1996_exp.csv")
+    kop = os.path.join(ref, "pysph_koshizuka_oka_1996_exp.csv")
     if os.path.exists(kop):
         k = np.loadtxt(kop, delimiter=",", skiprows=1)
         ax.plot(k[:, 0], k[:, 1], "rx", label="Koshizuka & Oka 1996 (PySPH table)")
