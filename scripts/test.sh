@@ -1,7 +1,6 @@
 #!/usr/bin/env bash
 # scripts/test.sh - set up (packages, build) and run the whole test suite: the Release build with
 # -Werror, then the same suite under AddressSanitizer + UndefinedBehaviorSanitizer.
-# Tests labelled `slow` (the heavier 3D refinement studies) run in the Release pass only.
 # Usage: scripts/test.sh [--no-asan] [extra ctest arguments]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -19,6 +18,6 @@ if [ $asan = 1 ]; then
   export OMPI_MCA_mca_base_component_disable_dlclose=1
   export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0"
   export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-  (cd build-asan && ctest --output-on-failure -j2 -LE slow "$@")
+  (cd build-asan && ctest --output-on-failure -j2 "$@")
 fi
 echo "test.sh: all tests passed"
