@@ -26,8 +26,10 @@ pb = [p for p in d["probes"] if p["name"] == "bottom"][0]
 yb = pb["point"][1]
 p = cl.probes(out, "bottom")
 m = cl.probes(out, "mass")["mass"]
-W = box["max"][0] - box["min"][0]
-# the weight of the column per unit width (the Tait start is slightly denser than rho0 at depth)
+# the weight of the column per unit base (width in 2D, area in 3D; the Tait start is slightly
+# denser than rho0 at depth)
+dim = d["dimension"]
+W = np.prod([box["max"][k] - box["min"][k] for k in range(dim) if k != 1])
 q = g * m[0] / W
 late = p["t"] >= 0.75 * p["t"][-1]
 ratio = np.mean(p["p"][late]) / (q * (H - yb) / H)
@@ -50,6 +52,8 @@ for fn in snaps:
     if t >= 0.75 * d["solver"]["end_time"] * (1 - 1e-9):
         ratios.append(np.mean(pw[mid]) / (rho0 * g * (H + 0.5 * dp)))
 inside = np.all((x[:, 0] > box["min"][0]) & (x[:, 0] < box["max"][0]) & (x[:, 1] > box["min"][1]))
+if dim == 3:
+    inside = inside and np.all((x[:, 2] > box["min"][2]) & (x[:, 2] < box["max"][2]))
 cl.check("fluid particles inside the tank at the end", float(inside), inside, "all")
 rw = float(np.mean(ratios)) * rho0 * g * H / q
 print(f"info: first wall layer pressure / ((g M / W)(H + dp/2)/H), mean of {len(ratios)} late "

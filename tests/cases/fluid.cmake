@@ -8,3 +8,8 @@ fsi_add_case_test(dam_break_2d DECK cases/dam_break_2d/dam_break_2d.yml CHECK ch
   SET bodies.0.spacing=0.05 bodies.1.spacing=0.05 "bodies.0.material.sound_speed=44.3"
       "bodies.1.geometry.0.box.min=[-0.15,-0.15]" "bodies.1.geometry.0.box.max=[4.15,3.0]"
       output.snapshot_interval=0.25)
+fsi_add_case_test(hydrostatic_tank_3d DECK cases/hydrostatic_tank_3d/hydrostatic_tank_3d.yml
+  CHECK check_hydrostatic_tank.py
+  SET bodies.0.spacing=0.05 bodies.1.spacing=0.05
+      "bodies.1.geometry.0.box.min=[-0.15,-0.15,-0.15]" "bodies.1.geometry.0.box.max=[0.65,0.6,0.65]"
+      "probes.0.point=[0.25,0.05,0.25]")
