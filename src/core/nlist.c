@@ -4,11 +4,11 @@
  * The grid spans the bounding box of set B. Its cell side is rc, enlarged when the box is so
  * sparse that the cell count would exceed a few cells per point (keeps memory O(n)). A query
  * point outside the box still finds its neighbours: cell coordinates are clamped and the
- * distance test is exact. */
+ * distance test is exact. A query scans, per row of its 3^dim cell block, one contiguous range
+ * of the sorted points, with a branch-free append (no per-list sort). */
 #include "core/nlist.h"
 
 #include <math.h>
-#include <stdlib.h>
 #include <string.h>
 
 #include "core/mem.h"
@@ -120,10 +120,37 @@ void fsi_cellgrid_finalize(struct fsi_cellgrid *g)
     memset(g, 0, sizeof(*g));
 }
 
-static int cmp_idx(const void *a, const void *b)
+/* Append to @p out the points idx[s0 .. s1) of @p xb within rc of @p xi, other than @p self
+ * (-1 for none); returns the count. Branch-free: every candidate is written, and the slot of a
+ * rejected one is overwritten by the next (the caller reserves s1 - s0 slots). The squared
+ * distance is summed in increasing d, as everywhere else. */
+static inline fsi_idx scan_2d(const fsi_idx *restrict idx, fsi_idx s0, fsi_idx s1,
+                              const fsi_real *restrict xb, const fsi_real *xi, fsi_real rc2,
+                              fsi_idx self, fsi_idx *restrict out)
 {
-    fsi_idx x = *(const fsi_idx *)a, y = *(const fsi_idx *)b;
-    return (x > y) - (x < y);
+    fsi_idx k = 0;
+    for (fsi_idx s = s0; s < s1; s++) {
+        const fsi_idx j = idx[s];
+        const fsi_real dx = xi[0] - xb[(size_t)j * 2], dy = xi[1] - xb[(size_t)j * 2 + 1];
+        out[k] = j;
+        k += (dx * dx + dy * dy < rc2) & (j != self);
+    }
+    return k;
+}
+
+static inline fsi_idx scan_3d(const fsi_idx *restrict idx, fsi_idx s0, fsi_idx s1,
+                              const fsi_real *restrict xb, const fsi_real *xi, fsi_real rc2,
+                              fsi_idx self, fsi_idx *restrict out)
+{
+    fsi_idx k = 0;
+    for (fsi_idx s = s0; s < s1; s++) {
+        const fsi_idx j = idx[s];
+        const fsi_real *xj = xb + (size_t)j * 3;
+        const fsi_real dx = xi[0] - xj[0], dy = xi[1] - xj[1], dz = xi[2] - xj[2];
+        out[k] = j;
+        k += (dx * dx + dy * dy + dz * dz < rc2) & (j != self);
+    }
+    return k;
 }
 
 fsi_err fsi_nlist_build(struct fsi_nlist *nl, const struct fsi_cellgrid *g, const fsi_real *xa,
@@ -135,6 +162,7 @@ fsi_err fsi_nlist_build(struct fsi_nlist *nl, const struct fsi_cellgrid *g, cons
     const int dim = g->dim;
     const fsi_real rc2 = rc * rc;
     FSI_CALL(grow_idx(&nl->offset, &nl->cap_n, na + 1, "nlist"));
+    FSI_CALL(grow_idx(&nl->nbr, &nl->cap_nbr, 1, "nlist")); /* nbr + k is always valid */
     nl->n = na;
     nl->offset[0] = 0;
     fsi_idx k = 0;
@@ -150,34 +178,21 @@ fsi_err fsi_nlist_build(struct fsi_nlist *nl, const struct fsi_cellgrid *g, cons
                 hi[d] = 0;
             }
         }
-        fsi_idx first = k;
+        const fsi_idx self = exclude_self ? i : -1;
         for (int cz = lo[2]; cz <= hi[2]; cz++) {
             for (int cy = lo[1]; cy <= hi[1]; cy++) {
-                for (int cx = lo[0]; cx <= hi[0]; cx++) {
-                    fsi_idx c = ((fsi_idx)cz * g->ncell[1] + cy) * g->ncell[0] + cx;
-                    for (fsi_idx s = g->start[c]; s < g->start[c + 1]; s++) {
-                        fsi_idx j = g->idx[s];
-                        if (exclude_self && j == i) {
-                            continue;
-                        }
-                        const fsi_real *xj = xb + (size_t)j * dim;
-                        fsi_real r2 = 0;
-                        for (int d = 0; d < dim; d++) {
-                            fsi_real dx = xi[d] - xj[d];
-                            r2 += dx * dx;
-                        }
-                        if (r2 < rc2) {
-                            if (k >= nl->cap_nbr) {
-                                FSI_CALL(grow_idx(&nl->nbr, &nl->cap_nbr, k + 1, "nlist"));
-                            }
-                            nl->nbr[k++] = j;
-                        }
-                    }
+                if (lo[0] > hi[0]) {
+                    continue;
                 }
+                /* cells lo[0] .. hi[0] of a row are consecutive: one contiguous range of idx */
+                const fsi_idx c = ((fsi_idx)cz * g->ncell[1] + cy) * g->ncell[0];
+                const fsi_idx s0 = g->start[c + lo[0]], s1 = g->start[c + hi[0] + 1];
+                if (k + (s1 - s0) > nl->cap_nbr) {
+                    FSI_CALL(grow_idx(&nl->nbr, &nl->cap_nbr, k + (s1 - s0), "nlist"));
+                }
+                k += dim == 2 ? scan_2d(g->idx, s0, s1, xb, xi, rc2, self, nl->nbr + k)
+                              : scan_3d(g->idx, s0, s1, xb, xi, rc2, self, nl->nbr + k);
             }
-        }
-        if (k > first) {
-            qsort(nl->nbr + first, (size_t)(k - first), sizeof(fsi_idx), cmp_idx);
         }
         nl->offset[i + 1] = k;
     }

@@ -2,9 +2,11 @@
  * core/nlist.h - cell-linked-list neighbour search producing full CSR neighbour lists.
  *
  * For every query point i of set A the list holds every point j of set B with |x_i - y_j| < rc
- * (strictly), in increasing j order. Points are interleaved (x[i*dim + d]). When A and B are the
- * same array and exclude_self is set, j == i is left out. The owner computes: every pair is seen
- * from both sides, so kernels write only to i and need no atomics. */
+ * (strictly), in the order of the cell scan (cells by increasing index, each cell's points by
+ * increasing index), not sorted by j: callers must not rely on the order within a list. Points
+ * are interleaved (x[i*dim + d]). When A and B are the same array and exclude_self is set,
+ * j == i is left out. The owner computes: every pair is seen from both sides, so kernels write
+ * only to i and need no atomics. */
 #ifndef FSI_NLIST_H
 #define FSI_NLIST_H
 #include "core/err.h"

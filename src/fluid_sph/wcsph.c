@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: MIT
- * fluid_sph/wcsph.c - WCSPH model lifecycle, neighbour search, re-sorting, stage dispatch, the
- * stable step and the probe helpers. The hot loops are in wcsph_stages.h. */
+ * fluid_sph/wcsph.c - WCSPH model lifecycle, Verlet neighbour lists, re-sorting, per-call
+ * scratch, stage dispatch, the stable step and the probe helpers. The hot loops are in
+ * wcsph_stages.h and wcsph_rates.h. */
 #include <math.h>
 #include <string.h>
 
@@ -20,6 +21,7 @@ void fsi_wcsph_params_default(struct fsi_wcsph_params *p)
     p->delta_form = FSI_WCSPH_DELTA_ANTUONO;
     p->cfl = 0.25;
     p->resort_every = 20;
+    p->skin = 0.25;
 }
 
 static fsi_err check_params(const struct fsi_wcsph_params *p)
@@ -46,6 +48,8 @@ static fsi_err check_params(const struct fsi_wcsph_params *p)
               FSI_ERR_ARG, "gravity must be finite");
     FSI_CHECK(p->cfl > 0 && p->cfl <= 1, FSI_ERR_ARG, "cfl = %g must be in (0, 1]", p->cfl);
     FSI_CHECK(p->resort_every >= 0, FSI_ERR_ARG, "resort_every = %d must be >= 0", p->resort_every);
+    FSI_CHECK(p->skin >= 0 && p->skin <= 10, FSI_ERR_ARG,
+              "Verlet skin = %g must lie in [0, 10] (units of h)", p->skin);
     return FSI_OK;
 }
 
@@ -145,6 +149,17 @@ void fsi_wcsph_destroy(fsi_wcsph **wp)
     fsi_nlist_finalize(&w->ff);
     fsi_nlist_finalize(&w->fw);
     fsi_nlist_finalize(&w->wf);
+    fsi_free(w->xb_f);
+    fsi_free(w->xb_w);
+    fsi_free(w->volf);
+    fsi_free(w->prf);
+    fsi_free(w->mws);
+    fsi_free(w->prw);
+    fsi_free(w->gsum);
+    fsi_free(w->cf);
+    fsi_free(w->coff);
+    fsi_free(w->cnbr);
+    fsi_nlist_finalize(&w->hf);
     fsi_free(w);
     *wp = NULL;
 }
@@ -161,69 +176,230 @@ static fsi_err resort(fsi_wcsph *w)
     return FSI_OK;
 }
 
+/* Grow *@p p to at least @p need entries (at least one, with some headroom); contents kept. */
+static fsi_err grow_real(fsi_real **p, fsi_idx *cap, fsi_idx need)
+{
+    if (need <= *cap && *p) {
+        return FSI_OK;
+    }
+    const fsi_idx c = need + need / 4 + 16;
+    fsi_real *q = fsi_realloc("wcsph scratch", *p, (size_t)c, sizeof(fsi_real));
+    FSI_CHECK(q, FSI_ERR_MEM, "cannot allocate %d scratch entries", (int)c);
+    *p = q;
+    *cap = c;
+    return FSI_OK;
+}
+
+static fsi_err grow_idx(fsi_idx **p, fsi_idx *cap, fsi_idx need)
+{
+    if (need <= *cap && *p) {
+        return FSI_OK;
+    }
+    const fsi_idx c = need + need / 4 + 16;
+    fsi_idx *q = fsi_realloc("wcsph scratch", *p, (size_t)c, sizeof(fsi_idx));
+    FSI_CHECK(q, FSI_ERR_MEM, "cannot allocate %d scratch entries", (int)c);
+    *p = q;
+    *cap = c;
+    return FSI_OK;
+}
+
+/* Copy @p n points of @p dim coordinates into the grown buffer *@p xb. */
+static fsi_err save_positions(fsi_real **xb, fsi_idx *cap, const fsi_real *x, fsi_idx n, int dim)
+{
+    if (n > *cap) {
+        fsi_real *q = fsi_realloc("wcsph verlet", *xb, (size_t)n * dim, sizeof(fsi_real));
+        FSI_CHECK(q, FSI_ERR_MEM, "cannot allocate %d Verlet positions", (int)n);
+        *xb = q;
+        *cap = n;
+    }
+    if (n > 0) {
+        memcpy(*xb, x, sizeof(fsi_real) * (size_t)n * dim);
+    }
+    return FSI_OK;
+}
+
+/* Largest squared displacement of the @p n points @p x from their build positions @p xb. */
+static fsi_real max_disp2(const fsi_real *restrict x, const fsi_real *restrict xb, fsi_idx n,
+                          int dim)
+{
+    fsi_real m = 0;
+    for (fsi_idx i = 0; i < n; i++) {
+        fsi_real d2 = 0;
+        for (int d = 0; d < dim; d++) {
+            const fsi_real dx = x[(size_t)i * dim + d] - xb[(size_t)i * dim + d];
+            d2 += dx * dx;
+        }
+        m = d2 > m ? d2 : m;
+    }
+    return m;
+}
+
+/* The half list: the entries j > i of the fluid-fluid list @p ff (self excluded, so every pair
+ * of owned particles appears once, and every owned-ghost pair once as ghosts come last). */
+static fsi_err build_half(struct fsi_nlist *hf, const struct fsi_nlist *ff)
+{
+    const fsi_idx n = ff->n;
+    FSI_CALL(grow_idx(&hf->offset, &hf->cap_n, n + 1));
+    FSI_CALL(grow_idx(&hf->nbr, &hf->cap_nbr, ff->offset[n]));
+    hf->n = n;
+    fsi_idx c = 0;
+    hf->offset[0] = 0;
+    for (fsi_idx i = 0; i < n; i++) {
+        for (fsi_idx k = ff->offset[i]; k < ff->offset[i + 1]; k++) {
+            const fsi_idx j = ff->nbr[k];
+            hf->nbr[c] = j;
+            c += j > i;
+        }
+        hf->offset[i + 1] = c;
+    }
+    return FSI_OK;
+}
+
+/* Verlet lists: the fluid-fluid, fluid-wall and wall-fluid lists hold the pairs within
+ * rl = 2h + s (s = skin h) at the build positions. While every particle (fluid and wall, owned
+ * and ghost) stays within s/2 of its build position, a pair closer than 2h now was closer than
+ * 2h + s then, so the lists still contain every interacting pair; the kernels skip the entries
+ * with r >= 2h. The test is per local index, so it holds whatever the caller did to the sets
+ * between calls as long as their sizes are unchanged (a size change forces a rebuild). */
+static fsi_err refresh_lists(fsi_wcsph *w)
+{
+    struct fsi_particles *fl = w->fl, *wl = w->wl;
+    const int dim = fl->dim;
+    const fsi_idx nf = fl->n_owned, nft = fl->n_owned + fl->n_ghost;
+    const fsi_idx nw = wl ? wl->n_owned : 0, nwt = wl ? wl->n_owned + wl->n_ghost : 0;
+    const fsi_real *x = fsi_particles_real(fl, fl->f_x);
+    const fsi_real *xw = wl ? fsi_particles_real(wl, wl->f_x) : NULL;
+    const fsi_real s = w->prm.skin * w->prm.h;
+    bool build = !w->built || nf != w->built_nf || nft != w->built_nft || nw != w->built_nw ||
+                 nwt != w->built_nwt;
+    if (!build) {
+        fsi_real d2 = max_disp2(x, w->xb_f, nft, dim);
+        if (wl) {
+            const fsi_real d2w = max_disp2(xw, w->xb_w, nwt, dim);
+            d2 = d2w > d2 ? d2w : d2;
+        }
+        /* rebuild when 2 max|dx| > s; the factor keeps round-off on the safe side */
+        build = 4.0 * d2 > s * s * (1.0 - 1e-9) || !(d2 == d2);
+    }
+    if (!build) {
+        return FSI_OK;
+    }
+    const fsi_real rl = fsi_kernel_support(&w->ker) + s;
+    struct fsi_wcsph_stats *st = &w->stats;
+    w->built = false;
+    /* re-sort only here, where the lists are rebuilt anyway: between rebuilds no particle has
+     * moved more than s/2, so the order is still as good as at the last sort */
+    if (w->prm.resort_every > 0 && st->n_calls - w->sort_call >= w->prm.resort_every && nf > 1) {
+        FSI_CALL(resort(w));
+        w->sort_call = st->n_calls;
+    }
+    FSI_CALL(fsi_cellgrid_build(&w->grid_f, dim, x, nft, rl));
+    FSI_CALL(fsi_nlist_build(&w->ff, &w->grid_f, x, nf, x, rl, true));
+    FSI_CALL(build_half(&w->hf, &w->ff));
+    FSI_CALL(save_positions(&w->xb_f, &w->cap_xb_f, x, nft, dim));
+    if (wl) {
+        FSI_CALL(fsi_cellgrid_build(&w->grid_w, dim, xw, nwt, rl));
+        FSI_CALL(fsi_nlist_build(&w->fw, &w->grid_w, x, nf, xw, rl, false));
+        FSI_CALL(fsi_nlist_build(&w->wf, &w->grid_f, xw, nw, x, rl, false));
+        FSI_CALL(save_positions(&w->xb_w, &w->cap_xb_w, xw, nwt, dim));
+        st->n_fw = w->fw.offset[nf];
+    }
+    st->n_ff = w->ff.offset[nf];
+    st->n_builds++;
+    w->built = true;
+    w->built_nf = nf;
+    w->built_nft = nft;
+    w->built_nw = nw;
+    w->built_nwt = nwt;
+    return FSI_OK;
+}
+
+/* Grow the per-call scratch to the current set and list sizes (outside the kernels). */
+static fsi_err grow_scratch(fsi_wcsph *w)
+{
+    const struct fsi_particles *fl = w->fl, *wl = w->wl;
+    const fsi_idx nft = fl->n_owned + fl->n_ghost, nf = fl->n_owned;
+    const fsi_idx nh = w->hf.offset[nf];
+    FSI_CALL(grow_real(&w->volf, &w->cap_volf, nft));
+    FSI_CALL(grow_real(&w->prf, &w->cap_prf, nft));
+    FSI_CALL(grow_real(&w->gsum, &w->cap_gsum, nf * WCSPH_NGSUM(fl->dim)));
+    FSI_CALL(grow_idx(&w->coff, &w->cap_coff, nf + 1));
+    FSI_CALL(grow_idx(&w->cnbr, &w->cap_cnbr, nh));
+    FSI_CALL(grow_real(&w->cf, &w->cap_cf, nh));
+    if (wl) {
+        const fsi_idx nwt = wl->n_owned + wl->n_ghost;
+        FSI_CALL(grow_real(&w->mws, &w->cap_mws, nwt));
+        FSI_CALL(grow_real(&w->prw, &w->cap_prw, nwt));
+    }
+    return FSI_OK;
+}
+
 static struct wcsph_view view_of(fsi_wcsph *w)
 {
     struct fsi_particles *fl = w->fl, *wl = w->wl;
     struct wcsph_view v = {
         .prm = &w->prm,
-        .ker = w->ker,
+        .kf = wcsph_kfac_make(&w->ker),
         .eos = w->eos,
+        .use_grad = w->prm.delta > 0 && w->prm.delta_form == FSI_WCSPH_DELTA_ANTUONO,
         .nf = fl->n_owned,
         .xf = fsi_particles_real(fl, fl->f_x),
         .vf = fsi_particles_real(fl, fl->f_v),
         .mf = fsi_particles_real(fl, fl->f_m),
         .rhof = fsi_particles_real(fl, w->f_rho),
         .pf = fsi_particles_real(fl, w->f_p),
+        .volf = w->volf,
+        .prf = w->prf,
         .gradrho = fsi_particles_real(fl, w->f_grad),
         .acc = fsi_particles_real(fl, w->f_acc),
         .drho = fsi_particles_real(fl, w->f_drho),
-        .ff = &w->ff,
+        .hf = &w->hf,
         .fw = &w->fw,
         .wf = &w->wf,
+        .coff = w->coff,
+        .cnbr = w->cnbr,
+        .cf = w->cf,
+        .gsum = w->gsum,
         .walls = wl != NULL,
     };
     if (wl) {
         v.nw = wl->n_owned;
         v.xw = fsi_particles_real(wl, wl->f_x);
         v.vw = fsi_particles_real(wl, wl->f_v);
-        v.mw = fsi_particles_real(wl, wl->f_m);
         v.aw = fsi_particles_real(wl, w->w_acc);
         v.pw = fsi_particles_real(wl, w->w_p);
         v.rhow = fsi_particles_real(wl, w->w_rho);
         v.vext = fsi_particles_real(wl, w->w_vext);
+        v.mws = w->mws;
+        v.prw = w->prw;
     }
     return v;
 }
+
+/* The stage functions by [dim - 2][kernel kind]. */
+static const struct wcsph_stages stage_table[2][2] = {
+    {{wcsph_pairs_2d_cubic, wcsph_walls_2d_cubic, wcsph_rates_2d_cubic},
+     {wcsph_pairs_2d_wc2, wcsph_walls_2d_wc2, wcsph_rates_2d_wc2}},
+    {{wcsph_pairs_3d_cubic, wcsph_walls_3d_cubic, wcsph_rates_3d_cubic},
+     {wcsph_pairs_3d_wc2, wcsph_walls_3d_wc2, wcsph_rates_3d_wc2}},
+};
 
 fsi_err fsi_wcsph_compute_rates(fsi_wcsph *w)
 {
     FSI_CHECK(w, FSI_ERR_ARG, "NULL model");
     struct fsi_particles *fl = w->fl, *wl = w->wl;
     const int dim = fl->dim;
-    const fsi_real rc = fsi_kernel_support(&w->ker);
     struct fsi_wcsph_stats *st = &w->stats;
     st->n_calls++;
     st->n_coincident = 0;
     st->n_bad = 0;
     st->first_bad = -1;
-    if (w->prm.resort_every > 0 && st->n_calls % w->prm.resort_every == 0 && fl->n_owned > 1) {
-        FSI_CALL(resort(w));
-    }
-    /* neighbour lists: owned queries against owned + ghost points */
-    const fsi_idx nf = fl->n_owned, nft = fl->n_owned + fl->n_ghost;
-    const fsi_real *x = fsi_particles_real(fl, fl->f_x);
-    FSI_CALL(fsi_cellgrid_build(&w->grid_f, dim, x, nft, rc));
-    FSI_CALL(fsi_nlist_build(&w->ff, &w->grid_f, x, nf, x, rc, true));
-    if (wl) {
-        const fsi_real *xw = fsi_particles_real(wl, wl->f_x);
-        FSI_CALL(fsi_cellgrid_build(&w->grid_w, dim, xw, wl->n_owned + wl->n_ghost, rc));
-        FSI_CALL(fsi_nlist_build(&w->fw, &w->grid_w, x, nf, xw, rc, false));
-        FSI_CALL(fsi_nlist_build(&w->wf, &w->grid_f, xw, wl->n_owned, x, rc, false));
-        st->n_fw = w->fw.offset[nf];
-    }
-    st->n_ff = w->ff.offset[nf];
-    /* EOS on owned and ghost fluid particles (pointwise) */
+    FSI_CALL(refresh_lists(w));
+    FSI_CALL(grow_scratch(w));
+    const fsi_idx nft = fl->n_owned + fl->n_ghost;
+    /* EOS on owned and ghost fluid particles (pointwise), with V = m/rho and p/rho^2 */
     const fsi_real *rho = fsi_particles_real(fl, w->f_rho);
+    const fsi_real *m = fsi_particles_real(fl, fl->f_m);
     const fsi_gid *gid = fsi_particles_gid(fl, fl->f_gid);
     fsi_real *p = fsi_particles_real(fl, w->f_p);
     for (fsi_idx i = 0; i < nft; i++) {
@@ -234,30 +410,25 @@ fsi_err fsi_wcsph_compute_rates(fsi_wcsph *w)
             continue;
         }
         p[i] = fsi_wcsph_eos_pressure(&w->eos, rho[i]);
+        w->volf[i] = m[i] / rho[i];
+        w->prf[i] = p[i] / (rho[i] * rho[i]);
     }
     FSI_CHECK(st->n_bad == 0, FSI_ERR_NUMERIC,
               "%d fluid particle(s) with a non-positive or non-finite density, first gid %lld",
               (int)st->n_bad, (long long)st->first_bad);
     struct wcsph_view v = view_of(w);
-    const bool use_grad = w->prm.delta > 0 && w->prm.delta_form == FSI_WCSPH_DELTA_ANTUONO;
-    fsi_idx bad;
-    if (dim == 2) {
-        if (use_grad) {
-            wcsph_density_gradient_2d(&v);
+    const struct wcsph_stages *fn = &stage_table[dim - 2][w->prm.kernel];
+    st->n_coincident += fn->pairs(&v);
+    if (wl) {
+        fn->walls(&v);
+        /* m*_w = rho_w m_w/rho0 and p_w/rho_w^2 on owned and ghost walls (pointwise) */
+        const fsi_real *mw = fsi_particles_real(wl, wl->f_m), inv_rho0 = 1.0 / w->prm.rho0;
+        for (fsi_idx i = 0; i < wl->n_owned + wl->n_ghost; i++) {
+            w->mws[i] = v.rhow[i] * mw[i] * inv_rho0;
+            w->prw[i] = v.pw[i] / (v.rhow[i] * v.rhow[i]);
         }
-        if (wl) {
-            wcsph_wall_extrapolate_2d(&v);
-        }
-        bad = wcsph_rates_2d(&v, st);
-    } else {
-        if (use_grad) {
-            wcsph_density_gradient_3d(&v);
-        }
-        if (wl) {
-            wcsph_wall_extrapolate_3d(&v);
-        }
-        bad = wcsph_rates_3d(&v, st);
     }
+    const fsi_idx bad = fn->rates(&v, st);
     if (bad >= 0) {
         st->first_bad = gid[bad];
     }
@@ -409,14 +580,20 @@ const struct fsi_nlist *fsi_wcsph_get_nlist(const fsi_wcsph *w, int which)
 
 size_t fsi_wcsph_bytes(const fsi_wcsph *w)
 {
-    const struct fsi_nlist *l[3] = {&w->ff, &w->fw, &w->wf};
+    const struct fsi_nlist *l[4] = {&w->ff, &w->fw, &w->wf, &w->hf};
     const struct fsi_cellgrid *g[2] = {&w->grid_f, &w->grid_w};
     size_t b = sizeof(*w);
-    for (int k = 0; k < 3; k++) {
+    for (int k = 0; k < 4; k++) {
         b += ((size_t)l[k]->cap_n + 1 + (size_t)l[k]->cap_nbr) * sizeof(fsi_idx);
     }
     for (int k = 0; k < 2; k++) {
         b += ((size_t)g[k]->cap_cells + (size_t)g[k]->cap_pts) * sizeof(fsi_idx);
     }
+    const int dim = w->fl->dim;
+    b += ((size_t)w->cap_xb_f + (size_t)w->cap_xb_w) * (size_t)dim * sizeof(fsi_real);
+    b += ((size_t)w->cap_volf + (size_t)w->cap_prf + (size_t)w->cap_mws + (size_t)w->cap_prw +
+          (size_t)w->cap_gsum + (size_t)w->cap_cf) *
+         sizeof(fsi_real);
+    b += ((size_t)w->cap_coff + (size_t)w->cap_cnbr) * sizeof(fsi_idx);
     return b;
 }

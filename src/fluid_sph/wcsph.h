@@ -2,9 +2,10 @@
  * fluid_sph/wcsph.h - updated-Lagrangian weakly-compressible SPH fluid with wall particles.
  *
  * Fluid particles carry mass, velocity and density; per call of fsi_wcsph_compute_rates the
- * model searches neighbours (fluid-fluid, fluid-wall, wall-fluid CSR lists), evaluates the Tait
- * EOS (wcsph_eos.h), extrapolates pressure, density and a no-slip velocity onto the wall
- * particles (Adami, Hu & Adams 2012), then computes on owned fluid particles
+ * model refreshes its Verlet neighbour lists (fluid-fluid, fluid-wall, wall-fluid CSR lists of
+ * the pairs within (2 + skin) h, rebuilt once a particle has moved more than skin h / 2 since the
+ * last build), evaluates the Tait EOS (wcsph_eos.h), extrapolates pressure, density and a no-slip
+ * velocity onto the wall particles (Adami, Hu & Adams 2012), then computes on owned fluid particles
  *   drho_i/dt = sum_j m_j (v_i - v_j) . grad_i W_ij  + delta h c0 sum_j psi_ij . grad_i W_ij V_j
  *   dv_i/dt   = -sum_j m_j (p_i/rho_i^2 + p_j/rho_j^2 + Pi_ij) grad_i W_ij + visc_i + g
  * (seed eqs. 8 and 10; delta-SPH of Molteni & Colagrossi 2009 with the Antuono et al. 2010
@@ -41,7 +42,12 @@ struct fsi_wcsph_params {
     int delta_form;      /* enum fsi_wcsph_delta_form (default ANTUONO) */
     fsi_real gravity[3]; /* body acceleration [m/s^2] (first dim components used) */
     fsi_real cfl;        /* Courant number of the acoustic criterion, in (0, 1] (default 0.25) */
-    int resort_every;    /* re-sort fluid particles by cell every N calls (default 20, 0 = never) */
+    int resort_every;    /* re-sort fluid particles by cell at the first list rebuild once N
+                          * calls have passed since the last re-sort (default 20, 0 = never) */
+    fsi_real skin;       /* Verlet skin in units of h, in [0, 10] (default 0.25): the lists hold
+                          * the pairs within (2 + skin) h and are rebuilt once a particle (fluid or
+                          * wall) has moved more than skin h / 2 since the last build (0: on any
+                          * move); 0.2 .. 0.3 runs fastest on the 2D dam break, fluid_perf.md */
 };
 
 /* Statistics of the last fsi_wcsph_compute_rates call. */
@@ -49,9 +55,10 @@ struct fsi_wcsph_stats {
     fsi_idx n_coincident; /* fluid-fluid/fluid-wall entries with r < 1e-6 h (skipped) */
     fsi_idx n_bad;        /* fluid particles with a non-positive or non-finite density or rate */
     fsi_gid first_bad;    /* gid of the first of them (-1 if none) */
-    int64_t n_ff, n_fw;   /* neighbour-list entries fluid-fluid and fluid-wall */
+    int64_t n_ff, n_fw;   /* entries of the fluid-fluid and fluid-wall lists of the last build */
     int64_t n_calls;      /* calls since create */
     int64_t n_sorts;      /* re-sorts since create */
+    int64_t n_builds;     /* neighbour-list builds since create */
 };
 
 /* Energies of the owned fluid [J, or J/m in 2D]. */
@@ -71,7 +78,8 @@ enum fsi_wcsph_list {
 typedef struct fsi_wcsph fsi_wcsph; /* opaque; defined in wcsph_impl.h */
 
 /** Fill @p p with the defaults: Wendland C2, gamma 7, p_b 0, alpha 0.02, nu 0, delta 0.1
- *  (Antuono), no gravity, cfl 0.25, resort every 20 calls; dp, h, rho0, c0 = 0 (must be set). */
+ *  (Antuono), no gravity, cfl 0.25, resort every 20 calls, skin 0.25; dp, h, rho0, c0 = 0 (must
+ *  be set). */
 void fsi_wcsph_params_default(struct fsi_wcsph_params *p);
 
 /** Build the model on the fluid set @p fluid and the wall set @p wall (NULL: none); both are
@@ -83,11 +91,12 @@ fsi_err fsi_wcsph_create(const struct fsi_wcsph_params *prm, struct fsi_particle
 void fsi_wcsph_destroy(fsi_wcsph **w); /**< NULL-safe; sets *w = NULL. */
 
 /** Neighbour search, EOS, wall extrapolation and the rates "density_rate" [kg/m^3/s] and
- *  "acceleration" [m/s^2] of the owned fluid particles. Every resort_every-th call first
- *  reorders the fluid set by cell (fsi_particles_permute: every registered field moves, gid is
- *  kept; data kept outside the set's registry must be re-associated through gid). Returns
- *  FSI_ERR_NUMERIC (first bad gid in the stats) on a non-positive or non-finite density or a
- *  non-finite rate. */
+ *  "acceleration" [m/s^2] of the owned fluid particles. The Verlet lists are rebuilt when a
+ *  particle has moved more than skin h / 2 since their build or a set changed size; such a
+ *  rebuild, once resort_every calls have passed since the last re-sort, first reorders the fluid
+ *  set by cell (fsi_particles_permute: every registered field moves, gid is kept; data kept
+ *  outside the set's registry must be re-associated through gid). Returns FSI_ERR_NUMERIC
+ *  (first bad gid in the stats) on a non-positive or non-finite density or a non-finite rate. */
 fsi_err fsi_wcsph_compute_rates(fsi_wcsph *w);
 
 /** Stable step [s]: min(cfl h/(c0 + max|v|), 0.25 sqrt(h/max|a|), 0.125 h^2/nu), from the
@@ -108,8 +117,9 @@ fsi_real fsi_wcsph_front(const fsi_wcsph *w, const fsi_real *dir);
 
 const struct fsi_wcsph_stats *fsi_wcsph_get_stats(const fsi_wcsph *w);
 const struct fsi_wcsph_params *fsi_wcsph_get_params(const fsi_wcsph *w);
-/** One of the neighbour lists of the last compute_rates call (enum fsi_wcsph_list; indices are
- *  local indices of the sets at that time), or NULL for an unknown id. */
+/** One of the Verlet lists in use at the last compute_rates call (enum fsi_wcsph_list): the
+ *  pairs within (2 + skin) h at their last build, in no particular order within a list (indices
+ *  are local indices of the sets at that time), or NULL for an unknown id. */
 const struct fsi_nlist *fsi_wcsph_get_nlist(const fsi_wcsph *w, int which);
 /** Bytes held by the model (lists, grids), excluding the particle fields. */
 size_t fsi_wcsph_bytes(const fsi_wcsph *w);

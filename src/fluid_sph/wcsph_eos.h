@@ -8,7 +8,8 @@
  * inverse rho(p), the specific internal energy e(rho) = int_rho0^rho p/rho'^2 drho' (so that
  * d/dt sum m e = sum m p/rho^2 drho/dt, the work term of the continuity equation) and the exact
  * hydrostatic density under gravity g at a depth below a free surface where p = p_b. SI units.
- * All functions are static inline so the stage loops fold them. */
+ * All functions are static inline so the stage loops fold them; p(rho) takes an integer gamma
+ * (7 by default) by repeated squaring rather than pow (same value to a few ulp, ~4x cheaper). */
 #ifndef FSI_WCSPH_EOS_H
 #define FSI_WCSPH_EOS_H
 #include <math.h>
@@ -25,19 +26,39 @@ struct fsi_wcsph_eos {
     fsi_real gamma; /* Tait exponent (>= 1) */
     fsi_real p_b;   /* background pressure [Pa] */
     fsi_real B;     /* rho0 c0^2 / gamma [Pa] */
+    int n_gamma;    /* gamma when it is an integer in [1, 16] (7 by default), else 0 */
 };
 
 static inline struct fsi_wcsph_eos fsi_wcsph_eos_make(fsi_real rho0, fsi_real c0, fsi_real gamma,
                                                       fsi_real p_b)
 {
-    struct fsi_wcsph_eos e = {rho0, c0, gamma, p_b, rho0 * c0 * c0 / gamma};
+    const int n = gamma >= 1 && gamma <= 16 && gamma == floor(gamma) ? (int)gamma : 0;
+    struct fsi_wcsph_eos e = {rho0, c0, gamma, p_b, rho0 * c0 * c0 / gamma, n};
     return e;
+}
+
+/** s^n for n >= 1 by repeated squaring (within a few ulp of pow, several times faster). */
+static inline fsi_real fsi_wcsph_eos_ipow(fsi_real s, int n)
+{
+    fsi_real r = 1.0;
+    for (;;) {
+        if (n & 1) {
+            r *= s;
+        }
+        n >>= 1;
+        if (n == 0) {
+            return r;
+        }
+        s *= s;
+    }
 }
 
 /** p(rho) [Pa]. */
 static inline fsi_real fsi_wcsph_eos_pressure(const struct fsi_wcsph_eos *e, fsi_real rho)
 {
-    return e->B * (pow(rho / e->rho0, e->gamma) - 1.0) + e->p_b;
+    const fsi_real s = rho / e->rho0;
+    const fsi_real sg = e->n_gamma > 0 ? fsi_wcsph_eos_ipow(s, e->n_gamma) : pow(s, e->gamma);
+    return e->B * (sg - 1.0) + e->p_b;
 }
 
 /** rho(p) [kg/m^3], the inverse of fsi_wcsph_eos_pressure (clamped, see above). */

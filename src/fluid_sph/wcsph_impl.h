@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: MIT
- * fluid_sph/wcsph_impl.h - private: the model struct, the view passed to the stage kernels and
- * the per-dimension stage functions (wcsph_stages.h compiled once per dimension by
- * wcsph_stages2.c and wcsph_stages3.c). */
+ * fluid_sph/wcsph_impl.h - private: the model struct, the kernel factors and the view passed to
+ * the stage kernels, and the stage functions (wcsph_stages.h and wcsph_rates.h compiled once per
+ * dimension and kernel kind by wcsph_stages2.c and wcsph_stages3.c). */
 #ifndef FSI_WCSPH_IMPL_H
 #define FSI_WCSPH_IMPL_H
 #include "core/kernel.h"
@@ -14,22 +14,94 @@
 /* Regularisation of 1/r^2 in the viscous terms: r^2 + WCSPH_ETA2 h^2 (Monaghan 1992). */
 #define WCSPH_ETA2 0.01
 
+/* Kernel factors for the stage loops. With q = r/h,
+ *   W(r) = norm w(q),   f(r) = W'(r)/r = (norm/h^2) w'(q)/q,
+ * w the shape of core/kernel.h. Both vanish exactly for r >= 2h, so a Verlet-list entry beyond
+ * the support adds nothing, and f needs no division for Wendland C2 (w'(q)/q = -5 (1 - q/2)^3).
+ * Clamps are written as wcsph_pos2/wcsph_neg, exact and free of branches: a compiler must not
+ * speculate a conditional floating-point expression, and a branch on the sign of a pair quantity
+ * is mispredicted about every other pair. */
+struct wcsph_kfac {
+    fsi_real h, inv_h, inv_2h; /* smoothing length [m], 1/h and 1/(2h) [1/m] */
+    fsi_real norm;             /* the kernel's norm [1/m^dim] */
+    fsi_real fnorm;            /* norm/h^2 [1/m^(dim+2)] */
+};
+
+/** 2 max(t, 0), exact (t + t and t - t are exact), without a branch. */
+static inline fsi_real wcsph_pos2(fsi_real t)
+{
+    return t + fabs(t);
+}
+
+/** min(t, 0), exact, without a branch. */
+static inline fsi_real wcsph_neg(fsi_real t)
+{
+    return 0.5 * (t - fabs(t));
+}
+
+static inline struct wcsph_kfac wcsph_kfac_make(const struct fsi_kernel *k)
+{
+    struct wcsph_kfac f = {k->h, 1.0 / k->h, 0.5 / k->h, k->norm, k->norm / (k->h * k->h)};
+    return f;
+}
+
+/** W(r) [1/m^dim] of kernel @p kind (a compile-time constant in the stages). */
+static inline fsi_real wcsph_kernel_w(int kind, const struct wcsph_kfac *k, fsi_real r)
+{
+    if (kind == FSI_KERNEL_WENDLAND_C2) {
+        /* t2 = 2 (1 - q/2)^+, so (1 - q/2)^4 = t2^4 / 16 (exact scaling) */
+        const fsi_real u = r * k->inv_2h, t2 = wcsph_pos2(1.0 - u), t4 = t2 * t2 * (t2 * t2);
+        return 0.0625 * k->norm * t4 * (1.0 + 4.0 * u);
+    }
+    const fsi_real q = r * k->inv_h;
+    const fsi_real t = 2.0 - q;
+    const fsi_real wo = q < 2.0 ? 0.25 * t * t * t : 0.0;
+    return k->norm * (q < 1.0 ? 1.0 - 1.5 * q * q + 0.75 * q * q * q : wo);
+}
+
+/** f(r) = W'(r)/r [1/m^(dim+2)] of kernel @p kind, so that grad_i W_ij = f dx; finite at r = 0. */
+static inline fsi_real wcsph_kernel_f(int kind, const struct wcsph_kfac *k, fsi_real r)
+{
+    if (kind == FSI_KERNEL_WENDLAND_C2) {
+        const fsi_real t2 = wcsph_pos2(1.0 - r * k->inv_2h); /* 2 (1 - q/2)^+ */
+        return -0.625 * k->fnorm * t2 * t2 * t2;             /* -5 fnorm (t2/2)^3 */
+    }
+    const fsi_real q = r * k->inv_h;
+    if (q < 1.0) {
+        return k->fnorm * (-3.0 + 2.25 * q);
+    }
+    const fsi_real t = 2.0 - q;
+    return q < 2.0 ? -0.75 * k->fnorm * t * t / q : 0.0;
+}
+
 /* Borrowed pointers for one stage call. Fluid arrays span owned + ghost particles (indices from
- * the lists); kernels write only to owned entries [0, nf) (or [0, nw) for walls). */
+ * the lists); kernels write only to owned entries [0, nf) (or [0, nw) for walls) and to the
+ * model's per-call scratch (compact list, gradient sums). */
 struct wcsph_view {
     const struct fsi_wcsph_params *prm;
-    struct fsi_kernel ker;
+    struct wcsph_kfac kf;
     struct fsi_wcsph_eos eos;
-    fsi_idx nf; /* owned fluid particles */
+    bool use_grad; /* Antuono correction: the pair stage also computes the density gradient */
+    fsi_idx nf;    /* owned fluid particles */
     const fsi_real *restrict xf, *restrict vf, *restrict mf, *restrict rhof, *restrict pf;
-    fsi_real *restrict gradrho; /* dim per particle; written by the gradient stage */
+    const fsi_real *restrict volf, *restrict prf; /* V = m/rho and p/rho^2, owned + ghost */
+    fsi_real *restrict gradrho;                   /* dim per particle; written by the pair stage */
     fsi_real *restrict acc, *restrict drho;
     fsi_idx nw; /* owned wall particles (0 without walls) */
-    const fsi_real *restrict xw, *restrict vw, *restrict aw, *restrict mw;
+    const fsi_real *restrict xw, *restrict vw, *restrict aw;
     fsi_real *restrict pw, *restrict rhow, *restrict vext;
-    const struct fsi_nlist *ff, *fw, *wf; /* fw, wf unused when nw == 0 and no wall set */
+    const fsi_real *restrict mws, *restrict prw; /* m*_w = rho_w m_w/rho0, p_w/rho_w^2 */
+    const struct fsi_nlist *hf, *fw, *wf;        /* Verlet lists; fw, wf unused without walls */
+    /* the pairs of hf within the support at this call, with f(r) per entry (pair stage) */
+    fsi_idx *restrict coff, *restrict cnbr;
+    fsi_real *restrict cf;
+    fsi_real *restrict gsum; /* WCSPH_NGSUM(dim) per owned fluid particle (pair stage) */
     bool walls;
 };
+
+/* Gradient sums per particle held back by the pair stage: the upper triangle of the tensor and
+ * the vector, 3 + 2 in 2D, 6 + 3 in 3D. */
+#define WCSPH_NGSUM(dim) ((dim) == 2 ? 5 : 9)
 
 struct fsi_wcsph {
     struct fsi_wcsph_params prm;
@@ -40,18 +112,43 @@ struct fsi_wcsph {
     int w_p, w_rho, w_acc, w_vext;
     struct fsi_cellgrid grid_f, grid_w;
     struct fsi_nlist ff, fw, wf;
+    struct fsi_nlist hf; /* the half of ff with j > i (each fluid pair once), built with it */
+    /* Verlet state: positions at the last list build and the set sizes it saw */
+    fsi_real *xb_f, *xb_w;
+    fsi_idx cap_xb_f, cap_xb_w;
+    fsi_idx built_nf, built_nft, built_nw, built_nwt;
+    bool built;
+    int64_t sort_call; /* the call of the last re-sort (0 = none yet) */
+    /* per-call scratch: V and p/rho^2 of the fluid, m* and p/rho^2 of the walls, the gradient
+     * sums and the compact list */
+    fsi_real *volf, *prf, *mws, *prw, *gsum, *cf;
+    fsi_idx *coff, *cnbr;
+    fsi_idx cap_volf, cap_prf, cap_mws, cap_prw, cap_gsum, cap_cf, cap_coff, cap_cnbr;
     struct fsi_wcsph_stats stats;
 };
 
-/* Renormalised density gradient for delta-SPH (Antuono et al. 2010) on owned fluid particles. */
-void wcsph_density_gradient_2d(const struct wcsph_view *w);
-void wcsph_density_gradient_3d(const struct wcsph_view *w);
-/* Adami pressure, density and no-slip velocity on owned wall particles. */
-void wcsph_wall_extrapolate_2d(const struct wcsph_view *w);
-void wcsph_wall_extrapolate_3d(const struct wcsph_view *w);
-/* Continuity and momentum rates on owned fluid particles; add to the counts in @p st and return
- * the local index of the first particle with a non-finite rate (-1 if none). */
-fsi_idx wcsph_rates_2d(const struct wcsph_view *w, struct fsi_wcsph_stats *st);
-fsi_idx wcsph_rates_3d(const struct wcsph_view *w, struct fsi_wcsph_stats *st);
+/* The stages, one function per dimension and kernel kind (WC_FN suffixes _2d_cubic, _2d_wc2,
+ * _3d_cubic, _3d_wc2), chosen once per call through struct wcsph_stages:
+ *   pairs: the compact in-support half list with f per entry, and (use_grad) the renormalised
+ *          density gradient of delta-SPH (Antuono et al. 2010) on owned fluid particles;
+ *          returns the number of coincident fluid-fluid entries;
+ *   walls: Adami pressure, density and no-slip velocity on owned wall particles;
+ *   rates: continuity and momentum rates on owned fluid particles; adds to the counts in @p st
+ *          and returns the local index of the first particle with a non-finite rate, or -1. */
+struct wcsph_stages {
+    fsi_idx (*pairs)(const struct wcsph_view *w);
+    void (*walls)(const struct wcsph_view *w);
+    fsi_idx (*rates)(const struct wcsph_view *w, struct fsi_wcsph_stats *st);
+};
+
+#define WCSPH_DECLARE_STAGES(sfx)                                                                  \
+    fsi_idx wcsph_pairs_##sfx(const struct wcsph_view *w);                                         \
+    void wcsph_walls_##sfx(const struct wcsph_view *w);                                            \
+    fsi_idx wcsph_rates_##sfx(const struct wcsph_view *w, struct fsi_wcsph_stats *st)
+WCSPH_DECLARE_STAGES(2d_cubic);
+WCSPH_DECLARE_STAGES(2d_wc2);
+WCSPH_DECLARE_STAGES(3d_cubic);
+WCSPH_DECLARE_STAGES(3d_wc2);
+#undef WCSPH_DECLARE_STAGES
 
 #endif /* FSI_WCSPH_IMPL_H */

@@ -1,9 +1,15 @@
 /* SPDX-License-Identifier: MIT
- * fluid_sph/wcsph_stages.h - WCSPH stage kernels, included once per dimension with FSI_DIM and
- * WC_FN(name) defined (wcsph_stages2.c, wcsph_stages3.c). Plain loops over owned particles and
- * their CSR neighbour lists; no allocation, I/O or MPI. Notation: dx = x_i - x_j, r = |dx|,
+ * fluid_sph/wcsph_stages.h - WCSPH stage kernels, included once per dimension and kernel kind
+ * with FSI_DIM, WC_KER (enum fsi_kernel_kind) and WC_FN(name) defined (wcsph_stages2.c,
+ * wcsph_stages3.c), so the kernel shape folds into the loops. Plain loops over owned particles
+ * and their CSR neighbour lists; no allocation, I/O or MPI. Notation: dx = x_i - x_j, r = |dx|,
  * grad_i W_ij = W'(r) dx / r = f dx with f = W'(r)/r < 0 inside the support, V_j = m_j/rho_j.
- * The equations are in docs/fluid_sph.md. */
+ * The lists are Verlet lists (pairs within 2h + skin at their build): entries with r >= 2h add
+ * nothing (W = f = 0 there). Fluid-fluid pairs are visited once, from the lower index (the half
+ * list hf, j > i): the pair's terms go to i and, if j is owned, to j, with grad_j W_ji = -f dx;
+ * ghost neighbours get nothing (their owner computes them). Fluid-wall pairs are visited from the
+ * fluid side only. Vector components are named scalars (x0, x1, x2; component 2 only in 3D) so
+ * that the sums stay in registers. The equations are in docs/fluid_sph.md. */
 #include <math.h>
 #include <string.h>
 
@@ -12,51 +18,139 @@
 
 #define D FSI_DIM
 
-/* Renormalised density gradient (Antuono et al. 2010, eq. 6; Randles & Libersky 1996):
+/* Pair stage over the half fluid-fluid Verlet list: keeps the pairs with r < 2h in the compact
+ * half list (coff, cnbr) with f(r) per entry (cf), so the rate stage evaluates no kernel and
+ * tests no range; and, with use_grad, the renormalised density gradient (Antuono et al. 2010,
+ * eq. 6; Randles & Libersky 1996):
  *   <grad rho>_i = A_i^-1 sum_j V_j (rho_j - rho_i) grad_i W_ij,
  *   A_i = sum_j V_j grad_i W_ij (x) (x_j - x_i)   (~ I inside a full support),
- * exact for a linear density field. Fluid neighbours only. A particle whose A is singular or
- * badly conditioned (too few neighbours, e.g. a detached droplet) gets a zero gradient, so its
- * diffusion falls back to the plain Molteni-Colagrossi term. */
-void WC_FN(wcsph_density_gradient)(const struct wcsph_view *w)
+ * exact for a linear density field. Fluid neighbours only. A pair adds V_j f dx (x) dx to -A_i and
+ * V_i f dx (x) dx to -A_j, V_j f (rho_j - rho_i) dx to the sum of i and V_i f (rho_j - rho_i) dx
+ * to that of j; j's share waits in gsum until the loop reaches j, whose sums are then complete
+ * (every pair of j with a lower index is done). A particle whose A is singular or badly
+ * conditioned (too few neighbours, e.g. a detached droplet) gets a zero gradient, so its
+ * diffusion falls back to the plain Molteni-Colagrossi term. A coincident pair (r < rmin: no
+ * direction) is left out of the compact list, so out of every sum. Returns the number of
+ * coincident list entries (fluid-fluid, both sides). */
+fsi_idx WC_FN(wcsph_pairs)(const struct wcsph_view *w)
 {
-    const fsi_real *restrict x = w->xf, *restrict m = w->mf, *restrict rho = w->rhof;
-    fsi_real *restrict grad = w->gradrho;
-    const fsi_idx *restrict off = w->ff->offset, *restrict nbr = w->ff->nbr;
-    const fsi_real rmin = WCSPH_R_MIN * w->ker.h;
-    for (fsi_idx i = 0; i < w->nf; i++) {
-        fsi_real A[D * D] = {0}, s[D] = {0};
+    const fsi_real *restrict x = w->xf, *restrict vol = w->volf, *restrict rho = w->rhof;
+    fsi_real *restrict grad = w->gradrho, *restrict gs = w->gsum;
+    const fsi_idx *restrict off = w->hf->offset, *restrict nbr = w->hf->nbr;
+    fsi_idx *restrict coff = w->coff, *restrict cnbr = w->cnbr;
+    fsi_real *restrict cf = w->cf;
+    const struct wcsph_kfac kf = w->kf;
+    const fsi_real rc2 = 4.0 * kf.h * kf.h, rmin2 = WCSPH_R_MIN * WCSPH_R_MIN * kf.h * kf.h;
+    const bool use_grad = w->use_grad;
+    const fsi_idx nf = w->nf;
+    fsi_idx n_coinc = 0;
+    enum { NG = WCSPH_NGSUM(D) }; /* S00 S01 S11 s0 s1 (2D); + S02 S12 S22 s2 (3D) */
+    if (use_grad) {
+        memset(gs, 0, sizeof(fsi_real) * (size_t)nf * NG);
+    }
+    fsi_idx c = 0;
+    coff[0] = 0;
+    for (fsi_idx i = 0; i < nf; i++) {
+        /* S = sum V_j f dx (x) dx and s = sum V_j f (rho_j - rho_i) dx over i's pairs */
+        fsi_real S00 = 0, S01 = 0, S11 = 0, S02 = 0, S12 = 0, S22 = 0, s0 = 0, s1 = 0, s2 = 0;
         const fsi_real *xi = x + (size_t)i * D;
-        const fsi_real rho_i = rho[i];
-        for (fsi_idx k = off[i]; k < off[i + 1]; k++) {
+        const fsi_real xi0 = xi[0], xi1 = xi[1], xi2 = xi[D - 1];
+        const fsi_real rho_i = rho[i], vol_i = vol[i];
+        /* the pairs of i with rmin <= r < 2h, with f, branch-free: the slot of any other entry is
+         * overwritten by the next one; a coincident pair is two list entries if j is owned */
+        const fsi_idx c0 = c, k1 = off[i + 1];
+        for (fsi_idx k = off[i]; k < k1; k++) {
             const fsi_idx j = nbr[k];
-            fsi_real dx[D], r2 = 0;
-            for (int d = 0; d < D; d++) {
-                dx[d] = xi[d] - x[(size_t)j * D + d];
-                r2 += dx[d] * dx[d];
+            const fsi_real *xj = x + (size_t)j * D;
+            const fsi_real dx0 = xi0 - xj[0], dx1 = xi1 - xj[1], dx2 = xi2 - xj[D - 1];
+            fsi_real r2 = dx0 * dx0 + dx1 * dx1;
+            if (D == 3) {
+                r2 += dx2 * dx2;
             }
-            const fsi_real r = sqrt(r2);
-            if (r < rmin) {
-                continue;
+            cnbr[c] = j;
+            cf[c] = wcsph_kernel_f(WC_KER, &kf, sqrt(r2));
+            const fsi_idx coinc = r2 < rmin2;
+            c += (r2 < rc2) & !coinc;
+            n_coinc += coinc * (1 + (j < nf));
+        }
+        coff[i + 1] = c;
+        if (!use_grad) {
+            continue;
+        }
+        /* their gradient sums (a second short loop keeps the sums in registers) */
+        for (fsi_idx k = c0; k < c; k++) {
+            const fsi_idx j = cnbr[k];
+            const fsi_real *xj = x + (size_t)j * D;
+            const fsi_real dx0 = xi0 - xj[0], dx1 = xi1 - xj[1], dx2 = xi2 - xj[D - 1];
+            const fsi_real f = cf[k];
+            /* the pair's tensor and vector without the volume: T = f dx (x) dx, t = f drho dx */
+            const fsi_real f0 = f * dx0, f1 = f * dx1, f2 = f * dx2;
+            const fsi_real T00 = f0 * dx0, T01 = f0 * dx1, T11 = f1 * dx1;
+            const fsi_real drho = rho[j] - rho_i;
+            const fsi_real t0 = drho * f0, t1 = drho * f1;
+            const fsi_real vol_j = vol[j];
+            S00 += vol_j * T00;
+            S01 += vol_j * T01;
+            S11 += vol_j * T11;
+            s0 += vol_j * t0;
+            s1 += vol_j * t1;
+            if (D == 3) {
+                S02 += vol_j * (f0 * dx2);
+                S12 += vol_j * (f1 * dx2);
+                S22 += vol_j * (f2 * dx2);
+                s2 += vol_j * (drho * f2);
             }
-            const fsi_real vf = m[j] / rho[j] * fsi_kernel_dwdr(&w->ker, r) / r; /* V_j f */
-            for (int a = 0; a < D; a++) {
-                s[a] += vf * (rho[j] - rho_i) * dx[a];
-                for (int b = 0; b < D; b++) {
-                    A[a * D + b] -= vf * dx[a] * dx[b]; /* (x_j - x_i)_b = -dx_b */
+            if (j < nf) {
+                fsi_real *g = gs + (size_t)j * NG;
+                g[0] += vol_i * T00;
+                g[1] += vol_i * T01;
+                g[2] += vol_i * T11;
+                g[3] += vol_i * t0;
+                g[4] += vol_i * t1;
+                if (D == 3) {
+                    g[NG - 4] += vol_i * (f0 * dx2);
+                    g[NG - 3] += vol_i * (f1 * dx2);
+                    g[NG - 2] += vol_i * (f2 * dx2);
+                    g[NG - 1] += vol_i * (drho * f2);
                 }
+            }
+        }
+        const fsi_real *gi = gs + (size_t)i * NG;
+        S00 += gi[0];
+        S01 += gi[1];
+        S11 += gi[2];
+        s0 += gi[3];
+        s1 += gi[4];
+        if (D == 3) {
+            S02 += gi[NG - 4];
+            S12 += gi[NG - 3];
+            S22 += gi[NG - 2];
+            s2 += gi[NG - 1];
+        }
+        /* A = -S: (x_j - x_i)_b = -dx_b */
+        const fsi_real S[9] = {S00, S01, S02, S01, S11, S12, S02, S12, S22};
+        const fsi_real sv[3] = {s0, s1, s2};
+        fsi_real A[D * D];
+        for (int a = 0; a < D; a++) {
+            for (int b = 0; b < D; b++) {
+                A[a * D + b] = -S[a * 3 + b];
             }
         }
         fsi_real *g = grad + (size_t)i * D;
         fsi_real Ainv[D * D];
         const fsi_real tr = fsi_mat_trace(D, A);
         const fsi_real det = fsi_mat_det(D, A);
-        if (tr > 0 && det > 0.05 * pow(tr / D, D) && fsi_mat_inv(D, A, Ainv) != 0) {
-            fsi_mat_vec(D, Ainv, s, g);
+        fsi_real trd = tr / D, trd_pow = trd;
+        for (int d = 1; d < D; d++) {
+            trd_pow *= trd;
+        }
+        if (tr > 0 && det > 0.05 * trd_pow && fsi_mat_inv(D, A, Ainv) != 0) {
+            fsi_mat_vec(D, Ainv, sv, g);
         } else {
             memset(g, 0, sizeof(fsi_real) * D);
         }
     }
+    return n_coinc;
 }
 
 /* Wall particles (Adami, Hu & Adams 2012, eqs. 22-27), over the fluid particles f within the
@@ -65,7 +159,7 @@ void WC_FN(wcsph_density_gradient)(const struct wcsph_view *w)
  *   rho_w = EOS^-1(p_w)
  *   v~_w = 2 v_w - sum_f v_f W_wf / sum_f W_wf     (no-slip velocity for the viscous terms)
  * A wall particle with no fluid neighbour gets p_b, rho0 and its own velocity. */
-void WC_FN(wcsph_wall_extrapolate)(const struct wcsph_view *w)
+void WC_FN(wcsph_walls)(const struct wcsph_view *w)
 {
     const fsi_real *restrict xf = w->xf, *restrict vf = w->vf, *restrict pf = w->pf;
     const fsi_real *restrict rhof = w->rhof;
@@ -73,6 +167,7 @@ void WC_FN(wcsph_wall_extrapolate)(const struct wcsph_view *w)
     fsi_real *restrict pw = w->pw, *restrict rhow = w->rhow, *restrict vext = w->vext;
     const fsi_idx *restrict off = w->wf->offset, *restrict nbr = w->wf->nbr;
     const fsi_real *g = w->prm->gravity;
+    const struct wcsph_kfac kf = w->kf;
     for (fsi_idx i = 0; i < w->nw; i++) {
         fsi_real sw = 0, sp = 0, srr[D] = {0}, sv[D] = {0};
         const fsi_real *xi = xw + (size_t)i * D;
@@ -83,7 +178,7 @@ void WC_FN(wcsph_wall_extrapolate)(const struct wcsph_view *w)
                 dx[d] = xi[d] - xf[(size_t)j * D + d];
                 r2 += dx[d] * dx[d];
             }
-            const fsi_real wv = fsi_kernel_w(&w->ker, sqrt(r2));
+            const fsi_real wv = wcsph_kernel_w(WC_KER, &kf, sqrt(r2)); /* 0 beyond 2h */
             sw += wv;
             sp += pf[j] * wv;
             for (int d = 0; d < D; d++) {
@@ -100,144 +195,50 @@ void WC_FN(wcsph_wall_extrapolate)(const struct wcsph_view *w)
                 ve[d] = 2.0 * vi[d] - sv[d] / sw;
             }
             pw[i] = p / sw;
+            rhow[i] = fsi_wcsph_eos_density(&w->eos, pw[i]);
         } else {
             pw[i] = w->eos.p_b;
+            rhow[i] = w->eos.rho0; /* EOS^-1(p_b) */
             for (int d = 0; d < D; d++) {
                 ve[d] = vi[d];
             }
         }
-        rhow[i] = fsi_wcsph_eos_density(&w->eos, pw[i]);
     }
 }
 
-/* Rates on owned fluid particle i, over fluid neighbours j and wall neighbours w:
- *   drho_i = sum_j m_j (v_i - v_j) . grad_i W_ij                               (seed eq. 8)
- *          + delta h c0 sum_j V_j psi_ij . grad_i W_ij                      (delta-SPH, fluid only)
- *          + sum_w m*_w (v_i - v_w) . grad_i W_iw
- *   psi_ij = 2 (rho_j - rho_i) (x_j - x_i)/r^2 - (<grad rho>_i + <grad rho>_j)   (Antuono 2010)
- *   a_i = -sum_b m_b (p_i/rho_i^2 + p_b/rho_b^2 + Pi_ib) grad_i W_ib                  (eq. 10)
- *         + sum_b m_b nu (rho_i + rho_b)/(rho_i rho_b) (dx . grad_i W_ib)/(r^2 + eta^2) v_ib
- *         + g                                                                   (Morris 1997)
- *   Pi_ib = -alpha c0 mu_ib / ((rho_i + rho_b)/2) if v_ib . dx < 0, else 0,
- *   mu_ib = h v_ib . dx / (r^2 + eta^2), eta^2 = 0.01 h^2                       (Monaghan 1992)
- * where b runs over fluid and wall neighbours. For a wall neighbour m*_w = rho_w m_w/rho0
- * (= rho_w V_w), p_w and rho_w are the extrapolated values, v_w the prescribed wall velocity
- * (continuity) and v_ib = v_i - v~_w with the no-slip velocity (viscous terms). Every fluid-fluid
- * term is antisymmetric in (i, j) when multiplied by m_i, so internal forces conserve momentum.
- * Returns the local index of the first particle with a non-finite rate (-1 if none). */
+/* The rate stage (wcsph_rates.h), compiled for the Antuono gradient and the Morris viscosity on
+ * or off; chosen once per call. */
+#define WC_GRAD 0
+#define WC_VISC 0
+#define WC_RATES WC_FN(rates_g0v0)
+#include "fluid_sph/wcsph_rates.h"
+#undef WC_RATES
+#undef WC_VISC
+#define WC_VISC 1
+#define WC_RATES WC_FN(rates_g0v1)
+#include "fluid_sph/wcsph_rates.h"
+#undef WC_RATES
+#undef WC_VISC
+#undef WC_GRAD
+#define WC_GRAD 1
+#define WC_VISC 0
+#define WC_RATES WC_FN(rates_g1v0)
+#include "fluid_sph/wcsph_rates.h"
+#undef WC_RATES
+#undef WC_VISC
+#define WC_VISC 1
+#define WC_RATES WC_FN(rates_g1v1)
+#include "fluid_sph/wcsph_rates.h"
+#undef WC_RATES
+#undef WC_VISC
+#undef WC_GRAD
+
 fsi_idx WC_FN(wcsph_rates)(const struct wcsph_view *w, struct fsi_wcsph_stats *st)
 {
-    const struct fsi_wcsph_params *prm = w->prm;
-    const fsi_real *restrict x = w->xf, *restrict v = w->vf, *restrict m = w->mf;
-    const fsi_real *restrict rho = w->rhof, *restrict p = w->pf, *restrict grad = w->gradrho;
-    fsi_real *restrict acc = w->acc, *restrict drho = w->drho;
-    const fsi_idx *restrict off = w->ff->offset, *restrict nbr = w->ff->nbr;
-    const fsi_real h = w->ker.h, rmin = WCSPH_R_MIN * h, eta2 = WCSPH_ETA2 * h * h;
-    const fsi_real alpha_c0 = prm->alpha * prm->c0, nu = prm->nu;
-    const fsi_real kdelta = prm->delta * h * prm->c0;
-    const bool use_grad = prm->delta > 0 && prm->delta_form == FSI_WCSPH_DELTA_ANTUONO;
-    const fsi_real inv_rho0 = 1.0 / prm->rho0;
-    fsi_idx n_coinc = 0, n_bad = 0, first_bad = -1;
-    for (fsi_idx i = 0; i < w->nf; i++) {
-        const fsi_real *xi = x + (size_t)i * D, *vi = v + (size_t)i * D;
-        const fsi_real rho_i = rho[i], pr_i = p[i] / (rho_i * rho_i);
-        fsi_real gi[D] = {0};
-        if (use_grad) {
-            for (int d = 0; d < D; d++) {
-                gi[d] = grad[(size_t)i * D + d];
-            }
-        }
-        fsi_real drho_i = 0, diff_i = 0, a[D] = {0};
-        for (fsi_idx k = off[i]; k < off[i + 1]; k++) {
-            const fsi_idx j = nbr[k];
-            fsi_real dx[D], dv[D], r2 = 0, vr = 0;
-            for (int d = 0; d < D; d++) {
-                dx[d] = xi[d] - x[(size_t)j * D + d];
-                dv[d] = vi[d] - v[(size_t)j * D + d];
-                r2 += dx[d] * dx[d];
-                vr += dv[d] * dx[d];
-            }
-            const fsi_real r = sqrt(r2);
-            if (r < rmin) {
-                n_coinc++;
-                continue;
-            }
-            const fsi_real f = fsi_kernel_dwdr(&w->ker, r) / r;
-            const fsi_real m_j = m[j], rho_j = rho[j];
-            drho_i += m_j * f * vr; /* m_j v_ij . grad W */
-            if (kdelta > 0) {
-                /* psi . grad W = 2 (rho_j - rho_i) (x_j - x_i) . f dx / r^2 - (G_i + G_j) . f dx */
-                fsi_real gdx = 0;
-                if (use_grad) {
-                    for (int d = 0; d < D; d++) {
-                        gdx += (gi[d] + grad[(size_t)j * D + d]) * dx[d];
-                    }
-                }
-                diff_i += m_j / rho_j * f * (-2.0 * (rho_j - rho_i) - gdx);
-            }
-            fsi_real coef = -m_j * (pr_i + p[j] / (rho_j * rho_j));
-            if (vr < 0) {
-                const fsi_real mu = h * vr / (r2 + eta2);
-                coef += m_j * alpha_c0 * mu / (0.5 * (rho_i + rho_j)); /* -m_j Pi_ij */
-            }
-            coef *= f;
-            fsi_real lam = 0;
-            if (nu > 0) {
-                lam = m_j * nu * (rho_i + rho_j) / (rho_i * rho_j) * r2 * f / (r2 + eta2);
-            }
-            for (int d = 0; d < D; d++) {
-                a[d] += coef * dx[d] + lam * dv[d];
-            }
-        }
-        if (w->walls) {
-            for (fsi_idx k = w->fw->offset[i]; k < w->fw->offset[i + 1]; k++) {
-                const fsi_idx j = w->fw->nbr[k];
-                fsi_real dx[D], r2 = 0, vr_w = 0, vr = 0, dv[D];
-                for (int d = 0; d < D; d++) {
-                    dx[d] = xi[d] - w->xw[(size_t)j * D + d];
-                    dv[d] = vi[d] - w->vext[(size_t)j * D + d];
-                    r2 += dx[d] * dx[d];
-                    vr_w += (vi[d] - w->vw[(size_t)j * D + d]) * dx[d];
-                    vr += dv[d] * dx[d];
-                }
-                const fsi_real r = sqrt(r2);
-                if (r < rmin) {
-                    n_coinc++;
-                    continue;
-                }
-                const fsi_real f = fsi_kernel_dwdr(&w->ker, r) / r;
-                const fsi_real rho_j = w->rhow[j], m_j = rho_j * w->mw[j] * inv_rho0;
-                drho_i += m_j * f * vr_w;
-                fsi_real coef = -m_j * (pr_i + w->pw[j] / (rho_j * rho_j));
-                if (vr < 0) {
-                    const fsi_real mu = h * vr / (r2 + eta2);
-                    coef += m_j * alpha_c0 * mu / (0.5 * (rho_i + rho_j));
-                }
-                coef *= f;
-                fsi_real lam = 0;
-                if (nu > 0) {
-                    lam = m_j * nu * (rho_i + rho_j) / (rho_i * rho_j) * r2 * f / (r2 + eta2);
-                }
-                for (int d = 0; d < D; d++) {
-                    a[d] += coef * dx[d] + lam * dv[d];
-                }
-            }
-        }
-        drho_i += kdelta * diff_i;
-        bool ok = isfinite(drho_i);
-        for (int d = 0; d < D; d++) {
-            a[d] += prm->gravity[d];
-            acc[(size_t)i * D + d] = a[d];
-            ok = ok && isfinite(a[d]);
-        }
-        drho[i] = drho_i;
-        if (!ok && n_bad++ == 0) {
-            first_bad = i;
-        }
+    if (w->use_grad) {
+        return w->prm->nu > 0 ? WC_FN(rates_g1v1)(w, st) : WC_FN(rates_g1v0)(w, st);
     }
-    st->n_coincident += n_coinc;
-    st->n_bad += n_bad;
-    return first_bad;
+    return w->prm->nu > 0 ? WC_FN(rates_g0v1)(w, st) : WC_FN(rates_g0v0)(w, st);
 }
 
 #undef D

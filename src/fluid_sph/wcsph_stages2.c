@@ -1,5 +1,15 @@
 /* SPDX-License-Identifier: MIT
- * fluid_sph/wcsph_stages2.c - the WCSPH stage kernels for 2D. */
+ * fluid_sph/wcsph_stages2.c - the WCSPH stage kernels for 2D, once per kernel kind. */
 #define FSI_DIM 2
-#define WC_FN(name) name##_2d
+
+#define WC_KER FSI_KERNEL_CUBIC
+#define WC_FN(name) name##_2d_cubic
 #include "fluid_sph/wcsph_stages.h"
+#undef WC_FN
+#undef WC_KER
+
+#define WC_KER FSI_KERNEL_WENDLAND_C2
+#define WC_FN(name) name##_2d_wc2
+#include "fluid_sph/wcsph_stages.h"
+#undef WC_FN
+#undef WC_KER

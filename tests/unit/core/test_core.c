@@ -158,7 +158,11 @@ static void test_nlist_bruteforce(void **state)
                 }
                 qsort(ref, (size_t)m, sizeof(fsi_idx), cmp_int);
                 assert_int_equal(nl.offset[i + 1] - nl.offset[i], m);
-                assert_memory_equal(nl.nbr + nl.offset[i], ref, sizeof(fsi_idx) * (size_t)m);
+                /* the order within a list is unspecified: compare a sorted copy */
+                fsi_idx got[1000];
+                memcpy(got, nl.nbr + nl.offset[i], sizeof(fsi_idx) * (size_t)m);
+                qsort(got, (size_t)m, sizeof(fsi_idx), cmp_int);
+                assert_memory_equal(got, ref, sizeof(fsi_idx) * (size_t)m);
                 total += m;
             }
             assert_true(total > 0);

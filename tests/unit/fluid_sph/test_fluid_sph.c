@@ -27,6 +27,7 @@
 #include "core/particles.h"
 #include "fluid_sph/wcsph.h"
 #include "fluid_sph/wcsph_eos.h"
+#include "fluid_sph/wcsph_impl.h" /* the stages' kernel factors */
 
 #define DP 0.01
 #define HFAC 1.3
@@ -247,11 +248,12 @@ static void test_eos(void **state)
 /* ---- hand-computed pairs -------------------------------------------------------------------- */
 
 /* Two fluid particles, then one fluid particle next to one moving wall particle; every rate is
- * recomputed here from the formulas (docs/fluid_sph.md) with core/kernel.h and the EOS. */
-static void test_pairs(void **state)
+ * recomputed here from the formulas (docs/fluid_sph.md) with core/kernel.h and the EOS, for
+ * kernel @p kind (the stages are compiled once per kind). */
+static void check_pairs(int kind)
 {
-    (void)state;
     struct fsi_wcsph_params p = params(20.0);
+    p.kernel = kind;
     p.alpha = 0.1;
     p.nu = 1e-3;
     p.p_b = 50.0;
@@ -345,6 +347,56 @@ static void test_pairs(void **state)
     fsi_wcsph_destroy(&w);
     fsi_particles_destroy(&fl);
     fsi_particles_destroy(&wl);
+}
+
+static void test_pairs(void **state)
+{
+    (void)state;
+    check_pairs(FSI_KERNEL_WENDLAND_C2);
+    check_pairs(FSI_KERNEL_CUBIC);
+}
+
+/* The stages' kernel factors (wcsph_impl.h) against core/kernel.h: W and f = W'/r for both kinds
+ * in 2D and 3D, both exactly zero from 2h on (what lets a Verlet list carry entries beyond the
+ * support), f finite at r = 0 with its limit there. */
+static void test_kernel_factors(void **state)
+{
+    (void)state;
+    for (int kind = 0; kind < 2; kind++) {
+        for (int dim = 2; dim <= 3; dim++) {
+            const fsi_real h = 1.3 * DP;
+            const struct fsi_kernel k = fsi_kernel_make(kind, dim, h);
+            const struct wcsph_kfac kf = wcsph_kfac_make(&k);
+            const fsi_real f0 = wcsph_kernel_f(kind, &kf, 0.0);
+            for (int s = 1; s <= 300; s++) {
+                const fsi_real r = 2.5 * h * s / 300.0;
+                const fsi_real w = fsi_kernel_w(&k, r), f = fsi_kernel_dwdr(&k, r) / r;
+                assert_close(wcsph_kernel_w(kind, &kf, r), w, 1e-14 * k.norm);
+                assert_close(wcsph_kernel_f(kind, &kf, r), f, 1e-13 * fabs(f0));
+                if (r >= 2 * h) {
+                    assert_true(wcsph_kernel_w(kind, &kf, r) == 0.0);
+                    assert_true(wcsph_kernel_f(kind, &kf, r) == 0.0);
+                }
+            }
+            assert_true(isfinite(f0) && f0 < 0);
+            const fsi_real re = 1e-7 * h;
+            assert_close(f0, fsi_kernel_dwdr(&k, re) / re, 1e-6 * fabs(f0));
+            assert_close(wcsph_kernel_w(kind, &kf, 0.0), fsi_kernel_w(&k, 0.0), 1e-14 * k.norm);
+        }
+    }
+    /* the exact clamps */
+    assert_true(wcsph_pos2(0.3) == 0.6 && wcsph_pos2(-0.3) == 0.0 && wcsph_pos2(0.0) == 0.0);
+    assert_true(wcsph_neg(-0.3) == -0.3 && wcsph_neg(0.3) == 0.0 && wcsph_neg(0.0) == 0.0);
+    /* the integer power of the EOS against pow */
+    for (int n = 1; n <= 16; n++) {
+        for (fsi_real s = 0.5; s < 2.0; s += 0.0137) {
+            assert_close(fsi_wcsph_eos_ipow(s, n), pow(s, n), 1e-14 * pow(s, n));
+        }
+    }
+    const struct fsi_wcsph_eos e7 = fsi_wcsph_eos_make(RHO0, 20.0, 7.0, 0.0);
+    const struct fsi_wcsph_eos e75 = fsi_wcsph_eos_make(RHO0, 20.0, 7.5, 0.0);
+    assert_int_equal(e7.n_gamma, 7);
+    assert_int_equal(e75.n_gamma, 0);
 }
 
 /* ---- fluid at rest -------------------------------------------------------------------------- */
@@ -558,14 +610,26 @@ static void test_hydrostatic(void **state)
 
 /* ---- neighbour lists ------------------------------------------------------------------------ */
 
+static int cmp_idx(const void *a, const void *b)
+{
+    const fsi_idx x = *(const fsi_idx *)a, y = *(const fsi_idx *)b;
+    return (x > y) - (x < y);
+}
+
+/* The list equals an O(N^2) search within @p rc, as sets (the order within a list is not
+ * specified). */
 static void check_list(const struct fsi_nlist *nl, int dim, const fsi_real *xa, fsi_idx na,
                        const fsi_real *xb, fsi_idx nb, fsi_real rc, bool self)
 {
     assert_non_null(nl);
     assert_int_equal(nl->n, na);
+    fsi_idx *ref = malloc(sizeof(fsi_idx) * (size_t)(nb > 0 ? nb : 1));
+    fsi_idx *got = malloc(sizeof(fsi_idx) * (size_t)(nb > 0 ? nb : 1));
+    assert_non_null(ref);
+    assert_non_null(got);
     int64_t total = 0;
     for (fsi_idx i = 0; i < na; i++) {
-        fsi_idx k = nl->offset[i];
+        fsi_idx m = 0;
         for (fsi_idx j = 0; j < nb; j++) {
             if (self && j == i) {
                 continue;
@@ -576,15 +640,21 @@ static void check_list(const struct fsi_nlist *nl, int dim, const fsi_real *xa, 
                 r2 += dx * dx;
             }
             if (r2 < rc * rc) {
-                assert_true(k < nl->offset[i + 1]);
-                assert_int_equal(nl->nbr[k], j);
-                k++;
-                total++;
+                ref[m++] = j;
             }
         }
-        assert_int_equal(k, nl->offset[i + 1]);
+        const fsi_idx k0 = nl->offset[i], n_i = nl->offset[i + 1] - k0;
+        assert_int_equal(n_i, m);
+        memcpy(got, nl->nbr + k0, sizeof(fsi_idx) * (size_t)m);
+        qsort(got, (size_t)m, sizeof(fsi_idx), cmp_idx);
+        for (fsi_idx k = 0; k < m; k++) {
+            assert_int_equal(got[k], ref[k]);
+        }
+        total += m;
     }
     assert_int_equal(nl->offset[na], total);
+    free(ref);
+    free(got);
 }
 
 static void test_nlist(void **state)
@@ -615,7 +685,7 @@ static void test_nlist(void **state)
         fsi_wcsph *w = NULL;
         assert_int_equal(fsi_wcsph_create(&p, fl, wl, &w), FSI_OK);
         assert_int_equal(fsi_wcsph_compute_rates(w), FSI_OK);
-        const fsi_real rc = 2 * p.h;
+        const fsi_real rc = (2 + p.skin) * p.h; /* Verlet lists, built at this first call */
         check_list(fsi_wcsph_get_nlist(w, FSI_WCSPH_LIST_FF), dim, pos(fl), nf, pos(fl), nf, rc,
                    true);
         check_list(fsi_wcsph_get_nlist(w, FSI_WCSPH_LIST_FW), dim, pos(fl), nf, pos(wl), nw, rc,
@@ -634,6 +704,147 @@ static void test_nlist(void **state)
         fsi_wcsph_destroy(&w);
         fsi_particles_destroy(&fl);
         fsi_particles_destroy(&wl);
+    }
+}
+
+/* ---- Verlet lists ---------------------------------------------------------------------------- */
+
+/* A persistent model (default skin, re-sort every 4 calls) follows a random walk of the fluid
+ * and two shifts of the walls. At every call its rates equal those of a fresh model built on a
+ * copy of the sets (lists exact at the current positions) to round-off, and it rebuilds its
+ * lists exactly when some particle has moved more than skin h / 2 since the last build (tracked
+ * here by gid, as the re-sorts permute the fluid) or when the fluid set grows. */
+static void test_verlet(void **state)
+{
+    (void)state;
+    for (int dim = 2; dim <= 3; dim++) {
+        struct tank t;
+        tank_fill(&t, dim, dim == 2 ? 14 : 6, dim == 2 ? 12 : 6, 6, true, false, 10 * DP);
+        struct fsi_wcsph_params p = params(20.0);
+        p.alpha = 0.1;
+        p.nu = 1e-3;
+        p.gravity[1] = -GRAV;
+        p.resort_every = 4;
+        assert_int_equal(fsi_wcsph_create(&p, t.fl, t.wl, &t.w), FSI_OK);
+        fsi_idx nf = t.fl->n_owned;
+        const fsi_idx nw = t.wl->n_owned;
+        fsi_real *v = vel(t.fl), *m = mass(t.fl), *rho = fld(t.fl, FSI_WCSPH_F_RHO);
+        for (fsi_idx i = 0; i < nf; i++) {
+            for (int d = 0; d < dim; d++) {
+                v[(size_t)i * dim + d] = srand1();
+            }
+            rho[i] = RHO0 * (1.0 + 0.02 * srand1());
+            m[i] *= 1.0 + 0.1 * srand1();
+        }
+        const fsi_real h = p.h, half_skin = 0.5 * p.skin * h;
+        fsi_real *xb = calloc((size_t)(nf + 1) * dim, sizeof(fsi_real)); /* by gid */
+        fsi_real *xbw = calloc((size_t)nw * dim, sizeof(fsi_real));
+        assert_non_null(xb);
+        assert_non_null(xbw);
+        int64_t builds = 0, expected = 0;
+        const int ncall = 40;
+        for (int call = 0; call < ncall; call++) {
+            fsi_real *x = pos(t.fl), *xw = pos(t.wl);
+            const fsi_gid *gid = fsi_particles_gid(t.fl, t.fl->f_gid);
+            if (call == ncall - 5) { /* a new fluid particle: the sets changed, rebuild */
+                assert_int_equal(fsi_particles_add(t.fl, 1, NULL), FSI_OK);
+                x = pos(t.fl);
+                gid = fsi_particles_gid(t.fl, t.fl->f_gid);
+                fsi_gid *g = fsi_particles_gid(t.fl, t.fl->f_gid);
+                g[nf] = nf;
+                for (int d = 0; d < dim; d++) {
+                    x[(size_t)nf * dim + d] = 0.5 * t.W;
+                    vel(t.fl)[(size_t)nf * dim + d] = 0;
+                }
+                x[(size_t)nf * dim + 1] = 0.5 * t.H + 0.25 * DP;
+                fld(t.fl, FSI_WCSPH_F_RHO)[nf] = RHO0;
+                mass(t.fl)[nf] = RHO0 * dpow(dim);
+                nf++;
+                expected++;
+            } else if (call > 0) {
+                for (fsi_idx i = 0; i < nf * dim; i++) {
+                    x[i] += 0.05 * h * srand1();
+                }
+                if (call == 10 || call == 20) { /* the walls move past half the skin */
+                    for (fsi_idx i = 0; i < nw; i++) {
+                        xw[(size_t)i * dim] += 0.2 * h;
+                    }
+                }
+                fsi_real d2 = 0;
+                for (fsi_idx i = 0; i < nf; i++) {
+                    fsi_real s2 = 0;
+                    for (int d = 0; d < dim; d++) {
+                        const fsi_real dx = x[(size_t)i * dim + d] - xb[(size_t)gid[i] * dim + d];
+                        s2 += dx * dx;
+                    }
+                    d2 = fmax(d2, s2);
+                }
+                for (fsi_idx i = 0; i < nw; i++) {
+                    fsi_real s2 = 0;
+                    for (int d = 0; d < dim; d++) {
+                        const fsi_real dx = xw[(size_t)i * dim + d] - xbw[(size_t)i * dim + d];
+                        s2 += dx * dx;
+                    }
+                    d2 = fmax(d2, s2);
+                }
+                expected += sqrt(d2) > half_skin;
+            } else {
+                expected++;
+            }
+            assert_int_equal(fsi_wcsph_compute_rates(t.w), FSI_OK);
+            const struct fsi_wcsph_stats *st = fsi_wcsph_get_stats(t.w);
+            x = pos(t.fl);
+            gid = fsi_particles_gid(t.fl, t.fl->f_gid);
+            if (st->n_builds > builds) {
+                builds = st->n_builds;
+                for (fsi_idx i = 0; i < nf; i++) {
+                    memcpy(xb + (size_t)gid[i] * dim, x + (size_t)i * dim, sizeof(fsi_real) * dim);
+                }
+                memcpy(xbw, xw, sizeof(fsi_real) * (size_t)nw * dim);
+            }
+            assert_int_equal(st->n_builds, expected);
+            /* reference: a fresh model on copies of the sets */
+            struct fsi_particles *fl2 = make_set(dim, x, nf, 1.0, 0);
+            struct fsi_particles *wl2 = make_set(dim, xw, nw, RHO0 * dpow(dim), 1000000);
+            memcpy(vel(fl2), vel(t.fl), sizeof(fsi_real) * (size_t)nf * dim);
+            memcpy(mass(fl2), mass(t.fl), sizeof(fsi_real) * (size_t)nf);
+            int f_rho2 = -1;
+            assert_int_equal(
+                fsi_particles_register(fl2, FSI_WCSPH_F_RHO, FSI_T_REAL, 1, "kg/m^3", 0, &f_rho2),
+                FSI_OK);
+            memcpy(fsi_particles_real(fl2, f_rho2), fld(t.fl, FSI_WCSPH_F_RHO),
+                   sizeof(fsi_real) * (size_t)nf);
+            struct fsi_wcsph_params p2 = p;
+            p2.resort_every = 0;
+            fsi_wcsph *w2 = NULL;
+            assert_int_equal(fsi_wcsph_create(&p2, fl2, wl2, &w2), FSI_OK);
+            assert_int_equal(fsi_wcsph_compute_rates(w2), FSI_OK);
+            const fsi_real *a = fld(t.fl, FSI_WCSPH_F_ACC), *a2 = fld(fl2, FSI_WCSPH_F_ACC);
+            const fsi_real *dr = fld(t.fl, FSI_WCSPH_F_DRHO), *dr2 = fld(fl2, FSI_WCSPH_F_DRHO);
+            fsi_real amax = 0, aerr = 0, dmax = 0, derr = 0;
+            for (fsi_idx i = 0; i < nf; i++) {
+                for (int d = 0; d < dim; d++) {
+                    amax = fmax(amax, fabs(a2[(size_t)i * dim + d]));
+                    aerr = fmax(aerr, fabs(a[(size_t)i * dim + d] - a2[(size_t)i * dim + d]));
+                }
+                dmax = fmax(dmax, fabs(dr2[i]));
+                derr = fmax(derr, fabs(dr[i] - dr2[i]));
+            }
+            assert_true(aerr <= 1e-11 * amax);
+            assert_true(derr <= 1e-11 * dmax);
+            fsi_wcsph_destroy(&w2);
+            fsi_particles_destroy(&fl2);
+            fsi_particles_destroy(&wl2);
+        }
+        const struct fsi_wcsph_stats *st = fsi_wcsph_get_stats(t.w);
+        printf("verlet %dD: %d calls, %lld list builds, %lld re-sorts, rates equal a fresh "
+               "model's\n",
+               dim, ncall, (long long)st->n_builds, (long long)st->n_sorts);
+        assert_true(st->n_builds > 4 && st->n_builds < ncall);
+        assert_true(st->n_sorts > 0 && st->n_sorts <= st->n_builds);
+        free(xb);
+        free(xbw);
+        tank_free(&t);
     }
 }
 
@@ -716,6 +927,9 @@ static void test_bad_arguments(void **state)
     BAD(cfl, 0.0);
     BAD(cfl, 1.5);
     BAD(resort_every, -1);
+    BAD(skin, -0.1);
+    BAD(skin, 11.0);
+    BAD(skin, NAN);
     BAD(gravity[1], INFINITY);
 #undef BAD
     /* zero-initialised parameters are rejected (dp, h, rho0, c0, gamma unset) */
@@ -767,8 +981,10 @@ static void test_bad_arguments(void **state)
 /* ---- re-sorting ----------------------------------------------------------------------------- */
 
 /* Particles in a shuffled order, every field a function of gid (plus a caller field and an int
- * field). After the re-sort the gids are a permutation, every field still matches its gid,
- * particles are in cell order, and the rates equal those of an unsorted model (by gid). */
+ * field). The set moves by more than half the Verlet skin before each call, so that every call
+ * rebuilds the lists and the third (resort_every = 3) re-sorts. After the re-sort the gids are a
+ * permutation, every field still matches its gid, particles are in cell order, and the rates
+ * equal those of an unsorted model (by gid). */
 static fsi_real fval(fsi_gid g, int c)
 {
     return sin(0.37 * (fsi_real)g + 1.3 * c);
@@ -834,9 +1050,17 @@ static void test_resort(void **state)
             xuw[(size_t)perm[i] * dim + d] = x[(size_t)i * dim + d];
         }
     }
+    /* a re-sort happens at a list rebuild: shift the set by more than half the skin before each
+     * call after the first (both sets alike, so their positions stay equal bit for bit) */
+    const fsi_real shift = 0.75 * p.skin * p.h;
     for (int call = 1; call <= 3; call++) {
+        for (fsi_idx i = 0; call > 1 && i < n; i++) {
+            x[(size_t)i * dim] += shift;
+            xuw[(size_t)i * dim] += shift;
+        }
         assert_int_equal(fsi_wcsph_compute_rates(t.w), FSI_OK);
         assert_int_equal(fsi_wcsph_get_stats(t.w)->n_sorts, call / 3);
+        assert_int_equal(fsi_wcsph_get_stats(t.w)->n_builds, call);
     }
     assert_int_equal(fsi_wcsph_compute_rates(u.w), FSI_OK);
     assert_int_equal(t.fl->n_owned, n);
@@ -1109,11 +1333,18 @@ static void test_tank_smoke(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_eos),         cmocka_unit_test(test_pairs),
-        cmocka_unit_test(test_rest),        cmocka_unit_test(test_conservation),
-        cmocka_unit_test(test_hydrostatic), cmocka_unit_test(test_nlist),
-        cmocka_unit_test(test_stable_dt),   cmocka_unit_test(test_bad_arguments),
-        cmocka_unit_test(test_resort),      cmocka_unit_test(test_probes),
+        cmocka_unit_test(test_eos),
+        cmocka_unit_test(test_pairs),
+        cmocka_unit_test(test_kernel_factors),
+        cmocka_unit_test(test_rest),
+        cmocka_unit_test(test_conservation),
+        cmocka_unit_test(test_hydrostatic),
+        cmocka_unit_test(test_nlist),
+        cmocka_unit_test(test_verlet),
+        cmocka_unit_test(test_stable_dt),
+        cmocka_unit_test(test_bad_arguments),
+        cmocka_unit_test(test_resort),
+        cmocka_unit_test(test_probes),
         cmocka_unit_test(test_tank_smoke),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
