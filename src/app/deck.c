@@ -171,6 +171,29 @@ static fsi_err read_exprs(fsi_params *p, const fsi_pnode *map, const char *key, 
     return FSI_OK;
 }
 
+/* initial.velocity: dim expressions of the reference coordinates (x, y, z), if given. */
+static fsi_err initial_velocity(fsi_params *p, const fsi_pnode *init, struct fsi_particles *ps)
+{
+    if (!fsi_pnode_child(init, "velocity")) {
+        return FSI_OK;
+    }
+    const int dim = ps->dim;
+    fsi_expr *ve[FSI_MAXDIM] = {NULL, NULL, NULL};
+    fsi_err e = read_exprs(p, init, "velocity", dim, ve);
+    const fsi_real *x = fsi_particles_real(ps, ps->f_x);
+    fsi_real *v = fsi_particles_real(ps, ps->f_v);
+    for (fsi_idx i = 0; e == FSI_OK && i < ps->n_owned; i++) {
+        const fsi_real *xi = x + (size_t)i * dim;
+        for (int d = 0; d < dim; d++) {
+            v[(size_t)i * dim + d] = fsi_expr_eval(ve[d], xi[0], xi[1], dim == 3 ? xi[2] : 0, 0);
+        }
+    }
+    for (int d = 0; d < dim; d++) {
+        fsi_expr_destroy(&ve[d]);
+    }
+    return e;
+}
+
 static int find_region(const struct fsi_body *b, const char *name)
 {
     for (int r = 0; r < b->n_regions; r++) {
@@ -393,22 +416,7 @@ static fsi_err read_fluid(struct fsi_case *c, fsi_params *p, const fsi_pnode *no
         }
         mass[i] = rho[i] * vol;
     }
-    if (fsi_pnode_child(init, "velocity")) {
-        fsi_expr *ve[FSI_MAXDIM] = {NULL, NULL, NULL};
-        fsi_err e = read_exprs(p, init, "velocity", dim, ve);
-        fsi_real *v = fsi_particles_real(ps, ps->f_v);
-        for (fsi_idx i = 0; e == FSI_OK && i < ps->n_owned; i++) {
-            const fsi_real *xi = x + (size_t)i * dim;
-            for (int d = 0; d < dim; d++) {
-                v[(size_t)i * dim + d] =
-                    fsi_expr_eval(ve[d], xi[0], xi[1], dim == 3 ? xi[2] : 0, 0);
-            }
-        }
-        for (int d = 0; d < dim; d++) {
-            fsi_expr_destroy(&ve[d]);
-        }
-        FSI_CALL(e);
-    }
+    FSI_CALL(initial_velocity(p, init, ps));
     return FSI_OK;
 }
 
@@ -477,7 +485,6 @@ static fsi_err read_body(struct fsi_case *c, fsi_params *p, const fsi_pnode *nod
                                 "stress points cannot be combined with fracture yet"));
 
     FSI_CALL(read_geometry(c, p, node, b));
-    fsi_err e = FSI_OK;
 
     /* regions */
     const fsi_pnode *regs;
@@ -588,25 +595,7 @@ static fsi_err read_body(struct fsi_case *c, fsi_params *p, const fsi_pnode *nod
         tp->S0[voigt[k][1] * 3 + voigt[k][0]] = S6[k];
     }
     FSI_CALL(fsi_tlsph_create(tp, b->ps, &b->tl));
-    if (fsi_pnode_child(init, "velocity")) {
-        fsi_expr *ve[FSI_MAXDIM] = {NULL, NULL, NULL};
-        e = read_exprs(p, init, "velocity", dim, ve);
-        if (e == FSI_OK) {
-            const fsi_real *x = fsi_particles_real(b->ps, b->ps->f_x);
-            fsi_real *v = fsi_particles_real(b->ps, b->ps->f_v);
-            for (fsi_idx i = 0; i < b->ps->n_owned; i++) {
-                const fsi_real *xi = x + (size_t)i * dim;
-                for (int d = 0; d < dim; d++) {
-                    v[(size_t)i * dim + d] =
-                        fsi_expr_eval(ve[d], xi[0], xi[1], dim == 3 ? xi[2] : 0, 0);
-                }
-            }
-        }
-        for (int d = 0; d < dim; d++) {
-            fsi_expr_destroy(&ve[d]);
-        }
-        FSI_CALL(e);
-    }
+    FSI_CALL(initial_velocity(p, init, b->ps));
     /* a displacement of the particles of one region (perturbation studies, seed fig. 5/11) */
     const fsi_pnode *pert = fsi_pnode_child(init, "perturb");
     if (pert) {
