@@ -53,13 +53,15 @@ struct fsi_body {
     int id, kind;  /* enum fsi_body_kind */
     fsi_real dp;   /* lattice spacing [m] */
     fsi_real rho0; /* reference density [kg/m^3] (walls: that of the fluid they bound) */
+    fsi_real h;    /* smoothing length [m] (solids and fluids) */
+    int kernel;    /* enum fsi_kernel_kind (solids and fluids) */
     struct fsi_particles *ps;
     fsi_tlsph *tl; /* TLSPH solids */
     struct fsi_tlsph_params tp;
     fsi_wcsph *wc; /* fluids */
     struct fsi_wcsph_params wp;
-    int wall;               /* fluids: index of the wall body (-1: none) */
-    int f_x0, f_v0, f_rho0; /* fluids: step-start copies for the predictor-corrector */
+    int wall;         /* fluids: index of the wall body (-1: none) */
+    int f_v0, f_rho0; /* fluids: step-start copies for the predictor-corrector */
     int f_body, f_boundary;
     int n_regions;
     struct fsi_region *regions;

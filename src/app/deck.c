@@ -344,13 +344,8 @@ static fsi_err read_fluid(struct fsi_case *c, fsi_params *p, const fsi_pnode *no
     struct fsi_wcsph_params *wp = &b->wp;
     fsi_wcsph_params_default(wp);
     wp->dp = b->dp;
-    double hf;
-    FSI_CALL(fsi_params_real_opt(p, node, "h_factor", 1.3, &hf));
-    FSI_CALL(fsi_params_require(p, node, "h_factor", hf >= 0.6 && hf <= 3,
-                                "must lie in [0.6, 3], got %g", hf));
-    wp->h = hf * b->dp;
-    FSI_CALL(fsi_params_enum_opt(p, node, "kernel", kernel_names, 2, FSI_KERNEL_WENDLAND_C2,
-                                 &wp->kernel));
+    wp->h = b->h;
+    wp->kernel = b->kernel;
     const fsi_pnode *m;
     FSI_CALL(fsi_params_map(p, node, "material", &m));
     FSI_CALL(fsi_params_real(p, m, "density", &wp->rho0));
@@ -378,7 +373,6 @@ static fsi_err read_fluid(struct fsi_case *c, fsi_params *p, const fsi_pnode *no
     int f_rho;
     FSI_CALL(fsi_particles_register(ps, FSI_WCSPH_F_RHO, FSI_T_REAL, 1, "kg/m^3",
                                     FSI_F_OUTPUT | FSI_F_RESTART | FSI_F_HALO, &f_rho));
-    FSI_CALL(fsi_particles_register(ps, "x_start", FSI_T_REAL, dim, "m", 0, &b->f_x0));
     FSI_CALL(fsi_particles_register(ps, "v_start", FSI_T_REAL, dim, "m/s", 0, &b->f_v0));
     FSI_CALL(fsi_particles_register(ps, "rho_start", FSI_T_REAL, 1, "kg/m^3", 0, &b->f_rho0));
     /* initial density: hydrostatic below the highest particle (+ dp/2) along gravity, or rho0 */
@@ -449,21 +443,23 @@ static fsi_err read_body(struct fsi_case *c, fsi_params *p, const fsi_pnode *nod
     b->wall = -1;
     FSI_CALL(fsi_params_real(p, node, "spacing", &b->dp));
     FSI_CALL(fsi_params_require(p, node, "spacing", b->dp > 0, "must be > 0, got %g", b->dp));
-    if (b->kind == FSI_BODY_FLUID) {
-        return read_fluid(c, p, node, b);
-    }
     if (b->kind == FSI_BODY_WALL) {
         return read_wall(c, p, node, b);
     }
-    struct fsi_tlsph_params *tp = &b->tp;
-    tp->dp = b->dp;
     double hf;
     FSI_CALL(fsi_params_real_opt(p, node, "h_factor", 1.3, &hf));
     FSI_CALL(fsi_params_require(p, node, "h_factor", hf >= 0.6 && hf <= 3,
                                 "must lie in [0.6, 3], got %g", hf));
-    tp->h = hf * tp->dp;
+    b->h = hf * b->dp;
     FSI_CALL(fsi_params_enum_opt(p, node, "kernel", kernel_names, 2, FSI_KERNEL_WENDLAND_C2,
-                                 &tp->kernel));
+                                 &b->kernel));
+    if (b->kind == FSI_BODY_FLUID) {
+        return read_fluid(c, p, node, b);
+    }
+    struct fsi_tlsph_params *tp = &b->tp;
+    tp->dp = b->dp;
+    tp->h = b->h;
+    tp->kernel = b->kernel;
     FSI_CALL(read_material(p, node, &tp->mat));
     b->rho0 = tp->mat.prm.rho0;
     FSI_CALL(fsi_params_real_opt(p, node, "hourglass", 0.05, &tp->hourglass));

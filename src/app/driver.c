@@ -216,10 +216,8 @@ static void fluid_predict(struct fsi_body *b, fsi_real dt)
     fsi_real *rho = fsi_particles_real(ps, fsi_particles_find(ps, FSI_WCSPH_F_RHO));
     const fsi_real *a = fsi_particles_real(ps, fsi_particles_find(ps, FSI_WCSPH_F_ACC));
     const fsi_real *dr = fsi_particles_real(ps, fsi_particles_find(ps, FSI_WCSPH_F_DRHO));
-    fsi_real *x0 = fsi_particles_real(ps, b->f_x0), *v0 = fsi_particles_real(ps, b->f_v0);
-    fsi_real *r0 = fsi_particles_real(ps, b->f_rho0);
+    fsi_real *v0 = fsi_particles_real(ps, b->f_v0), *r0 = fsi_particles_real(ps, b->f_rho0);
     for (size_t q = 0; q < (size_t)n * dim; q++) {
-        x0[q] = x[q];
         v0[q] = v[q];
         x[q] += 0.5 * dt * v[q];
         v[q] += 0.5 * dt * a[q];
