@@ -205,13 +205,15 @@ fsi_err fsi_lattice_fill(int dim, fsi_real dp, const struct fsi_shape *shapes, i
             for (int kx = k0[0]; kx <= k1[0]; kx++) {
                 fsi_real p[FSI_MAXDIM] = {o[0] + kx * dp, o[1] + ky * dp,
                                           dim == 3 ? o[2] + kz * dp : 0};
+                /* ordered CSG: the last shape containing p decides (add: in, subtract: out).
+                 * Both kinds take the outward tolerance, so a point on the boundary of a hole
+                 * goes and a point on the boundary of a later add comes back. */
                 bool in = false;
-                for (int s = 0; s < nshapes && !in; s++) {
-                    in = !shapes[s].subtract && fsi_shape_contains(&shapes[s], dim, p, tol);
-                }
-                for (int s = 0; s < nshapes && in; s++) {
-                    /* subtract with the opposite tolerance: boundary points of a hole go */
-                    in = !(shapes[s].subtract && fsi_shape_contains(&shapes[s], dim, p, tol));
+                for (int s = nshapes - 1; s >= 0; s--) {
+                    if (fsi_shape_contains(&shapes[s], dim, p, tol)) {
+                        in = !shapes[s].subtract;
+                        break;
+                    }
                 }
                 if (!in) {
                     continue;

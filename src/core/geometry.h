@@ -1,9 +1,15 @@
 /* SPDX-License-Identifier: MIT
  * core/geometry.h - shapes for body generation and region selection.
  *
- * A body is the set of points of a regular lattice (spacing dp, square in 2D, cubic in 3D) that
- * lie inside at least one "add" shape and inside no "subtract" shape. Regions select particles
- * by the same shapes (plus half-spaces) evaluated on reference positions. */
+ * A body is the set of points of a regular lattice (spacing dp, square in 2D, cubic in 3D)
+ * selected by an ordered list of shapes (constructive solid geometry in list order): a lattice
+ * point belongs to the body if the LAST shape in the list that contains it is an "add" shape; a
+ * point in no shape, or whose last containing shape is a "subtract" shape, does not. So
+ * [A, -B] is A minus B, [A, -B, C] is (A minus B) plus C (a tank wall with an obstacle inside
+ * the tank), and a subtract listed before every add removes nothing. With every subtract after
+ * every add this is the union of the adds minus the union of the subtracts. Shape membership
+ * takes a tolerance of 1e-9 dp outward for both kinds. A region selects particles by one such
+ * shape (or a half-space, or all) evaluated on reference positions. */
 #ifndef FSI_GEOMETRY_H
 #define FSI_GEOMETRY_H
 #include "core/err.h"
@@ -35,8 +41,9 @@ bool fsi_shape_contains(const struct fsi_shape *s, int dim, const fsi_real *x, f
 /** Axis-aligned bounding box of a finite shape; false for half-spaces and ALL. */
 bool fsi_shape_bbox(const struct fsi_shape *s, int dim, fsi_real *lo, fsi_real *hi);
 
-/** Lattice points inside the union of the add shapes minus the subtract shapes. @p origin is a
- *  lattice point (NULL: the union's lower bounding-box corner plus dp/2 in every direction).
+/** Lattice points whose last containing shape in @p shapes[0..nshapes) is an add shape (ordered
+ *  CSG, see above). The lattice covers the bounding box of the add shapes; @p origin is a
+ *  lattice point (NULL: that box's lower corner plus dp/2 in every direction).
  *  *x is fsi_malloc'ed, *n points interleaved. */
 fsi_err fsi_lattice_fill(int dim, fsi_real dp, const struct fsi_shape *shapes, int nshapes,
                          const fsi_real *origin, fsi_real **x, fsi_idx *n);

@@ -285,6 +285,63 @@ static void test_geometry(void **state)
     fsi_err_clear();
 }
 
+/* Ordered CSG: the last shape containing a lattice point decides. A tank wall (outer box minus
+ * inner box) with an obstacle box standing inside the tank, and the same shapes reordered. All
+ * lattice points lie dp/2 off every face, so the counts are exact. */
+static fsi_idx count_in(const double *x, fsi_idx n, int dim, const double *lo, const double *hi)
+{
+    fsi_idx c = 0;
+    for (fsi_idx i = 0; i < n; i++) {
+        bool in = true;
+        for (int d = 0; d < dim; d++) {
+            in = in && x[(size_t)i * dim + d] > lo[d] && x[(size_t)i * dim + d] < hi[d];
+        }
+        c += in;
+    }
+    return c;
+}
+
+static void test_geometry_ordered_csg(void **state)
+{
+    (void)state;
+    double *x;
+    fsi_idx n;
+    /* 2D, dp = 0.1: A = [0,1]^2 (100 points), B = [0.2,0.8] x [0.2,1.1] (6 x 8 = 48 points of A),
+     * C = [0.4,0.6] x [0.2,0.4] (2 x 2 = 4 points, all inside B) */
+    const struct fsi_shape A = {.kind = FSI_SHAPE_BOX, .a = {0, 0}, .b = {1, 1}};
+    const struct fsi_shape B = {
+        .kind = FSI_SHAPE_BOX, .subtract = true, .a = {0.2, 0.2}, .b = {0.8, 1.1}};
+    const struct fsi_shape C = {.kind = FSI_SHAPE_BOX, .a = {0.4, 0.2}, .b = {0.6, 0.4}};
+    const double clo[2] = {0.4, 0.2}, chi[2] = {0.6, 0.4};
+    const struct fsi_shape abc[3] = {A, B, C}, acb[3] = {A, C, B}, bac[3] = {B, A, C};
+    assert_int_equal(fsi_lattice_fill(2, 0.1, abc, 3, NULL, &x, &n), FSI_OK);
+    assert_int_equal(n, 100 - 48 + 4); /* (A - B) + C */
+    assert_int_equal(count_in(x, n, 2, clo, chi), 4);
+    fsi_free(x);
+    assert_int_equal(fsi_lattice_fill(2, 0.1, acb, 3, NULL, &x, &n), FSI_OK);
+    assert_int_equal(n, 100 - 48); /* (A + C) - B: the obstacle is cut away with the hole */
+    assert_int_equal(count_in(x, n, 2, clo, chi), 0);
+    fsi_free(x);
+    assert_int_equal(fsi_lattice_fill(2, 0.1, bac, 3, NULL, &x, &n), FSI_OK);
+    assert_int_equal(n, 100); /* a subtract before every add removes nothing */
+    fsi_free(x);
+    /* 3D tank, dp = 0.1: outer [-0.3,1.3]^2 x [-0.3,1] (16 x 16 x 13 = 3328 points), minus the
+     * inside [0,1]^2 x [0,1.5] (10 x 10 x 10 = 1000), plus a box obstacle on the floor
+     * [0.4,0.6] x [0.2,0.8] x [0,0.3] (2 x 6 x 3 = 36) */
+    const struct fsi_shape tank[3] = {
+        {.kind = FSI_SHAPE_BOX, .a = {-0.3, -0.3, -0.3}, .b = {1.3, 1.3, 1.0}},
+        {.kind = FSI_SHAPE_BOX, .subtract = true, .a = {0, 0, 0}, .b = {1, 1, 1.5}},
+        {.kind = FSI_SHAPE_BOX, .a = {0.4, 0.2, 0}, .b = {0.6, 0.8, 0.3}},
+    };
+    const double olo[3] = {0.4, 0.2, 0}, ohi[3] = {0.6, 0.8, 0.3};
+    const double ilo[3] = {0, 0, 0}, ihi[3] = {1, 1, 1};
+    assert_int_equal(fsi_lattice_fill(3, 0.1, tank, 3, NULL, &x, &n), FSI_OK);
+    assert_int_equal(n, 3328 - 1000 + 36);
+    assert_int_equal(count_in(x, n, 3, olo, ohi), 36);
+    assert_int_equal(count_in(x, n, 3, ilo, ihi), 36); /* inside the tank: the obstacle only */
+    fsi_free(x);
+}
+
 static void test_expr(void **state)
 {
     (void)state;
@@ -359,6 +416,7 @@ int main(void)
         cmocka_unit_test(test_nlist_bruteforce),
         cmocka_unit_test(test_particles_registry),
         cmocka_unit_test(test_geometry),
+        cmocka_unit_test(test_geometry_ordered_csg),
         cmocka_unit_test(test_expr),
         cmocka_unit_test(test_errors),
         cmocka_unit_test(test_tensor),
