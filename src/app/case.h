@@ -8,12 +8,13 @@
 #include "core/geometry.h"
 #include "core/particles.h"
 #include "io/params.h"
+#include "fluid_sph/ulsph.h"
 #include "fluid_sph/wcsph.h"
 #include "solid_tlsph/tlsph.h"
 
 #define FSI_NAME 64
 
-enum fsi_body_kind { FSI_BODY_TLSPH = 0, FSI_BODY_FLUID = 1, FSI_BODY_WALL = 2 };
+enum fsi_body_kind { FSI_BODY_TLSPH = 0, FSI_BODY_FLUID = 1, FSI_BODY_WALL = 2, FSI_BODY_UL = 3 };
 enum fsi_integrator { FSI_INT_LEAPFROG = 0, FSI_INT_ARKODE_ERK = 1 };
 enum fsi_load_kind { FSI_LOAD_TRACTION = 0, FSI_LOAD_FORCE = 1, FSI_LOAD_BODY = 2 };
 enum fsi_probe_kind {
@@ -57,7 +58,9 @@ struct fsi_body {
     int kernel;    /* enum fsi_kernel_kind (solids and fluids) */
     struct fsi_particles *ps;
     fsi_tlsph *tl; /* TLSPH solids */
-    struct fsi_tlsph_params tp;
+    struct fsi_tlsph_params tp; /* solids (TLSPH and UL): the deck's solid settings */
+    fsi_ulsph *ul;              /* classic UL solids */
+    struct fsi_ulsph_params up;
     fsi_wcsph *wc; /* fluids */
     struct fsi_wcsph_params wp;
     int wall;         /* fluids: index of the wall body (-1: none) */
@@ -74,6 +77,12 @@ struct fsi_body {
     fsi_real *reaction; /* per particle, dim: force the constraints applied [N] */
     fsi_real ext_work;  /* work of loads, gravity and constraints so far [J] */
 };
+
+/** A solid body: TLSPH or classic updated-Lagrangian (they share loads, constraints, probes). */
+static inline bool fsi_body_is_solid(const struct fsi_body *b)
+{
+    return b->kind == FSI_BODY_TLSPH || b->kind == FSI_BODY_UL;
+}
 
 struct fsi_probe {
     char name[FSI_NAME];

@@ -22,7 +22,9 @@ static const char *const load_names[] = {"traction", "force", "body_force"};
 static const char *const probe_names[] = {"point",  "energy",   "reaction", "bonds", "momentum",
                                           "stress", "pressure", "front",    "mass"};
 static const char *const quantity_names[] = {"displacement", "velocity", "position"};
-static const char *const body_kind_names[] = {"tlsph_solid", "fluid", "wall"};
+static const char *const body_kind_names[] = {"tlsph_solid", "fluid", "wall", "ul_solid"};
+static const char *const stab_names[] = {"none", "conservative_smoothing", "artificial_stress",
+                                         "corrected_gradient"};
 static const char *const model_names[] = {"linear_elastic", "svk", "neo_hookean", "j2"};
 
 /* The single shape key of @p node (one of names), or -1 with an error. */
@@ -423,6 +425,29 @@ static fsi_err read_wall(struct fsi_case *c, fsi_params *p, const fsi_pnode *nod
     return FSI_OK;
 }
 
+/* UL solids: stabilisation: {type: none | conservative_smoothing | artificial_stress |
+ * corrected_gradient, alpha, eta, n} (seed sections 3.1-3.5). */
+static fsi_err read_stabilisation(fsi_params *p, const fsi_pnode *node, struct fsi_ulsph_params *up)
+{
+    const fsi_pnode *st;
+    FSI_CALL(fsi_params_map_opt(p, node, "stabilisation", &st));
+    FSI_CALL(fsi_params_enum_opt(p, st, "type", stab_names, 4, FSI_UL_NONE, &up->stab));
+    if (up->stab == FSI_UL_CONSERVATIVE_SMOOTHING) {
+        FSI_CALL(fsi_params_real_opt(p, st, "alpha", 0.1, &up->cs_alpha));
+        FSI_CALL(fsi_params_require(p, st, "alpha", up->cs_alpha > 0 && up->cs_alpha <= 1,
+                                    "must lie in (0, 1], got %g", up->cs_alpha));
+    }
+    if (up->stab == FSI_UL_ARTIFICIAL_STRESS) {
+        FSI_CALL(fsi_params_real_opt(p, st, "eta", 0.3, &up->as_eta));
+        FSI_CALL(fsi_params_real_opt(p, st, "n", 4, &up->as_n));
+        FSI_CALL(fsi_params_require(p, st, "eta", up->as_eta > 0 && up->as_eta <= 2,
+                                    "must lie in (0, 2], got %g", up->as_eta));
+        FSI_CALL(fsi_params_require(p, st, "n", up->as_n > 0 && up->as_n <= 16,
+                                    "must lie in (0, 16], got %g", up->as_n));
+    }
+    return FSI_OK;
+}
+
 static fsi_err read_body(struct fsi_case *c, fsi_params *p, const fsi_pnode *node, int id)
 {
     struct fsi_body *b = &c->bodies[id];
@@ -439,7 +464,7 @@ static fsi_err read_body(struct fsi_case *c, fsi_params *p, const fsi_pnode *nod
                                     "body name '%s' is used twice", s));
     }
     snprintf(b->name, sizeof b->name, "%s", s);
-    FSI_CALL(fsi_params_enum_opt(p, node, "kind", body_kind_names, 3, FSI_BODY_TLSPH, &b->kind));
+    FSI_CALL(fsi_params_enum_opt(p, node, "kind", body_kind_names, 4, FSI_BODY_TLSPH, &b->kind));
     b->wall = -1;
     FSI_CALL(fsi_params_real(p, node, "spacing", &b->dp));
     FSI_CALL(fsi_params_require(p, node, "spacing", b->dp > 0, "must be > 0, got %g", b->dp));
@@ -462,8 +487,15 @@ static fsi_err read_body(struct fsi_case *c, fsi_params *p, const fsi_pnode *nod
     tp->kernel = b->kernel;
     FSI_CALL(read_material(p, node, &tp->mat));
     b->rho0 = tp->mat.prm.rho0;
-    FSI_CALL(fsi_params_real_opt(p, node, "hourglass", 0.05, &tp->hourglass));
-    FSI_CALL(fsi_params_require(p, node, "hourglass", tp->hourglass >= 0, "must be >= 0"));
+    const bool ul = b->kind == FSI_BODY_UL;
+    FSI_CALL(fsi_params_require(p, fsi_pnode_child(node, "material"), "model",
+                                !ul || tp->mat.prm.model == FSI_MAT_LINEAR_ELASTIC,
+                                "a ul_solid is hypoelastic (Jaumann rate, E and nu): use model "
+                                "linear_elastic"));
+    if (!ul) {
+        FSI_CALL(fsi_params_real_opt(p, node, "hourglass", 0.05, &tp->hourglass));
+        FSI_CALL(fsi_params_require(p, node, "hourglass", tp->hourglass >= 0, "must be >= 0"));
+    }
     const fsi_pnode *visc;
     FSI_CALL(fsi_params_map_opt(p, node, "viscosity", &visc));
     FSI_CALL(fsi_params_real_opt(p, visc, "alpha", 0.0, &tp->av_alpha));
@@ -475,10 +507,14 @@ static fsi_err read_body(struct fsi_case *c, fsi_params *p, const fsi_pnode *nod
     FSI_CALL(fsi_params_real_opt(p, frac, "critical_stretch", 0.0, &tp->crit_stretch));
     FSI_CALL(fsi_params_require(p, frac, "critical_stretch", tp->crit_stretch >= 0,
                                 "must be >= 0 (0 = no fracture)"));
-    FSI_CALL(fsi_params_bool_opt(p, node, "stress_points", false, &tp->stress_points));
-    FSI_CALL(fsi_params_require(p, node, "stress_points",
-                                !(tp->stress_points && tp->crit_stretch > 0),
-                                "stress points cannot be combined with fracture yet"));
+    if (!ul) {
+        FSI_CALL(fsi_params_bool_opt(p, node, "stress_points", false, &tp->stress_points));
+        FSI_CALL(fsi_params_require(p, node, "stress_points",
+                                    !(tp->stress_points && tp->crit_stretch > 0),
+                                    "stress points cannot be combined with fracture yet"));
+    } else {
+        FSI_CALL(read_stabilisation(p, node, &b->up));
+    }
 
     FSI_CALL(read_geometry(c, p, node, b));
 
@@ -590,7 +626,20 @@ static fsi_err read_body(struct fsi_case *c, fsi_params *p, const fsi_pnode *nod
         tp->S0[voigt[k][0] * 3 + voigt[k][1]] = S6[k];
         tp->S0[voigt[k][1] * 3 + voigt[k][0]] = S6[k];
     }
-    FSI_CALL(fsi_tlsph_create(tp, b->ps, &b->tl));
+    if (ul) {
+        struct fsi_ulsph_params *up = &b->up;
+        up->kernel = tp->kernel;
+        up->dp = tp->dp;
+        up->h = tp->h;
+        up->mat = tp->mat;
+        up->av_alpha = tp->av_alpha;
+        up->av_beta = tp->av_beta;
+        up->crit_stretch = tp->crit_stretch;
+        memcpy(up->S0, tp->S0, sizeof up->S0);
+        FSI_CALL(fsi_ulsph_create(up, b->ps, &b->ul));
+    } else {
+        FSI_CALL(fsi_tlsph_create(tp, b->ps, &b->tl));
+    }
     FSI_CALL(initial_velocity(p, init, b->ps));
     /* a displacement of the particles of one region (perturbation studies, seed fig. 5/11) */
     const fsi_pnode *pert = fsi_pnode_child(init, "perturb");
@@ -668,8 +717,8 @@ static fsi_err read_probes(struct fsi_case *c, fsi_params *p)
                                 pr->kind == FSI_PROBE_MASS;
         FSI_CALL(fsi_params_require(p, pn, "body", b->kind != FSI_BODY_WALL,
                                     "'%s' is a wall: walls have no probes", b->name));
-        FSI_CALL(fsi_params_require(p, pn, "type", !solid_only || b->kind == FSI_BODY_TLSPH,
-                                    "a %s probe needs a TLSPH body; '%s' is not one",
+        FSI_CALL(fsi_params_require(p, pn, "type", !solid_only || fsi_body_is_solid(b),
+                                    "a %s probe needs a solid body; '%s' is not one",
                                     probe_names[pr->kind], b->name));
         FSI_CALL(fsi_params_require(p, pn, "type", !fluid_only || b->kind == FSI_BODY_FLUID,
                                     "a %s probe needs a fluid body; '%s' is not one",
@@ -693,7 +742,11 @@ static fsi_err read_probes(struct fsi_case *c, fsi_params *p)
             FSI_CALL(region_ref(p, pn, b, false, &pr->region));
         }
         if (pr->kind == FSI_PROBE_BONDS) {
-            fsi_tlsph_set_track_stretch(b->tl, true);
+            if (b->tl) {
+                fsi_tlsph_set_track_stretch(b->tl, true);
+            } else {
+                fsi_ulsph_set_track_stretch(b->ul, true);
+            }
         }
     }
     return FSI_OK;
@@ -867,6 +920,7 @@ void fsi_case_destroy(struct fsi_case **cp)
     for (int k = 0; c->bodies && k < c->n_bodies; k++) {
         struct fsi_body *b = &c->bodies[k];
         fsi_tlsph_destroy(&b->tl);
+        fsi_ulsph_destroy(&b->ul);
         fsi_wcsph_destroy(&b->wc);
         fsi_particles_destroy(&b->ps);
         for (int q = 0; b->constraints && q < b->n_constraints; q++) {
@@ -905,6 +959,9 @@ fsi_real fsi_case_stable_dt(const struct fsi_case *c)
     for (int b = 0; b < c->n_bodies; b++) {
         if (c->bodies[b].tl) {
             dt = fmin(dt, fsi_tlsph_stable_dt(c->bodies[b].tl, c->solver.cfl));
+        }
+        if (c->bodies[b].ul) {
+            dt = fmin(dt, fsi_ulsph_stable_dt(c->bodies[b].ul, c->solver.cfl));
         }
         if (c->bodies[b].wc) {
             dt = fmin(dt, fsi_wcsph_stable_dt(c->bodies[b].wc));

@@ -173,10 +173,30 @@ static fsi_err compute_forces(struct run *r, fsi_real t, fsi_real dt, int which)
             }
             continue;
         }
-        if (b->kind != FSI_BODY_TLSPH || which == FORCES_FLUIDS) {
+        if (!fsi_body_is_solid(b) || which == FORCES_FLUIDS) {
             continue;
         }
         apply_loads(c, b, t);
+        if (b->kind == FSI_BODY_UL) {
+            /* the state (density, stress) advances by the step just taken; none at the start */
+            fsi_timer_start(FSI_TIMER_DEFGRAD);
+            fsi_err e = fsi_ulsph_compute_stress(b->ul, r->step == 0 ? 0 : dt);
+            fsi_timer_stop(FSI_TIMER_DEFGRAD);
+            if (e != FSI_OK) {
+                const struct fsi_ulsph_stats *st = fsi_ulsph_get_stats(b->ul);
+                const fsi_gid *gid = fsi_particles_gid(b->ps, b->ps->f_gid);
+                FSI_CHECK(st->first_bad < 0, FSI_ERR_NUMERIC,
+                          "body '%s', particle %lld, step %ld (t = %.6e s): non-positive density "
+                          "or non-finite stress",
+                          b->name, (long long)gid[st->first_bad], r->step, t);
+                return e;
+            }
+            fsi_timer_start(FSI_TIMER_FORCES);
+            FSI_CALL(fsi_ulsph_compute_accel(b->ul));
+            fsi_timer_stop(FSI_TIMER_FORCES);
+            constrain_accel(b, t, dt);
+            continue;
+        }
         fsi_timer_start(FSI_TIMER_DEFGRAD);
         fsi_err e = fsi_tlsph_compute_stress(b->tl);
         fsi_timer_stop(FSI_TIMER_DEFGRAD);
@@ -358,8 +378,15 @@ static int probe_values(const struct fsi_case *c, const struct fsi_probe *pr, fs
             val[n++] = ef.kinetic + ef.potential + ef.internal;
             break;
         }
-        struct fsi_tlsph_energy e;
-        fsi_tlsph_compute_energy(b->tl, &e);
+        struct fsi_tlsph_energy e = {0, 0, 0};
+        if (b->ul) {
+            struct fsi_ulsph_energy eu;
+            fsi_ulsph_compute_energy(b->ul, &eu);
+            e.kinetic = eu.kinetic;
+            e.strain = eu.strain;
+        } else {
+            fsi_tlsph_compute_energy(b->tl, &e);
+        }
         val[n++] = e.kinetic;
         val[n++] = e.strain;
         val[n++] = e.hourglass;
@@ -393,6 +420,12 @@ static int probe_values(const struct fsi_case *c, const struct fsi_probe *pr, fs
         break;
     }
     case FSI_PROBE_BONDS: {
+        if (b->ul) {
+            const struct fsi_ulsph_stats *su = fsi_ulsph_get_stats(b->ul);
+            val[n++] = (fsi_real)su->n_broken_total;
+            val[n++] = su->max_stretch;
+            break;
+        }
         const struct fsi_tlsph_stats *st = fsi_tlsph_get_stats(b->tl);
         val[n++] = (fsi_real)st->n_broken_total;
         val[n++] = st->max_stretch;
@@ -449,13 +482,25 @@ static fsi_err open_output(struct run *r)
     return FSI_OK;
 }
 
+/* Refresh the output-only fields of a solid body (no-op for others). */
+static fsi_err solid_output(struct fsi_body *b)
+{
+    if (b->tl) {
+        return fsi_tlsph_compute_output(b->tl);
+    }
+    if (b->ul) {
+        return fsi_ulsph_compute_output(b->ul);
+    }
+    return FSI_OK;
+}
+
 static fsi_err write_probes(struct run *r)
 {
     /* stress probes read the output fields: refresh them for the bodies that have one */
     for (int b = 0; b < r->c->n_bodies; b++) {
         for (int k = 0; k < r->c->n_probes; k++) {
             if (r->c->probes[k].kind == FSI_PROBE_STRESS && r->c->probes[k].body == b) {
-                FSI_CALL(fsi_tlsph_compute_output(r->c->bodies[b].tl));
+                FSI_CALL(solid_output(&r->c->bodies[b]));
                 break;
             }
         }
@@ -479,9 +524,7 @@ static fsi_err write_snapshot(struct run *r)
     const char *names[64];
     FSI_CHECK(c->n_bodies <= 64, FSI_ERR_ARG, "at most 64 bodies can be written");
     for (int k = 0; k < c->n_bodies; k++) {
-        if (c->bodies[k].tl) {
-            FSI_CALL(fsi_tlsph_compute_output(c->bodies[k].tl));
-        }
+        FSI_CALL(solid_output(&c->bodies[k]));
         sets[k] = c->bodies[k].ps;
         names[k] = c->bodies[k].name;
     }
@@ -577,7 +620,7 @@ static fsi_err run_leapfrog(struct run *r, long max_steps, struct progress *pg)
                 fluids = true;
                 continue;
             }
-            if (b->kind != FSI_BODY_TLSPH) {
+            if (!fsi_body_is_solid(b)) {
                 continue;
             }
             struct fsi_particles *ps = b->ps;
@@ -609,7 +652,7 @@ static fsi_err run_leapfrog(struct run *r, long max_steps, struct progress *pg)
         fsi_timer_start(FSI_TIMER_INTEGRATE);
         for (int k = 0; k < c->n_bodies; k++) {
             struct fsi_body *b = &c->bodies[k];
-            if (b->kind != FSI_BODY_TLSPH) {
+            if (!fsi_body_is_solid(b)) {
                 continue;
             }
             struct fsi_particles *ps = b->ps;
@@ -815,7 +858,7 @@ fsi_err fsi_run(struct fsi_case *c, const char *outdir, long max_steps, bool qui
         FSI_CALL_GOTO(open_output(&r), e, out);
     }
     for (int k = 0; k < c->n_bodies; k++) {
-        if (c->bodies[k].kind == FSI_BODY_TLSPH) {
+        if (fsi_body_is_solid(&c->bodies[k])) {
             constrain_velocity(&c->bodies[k], 0);
         }
     }

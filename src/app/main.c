@@ -82,7 +82,7 @@ static int cmd_check(struct fsi_case *c)
     }
     printf("dimension: %d%s\n", c->dim, c->dim == 2 ? " (plane strain)" : "");
     size_t bytes = 0;
-    static const char *const kinds[] = {"tlsph_solid", "fluid", "wall"};
+    static const char *const kinds[] = {"tlsph_solid", "fluid", "wall", "ul_solid"};
     for (int k = 0; k < c->n_bodies; k++) {
         const struct fsi_body *b = &c->bodies[k];
         printf("body %d: name = %s, kind = %s, particles = %d, spacing = %g m", k, b->name,
@@ -98,6 +98,13 @@ static int cmd_check(struct fsi_case *c)
                 fsi_material_name(b->tp.mat.prm.model), b->tp.mat.prm.young, b->tp.mat.prm.poisson,
                 b->tp.mat.prm.rho0, b->tp.mat.c0);
             bytes += fsi_tlsph_bytes(b->tl);
+        }
+        if (b->ul) {
+            printf(", h = %g m, stabilisation = %s, material E = %g Pa, nu = %g, rho0 = %g kg/m^3,"
+                   " c0 = %.6g m/s",
+                   b->up.h, fsi_ulsph_stab_name(b->up.stab), b->up.mat.prm.young,
+                   b->up.mat.prm.poisson, b->up.mat.prm.rho0, b->up.mat.c0);
+            bytes += fsi_ulsph_bytes(b->ul);
         }
         if (b->wc) {
             printf(", h = %g m, rho0 = %g kg/m^3, c0 = %g m/s, mass = %g kg%s", b->wp.h, b->wp.rho0,

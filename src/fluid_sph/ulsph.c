@@ -1,0 +1,321 @@
+/* SPDX-License-Identifier: MIT
+ * fluid_sph/ulsph.c - UL solid lifecycle, neighbour search, stage dispatch, watched pairs. */
+#include <math.h>
+#include <string.h>
+
+#include "core/mem.h"
+#include "core/particles.h"
+#include "core/tensor.h"
+#include "fluid_sph/ulsph_impl.h"
+#include "solid_tlsph/tlsph.h" /* the shared field names */
+
+static const char *const stab_names[FSI_UL_STAB_COUNT] = {
+    "none", "conservative_smoothing", "artificial_stress", "corrected_gradient"};
+
+const char *fsi_ulsph_stab_name(int stab)
+{
+    return stab >= 0 && stab < FSI_UL_STAB_COUNT ? stab_names[stab] : "?";
+}
+
+static fsi_err check_params(const struct fsi_ulsph_params *p)
+{
+    FSI_CHECK(p->kernel == FSI_KERNEL_CUBIC || p->kernel == FSI_KERNEL_WENDLAND_C2, FSI_ERR_ARG,
+              "unknown kernel %d", p->kernel);
+    FSI_CHECK(p->dp > 0 && isfinite(p->dp), FSI_ERR_ARG, "spacing %g must be > 0", p->dp);
+    FSI_CHECK(p->h >= 0.5 * p->dp && isfinite(p->h), FSI_ERR_ARG,
+              "smoothing length %g must be >= dp/2", p->h);
+    FSI_CHECK(p->mat.c0 > 0 && p->mat.mu > 0, FSI_ERR_ARG, "material not initialised");
+    FSI_CHECK(p->av_alpha >= 0 && p->av_beta >= 0, FSI_ERR_ARG, "viscosity must be >= 0");
+    FSI_CHECK(p->stab >= 0 && p->stab < FSI_UL_STAB_COUNT, FSI_ERR_ARG, "unknown stabilisation");
+    FSI_CHECK(p->stab != FSI_UL_CONSERVATIVE_SMOOTHING || (p->cs_alpha > 0 && p->cs_alpha <= 1),
+              FSI_ERR_ARG, "conservative smoothing alpha %g must lie in (0, 1]", p->cs_alpha);
+    FSI_CHECK(p->stab != FSI_UL_ARTIFICIAL_STRESS || (p->as_eta > 0 && p->as_n > 0), FSI_ERR_ARG,
+              "artificial stress needs eta > 0 and n > 0");
+    return FSI_OK;
+}
+
+static fsi_err reg(struct fsi_particles *ps, const char *name, int ncomp, const char *unit,
+                   int flags, int *id)
+{
+    int f = fsi_particles_find(ps, name);
+    if (f >= 0) {
+        *id = f;
+        return FSI_OK;
+    }
+    return fsi_particles_register(ps, name, FSI_T_REAL, ncomp, unit, flags, id);
+}
+
+static struct ulsph_view view_of(fsi_ulsph *u)
+{
+    struct fsi_particles *ps = u->ps;
+    struct ulsph_view w = {
+        .n = ps->n_owned,
+        .x = fsi_particles_real(ps, ps->f_x),
+        .m = fsi_particles_real(ps, ps->f_m),
+        .fext = fsi_particles_real(ps, u->f_fext),
+        .v = fsi_particles_real(ps, ps->f_v),
+        .rho = fsi_particles_real(ps, u->f_rho),
+        .S = fsi_particles_real(ps, u->f_S),
+        .p = fsi_particles_real(ps, u->f_p),
+        .acc = fsi_particles_real(ps, u->f_acc),
+        .B = u->B,
+        .G = u->G,
+        .R = u->R,
+        .dv = u->dv,
+        .nl = &u->nl,
+        .ker = fsi_kernel_make(u->prm.kernel, ps->dim, u->prm.h),
+        .prm = &u->prm,
+        .p0 = u->p0,
+    };
+    w.w_dp = fsi_kernel_w(&w.ker, u->prm.dp);
+    return w;
+}
+
+static fsi_err search(fsi_ulsph *u)
+{
+    struct fsi_particles *ps = u->ps;
+    const fsi_real *x = fsi_particles_real(ps, ps->f_x);
+    const fsi_real rc = FSI_KERNEL_SUPPORT * u->prm.h;
+    FSI_CALL(fsi_cellgrid_build(&u->grid, ps->dim, x, ps->n_owned, rc));
+    FSI_CALL(fsi_nlist_build(&u->nl, &u->grid, x, ps->n_owned, x, rc, true));
+    u->stats.mean_neighbours =
+        ps->n_owned > 0 ? (fsi_real)u->nl.offset[ps->n_owned] / ps->n_owned : 0;
+    return FSI_OK;
+}
+
+fsi_err fsi_ulsph_create(const struct fsi_ulsph_params *prm, struct fsi_particles *ps,
+                         fsi_ulsph **out)
+{
+    FSI_CHECK(prm && ps && out, FSI_ERR_ARG, "NULL argument");
+    FSI_CALL(check_params(prm));
+    const int dim = ps->dim, dd = dim * dim;
+    const fsi_idx n = ps->n_owned;
+    fsi_ulsph *u = fsi_malloc("ulsph", 1, sizeof(*u));
+    FSI_CHECK(u, FSI_ERR_MEM, "cannot allocate the UL solid");
+    u->prm = *prm;
+    u->ps = ps;
+    fsi_err e = FSI_OK;
+    const int io = FSI_F_OUTPUT | FSI_F_RESTART;
+    FSI_CALL_GOTO(reg(ps, FSI_TLSPH_F_REF, dim, "m", FSI_F_HALO | FSI_F_RESTART, &u->f_ref), e,
+                  fail);
+    FSI_CALL_GOTO(reg(ps, FSI_TLSPH_F_ACC, dim, "m/s^2", FSI_F_RESTART, &u->f_acc), e, fail);
+    FSI_CALL_GOTO(reg(ps, FSI_TLSPH_F_FEXT, dim, "N", 0, &u->f_fext), e, fail);
+    FSI_CALL_GOTO(reg(ps, FSI_TLSPH_F_RHO, 1, "kg/m^3", io | FSI_F_HALO, &u->f_rho), e, fail);
+    FSI_CALL_GOTO(reg(ps, FSI_ULSPH_F_DEV, 9, "Pa", FSI_F_RESTART | FSI_F_HALO, &u->f_S), e, fail);
+    FSI_CALL_GOTO(reg(ps, FSI_ULSPH_F_PRESSURE, 1, "Pa", FSI_F_OUTPUT, &u->f_p), e, fail);
+    FSI_CALL_GOTO(reg(ps, FSI_TLSPH_F_DISP, dim, "m", FSI_F_OUTPUT, &u->f_disp), e, fail);
+    FSI_CALL_GOTO(reg(ps, FSI_TLSPH_F_STRESS, 9, "Pa", FSI_F_OUTPUT, &u->f_stress), e, fail);
+    FSI_CALL_GOTO(reg(ps, FSI_TLSPH_F_VM, 1, "Pa", FSI_F_OUTPUT, &u->f_vm), e, fail);
+    u->B = fsi_malloc("ulsph scratch", (size_t)n * dd + 1, sizeof(fsi_real));
+    u->G = fsi_malloc("ulsph scratch", (size_t)n * dd + 1, sizeof(fsi_real));
+    u->dv = fsi_malloc("ulsph scratch", (size_t)n * dim + 1, sizeof(fsi_real));
+    if (prm->stab == FSI_UL_ARTIFICIAL_STRESS) {
+        u->R = fsi_malloc("ulsph scratch", (size_t)n * dd + 1, sizeof(fsi_real));
+        FSI_CHECK_GOTO(u->R, e, FSI_ERR_MEM, fail, "cannot allocate the artificial stress");
+    }
+    FSI_CHECK_GOTO(u->B && u->G && u->dv, e, FSI_ERR_MEM, fail, "cannot allocate scratch");
+    for (fsi_idx i = 0; i < n; i++) {
+        fsi_mat_identity(dim, u->B + (size_t)i * dd);
+    }
+    /* reference positions, density, initial stress */
+    const fsi_real *x = fsi_particles_real(ps, ps->f_x);
+    fsi_real *X = fsi_particles_real(ps, u->f_ref);
+    memcpy(X, x, (size_t)n * dim * sizeof(fsi_real));
+    fsi_real *rho = fsi_particles_real(ps, u->f_rho), *S = fsi_particles_real(ps, u->f_S);
+    u->p0 = -(prm->S0[0] + prm->S0[4] + prm->S0[8]) / 3;
+    for (fsi_idx i = 0; i < n; i++) {
+        rho[i] = prm->mat.prm.rho0;
+        for (int q = 0; q < 9; q++) {
+            S[(size_t)i * 9 + q] = prm->S0[q] + (q % 4 == 0 ? u->p0 : 0);
+        }
+    }
+    /* watched pairs: the initial neighbours, i < j */
+    FSI_CALL_GOTO(search(u), e, fail);
+    int64_t np = 0;
+    for (fsi_idx i = 0; i < n; i++) {
+        for (fsi_idx k = u->nl.offset[i]; k < u->nl.offset[i + 1]; k++) {
+            np += u->nl.nbr[k] > i;
+        }
+    }
+    u->pair = fsi_malloc("ulsph pairs", (size_t)np * 2 + 1, sizeof(fsi_idx));
+    u->len0 = fsi_malloc("ulsph pairs", (size_t)np + 1, sizeof(fsi_real));
+    FSI_CHECK_GOTO(u->pair && u->len0, e, FSI_ERR_MEM, fail, "cannot allocate pairs");
+    u->n_pairs = 0;
+    for (fsi_idx i = 0; i < n; i++) {
+        for (fsi_idx k = u->nl.offset[i]; k < u->nl.offset[i + 1]; k++) {
+            const fsi_idx j = u->nl.nbr[k];
+            if (j <= i) {
+                continue;
+            }
+            fsi_real r2 = 0;
+            for (int d = 0; d < dim; d++) {
+                const fsi_real dx = x[(size_t)j * dim + d] - x[(size_t)i * dim + d];
+                r2 += dx * dx;
+            }
+            u->pair[2 * u->n_pairs] = i;
+            u->pair[2 * u->n_pairs + 1] = j;
+            u->len0[u->n_pairs++] = sqrt(r2);
+        }
+    }
+    u->stats.first_bad = -1;
+    *out = u;
+    return FSI_OK;
+fail:
+    fsi_ulsph_destroy(&u);
+    return e;
+}
+
+void fsi_ulsph_destroy(fsi_ulsph **up)
+{
+    if (!up || !*up) {
+        return;
+    }
+    fsi_ulsph *u = *up;
+    fsi_cellgrid_finalize(&u->grid);
+    fsi_nlist_finalize(&u->nl);
+    fsi_free(u->B);
+    fsi_free(u->G);
+    fsi_free(u->R);
+    fsi_free(u->dv);
+    fsi_free(u->pair);
+    fsi_free(u->len0);
+    fsi_free(u);
+    *up = NULL;
+}
+
+static void measure_pairs(fsi_ulsph *u)
+{
+    const struct fsi_particles *ps = u->ps;
+    const int dim = ps->dim;
+    const fsi_real *x = fsi_particles_real(ps, ps->f_x);
+    fsi_real smax = 0;
+    int64_t nb = 0;
+    for (int64_t k = 0; k < u->n_pairs; k++) {
+        const fsi_idx i = u->pair[2 * k], j = u->pair[2 * k + 1];
+        fsi_real r2 = 0;
+        for (int d = 0; d < dim; d++) {
+            const fsi_real dx = x[(size_t)j * dim + d] - x[(size_t)i * dim + d];
+            r2 += dx * dx;
+        }
+        const fsi_real s = sqrt(r2) / u->len0[k] - 1;
+        smax = fmax(smax, s);
+        nb += u->prm.crit_stretch > 0 && s > u->prm.crit_stretch;
+    }
+    u->stats.max_stretch = smax;
+    u->stats.n_broken_total = nb;
+}
+
+fsi_err fsi_ulsph_compute_stress(fsi_ulsph *u, fsi_real dt)
+{
+    FSI_CHECK(u && dt >= 0, FSI_ERR_ARG, "bad arguments");
+    const int dim = u->ps->dim;
+    FSI_CALL(search(u));
+    struct ulsph_view w = view_of(u);
+    if (u->prm.stab == FSI_UL_CONSERVATIVE_SMOOTHING && dt > 0) {
+        dim == 2 ? ulsph_smooth_2d(&w) : ulsph_smooth_3d(&w);
+    }
+    if (u->prm.stab == FSI_UL_CORRECTED_GRADIENT) {
+        dim == 2 ? ulsph_correction_2d(&w) : ulsph_correction_3d(&w);
+    }
+    u->stats.n_bad = 0;
+    u->stats.first_bad = -1;
+    dim == 2 ? ulsph_stress_2d(&w, dt, &u->stats) : ulsph_stress_3d(&w, dt, &u->stats);
+    if (u->prm.track_stretch || u->prm.crit_stretch > 0) {
+        measure_pairs(u);
+    }
+    FSI_CHECK(u->stats.n_bad == 0, FSI_ERR_NUMERIC,
+              "%lld particles with non-positive density or non-finite stress (first: %lld)",
+              (long long)u->stats.n_bad, (long long)u->stats.first_bad);
+    return FSI_OK;
+}
+
+fsi_err fsi_ulsph_compute_accel(fsi_ulsph *u)
+{
+    FSI_CHECK(u, FSI_ERR_ARG, "NULL model");
+    struct ulsph_view w = view_of(u);
+    u->amax = u->ps->dim == 2 ? ulsph_forces_2d(&w) : ulsph_forces_3d(&w);
+    return FSI_OK;
+}
+
+fsi_err fsi_ulsph_compute_output(fsi_ulsph *u)
+{
+    FSI_CHECK(u, FSI_ERR_ARG, "NULL model");
+    struct fsi_particles *ps = u->ps;
+    const int dim = ps->dim;
+    const fsi_idx n = ps->n_owned;
+    const fsi_real *x = fsi_particles_real(ps, ps->f_x), *X = fsi_particles_real(ps, u->f_ref);
+    const fsi_real *S = fsi_particles_real(ps, u->f_S), *p = fsi_particles_real(ps, u->f_p);
+    fsi_real *disp = fsi_particles_real(ps, u->f_disp);
+    fsi_real *sig = fsi_particles_real(ps, u->f_stress), *vm = fsi_particles_real(ps, u->f_vm);
+    for (size_t q = 0; q < (size_t)n * dim; q++) {
+        disp[q] = x[q] - X[q];
+    }
+    for (fsi_idx i = 0; i < n; i++) {
+        for (int q = 0; q < 9; q++) {
+            sig[(size_t)i * 9 + q] = S[(size_t)i * 9 + q] - (q % 4 == 0 ? p[i] : 0);
+        }
+        vm[i] = fsi_von_mises3(sig + (size_t)i * 9);
+    }
+    return FSI_OK;
+}
+
+fsi_real fsi_ulsph_stable_dt(const fsi_ulsph *u, fsi_real cfl)
+{
+    const struct fsi_particles *ps = u->ps;
+    const fsi_real *v = fsi_particles_real(ps, ps->f_v);
+    fsi_real v2 = 0;
+    for (size_t q = 0; q < (size_t)ps->n_owned; q++) {
+        fsi_real s = 0;
+        for (int d = 0; d < ps->dim; d++) {
+            s += v[q * ps->dim + d] * v[q * ps->dim + d];
+        }
+        v2 = fmax(v2, s);
+    }
+    fsi_real dt = cfl * u->prm.h / (u->prm.mat.c0 + sqrt(v2));
+    if (u->amax > 0) {
+        dt = fmin(dt, 0.25 * sqrt(u->prm.h / u->amax));
+    }
+    return dt;
+}
+
+const struct fsi_ulsph_stats *fsi_ulsph_get_stats(const fsi_ulsph *u)
+{
+    return &u->stats;
+}
+
+void fsi_ulsph_compute_energy(const fsi_ulsph *u, struct fsi_ulsph_energy *e)
+{
+    const struct fsi_particles *ps = u->ps;
+    const int dim = ps->dim;
+    const fsi_real *v = fsi_particles_real(ps, ps->f_v), *m = fsi_particles_real(ps, ps->f_m);
+    const fsi_real *rho = fsi_particles_real(ps, u->f_rho), *S = fsi_particles_real(ps, u->f_S);
+    const fsi_real *p = fsi_particles_real(ps, u->f_p);
+    const fsi_real G = u->prm.mat.mu, K = u->prm.mat.bulk;
+    e->kinetic = e->strain = 0;
+    for (fsi_idx i = 0; i < ps->n_owned; i++) {
+        fsi_real v2 = 0, ss = 0;
+        for (int d = 0; d < dim; d++) {
+            v2 += v[(size_t)i * dim + d] * v[(size_t)i * dim + d];
+        }
+        for (int q = 0; q < 9; q++) {
+            ss += S[(size_t)i * 9 + q] * S[(size_t)i * 9 + q];
+        }
+        const fsi_real dpr = p[i] - u->p0;
+        e->kinetic += 0.5 * m[i] * v2;
+        e->strain += m[i] / rho[i] * (ss / (4 * G) + dpr * dpr / (2 * K));
+    }
+}
+
+void fsi_ulsph_set_track_stretch(fsi_ulsph *u, bool on)
+{
+    u->prm.track_stretch = on;
+}
+
+size_t fsi_ulsph_bytes(const fsi_ulsph *u)
+{
+    const size_t n = u->ps->n_owned, dim = u->ps->dim, dd = dim * dim;
+    return sizeof(fsi_real) * n * (2 * dd + dim + (u->R ? dd : 0)) +
+           (size_t)u->n_pairs * (2 * sizeof(fsi_idx) + sizeof(fsi_real)) +
+           sizeof(fsi_idx) * ((size_t)u->nl.cap_n + 1 + u->nl.cap_nbr) +
+           sizeof(fsi_idx) * ((size_t)u->grid.cap_cells + 1 + u->grid.cap_pts);
+}

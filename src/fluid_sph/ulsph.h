@@ -1,0 +1,106 @@
+/* SPDX-License-Identifier: MIT
+ * fluid_sph/ulsph.h - the classic updated-Lagrangian (Eulerian-kernel) SPH solid whose
+ * instabilities the seed paper dissects, with each stabilisation it reviews.
+ *
+ * Kernels live in the current configuration: neighbours are searched every step among the
+ * current positions x, and with V_j = m_j / rho_j and g_ij = grad_i W(x_i - x_j):
+ *   velocity gradient  L_i = sum_j V_j (v_j - v_i) (x) B_i g_ij        (B_i = I uncorrected)
+ *   continuity         drho_i/dt = sum_j m_j (v_i - v_j) . g_ij        (seed eq. 8)
+ *                      (corrected gradient: -rho_i tr L_i)
+ *   hypoelastic law    dS/dt = 2 G dev(D) + W S - S W  (Jaumann rate, D = sym L, W = skew L)
+ *   pressure (EOS)     p = p0 + K (rho / rho0 - 1),  sigma = S - p I
+ *   momentum           m_i a_i = sum_j m_i m_j (sigma_i B_i / rho_i^2 + sigma_j B_j / rho_j^2) g_ij
+ *                                - Monaghan viscosity + artificial stress + f_ext
+ * which conserves linear momentum exactly in every variant. Stabilisations (one per body):
+ *   none;
+ *   conservative smoothing (Wen, Hicks & Swegle; seed eq. 16): before the velocity gradient,
+ *     v_i += alpha sum_j 2 m_j / (rho_i + rho_j) (v_j - v_i) W_ij   (Jacobi sweep, momentum-exact);
+ *   artificial stress (Monaghan 2000; Gray, Monaghan & Swift 2001; seed eq. 17): the force gains
+ *     sum_j m_i m_j f_ij^n (R_i + R_j) g_ij, f_ij = W(r_ij) / W(dp), with R_i = -eta sigma'_k / rho^2
+ *     on each tensile principal stress sigma'_k > 0 (zero otherwise), rotated back;
+ *   corrected gradient (Randles & Libersky; seed eq. 7): B_i = (sum_j V_j (x_j - x_i) (x) g_ij)^-T,
+ *     recomputed every step, so the gradient of linear fields is exact.
+ * Pairs of particles that were neighbours at the start are watched as "bonds" (they carry no
+ * force): their largest stretch |x_ij| / |X_ij| - 1 and the count beyond a threshold detect the
+ * numerical fracture the seed reports. The state (rho, S) is advanced by the caller's step dt
+ * inside fsi_ulsph_compute_stress, with the velocity and positions it finds (leapfrog: v at the
+ * half step, x at the new step). The particle fields use the TLSPH names (acceleration, fext,
+ * reference, displacement, stress, von_mises, density) so that loads, constraints, probes and
+ * snapshots treat both solids alike. Units SI; 2D is plane strain per unit thickness. */
+#ifndef FSI_ULSPH_H
+#define FSI_ULSPH_H
+#include "core/err.h"
+#include "core/types.h"
+#include "materials/material.h"
+
+struct fsi_particles;
+
+enum fsi_ulsph_stab {
+    FSI_UL_NONE = 0,
+    FSI_UL_CONSERVATIVE_SMOOTHING,
+    FSI_UL_ARTIFICIAL_STRESS,
+    FSI_UL_CORRECTED_GRADIENT,
+    FSI_UL_STAB_COUNT
+};
+
+struct fsi_ulsph_params {
+    int kernel;              /* enum fsi_kernel_kind */
+    fsi_real dp;             /* lattice spacing [m] */
+    fsi_real h;              /* smoothing length [m] (support 2h) */
+    struct fsi_material mat; /* initialised material: uses rho0, mu (G), bulk (K), c0 */
+    fsi_real av_alpha;       /* Monaghan artificial viscosity, linear term (0 = off) */
+    fsi_real av_beta;        /* quadratic term */
+    int stab;                /* enum fsi_ulsph_stab */
+    fsi_real cs_alpha;       /* conservative smoothing coefficient, (0, 1] */
+    fsi_real as_eta;         /* artificial stress coefficient (eta, Monaghan's epsilon) */
+    fsi_real as_n;           /* artificial stress exponent n */
+    fsi_real crit_stretch;   /* bonds beyond this stretch count as numerically fractured */
+    bool track_stretch;      /* measure the largest bond stretch every step */
+    fsi_real S0[9];          /* initial Cauchy stress, 3x3 [Pa] */
+};
+
+/* Same meaning as the TLSPH statistics, so probes read both alike. */
+struct fsi_ulsph_stats {
+    fsi_idx n_bad;          /* particles with non-positive or non-finite density or stress */
+    fsi_idx first_bad;      /* index of the first (-1 if none) */
+    int64_t n_broken_total; /* watched pairs now beyond the critical stretch (each once) */
+    fsi_real max_stretch;   /* largest stretch of the watched pairs */
+    fsi_real mean_neighbours;
+};
+
+struct fsi_ulsph_energy {
+    fsi_real kinetic, strain;
+};
+
+typedef struct fsi_ulsph fsi_ulsph;
+
+/** Build on @p ps (borrowed; x and m set): registers fields, stores the reference positions,
+ *  sets rho = rho0 and the initial stress, and records the initial neighbour pairs. */
+fsi_err fsi_ulsph_create(const struct fsi_ulsph_params *prm, struct fsi_particles *ps,
+                         fsi_ulsph **out);
+void fsi_ulsph_destroy(fsi_ulsph **u); /**< NULL-safe; sets *u = NULL. */
+
+/** Neighbour search at the current x; conservative smoothing of v (if selected); velocity
+ *  gradient; advance rho and S by @p dt (0: just evaluate); pressure and stress. */
+fsi_err fsi_ulsph_compute_stress(fsi_ulsph *u, fsi_real dt);
+/** Accelerations into "acceleration" from the stress of the last compute_stress, including the
+ *  external force field "fext" [N] filled by the caller. */
+fsi_err fsi_ulsph_compute_accel(fsi_ulsph *u);
+/** Output-only fields: displacement, Cauchy stress, von Mises. */
+fsi_err fsi_ulsph_compute_output(fsi_ulsph *u);
+
+/** cfl * h / (c0 + max |v|), and the force criterion 0.25 sqrt(h / max |a|). */
+fsi_real fsi_ulsph_stable_dt(const fsi_ulsph *u, fsi_real cfl);
+const struct fsi_ulsph_stats *fsi_ulsph_get_stats(const fsi_ulsph *u);
+/** Kinetic and stored elastic energy sum_i V_i (S:S / 4G + (p - p0)^2 / 2K). */
+void fsi_ulsph_compute_energy(const fsi_ulsph *u, struct fsi_ulsph_energy *e);
+void fsi_ulsph_set_track_stretch(fsi_ulsph *u, bool on);
+size_t fsi_ulsph_bytes(const fsi_ulsph *u);
+/** Deck name of a stabilisation ("none", "conservative_smoothing", "artificial_stress",
+ *  "corrected_gradient"). */
+const char *fsi_ulsph_stab_name(int stab);
+
+#define FSI_ULSPH_F_DEV "deviatoric_stress" /* S, 3x3, state */
+#define FSI_ULSPH_F_PRESSURE "pressure"      /* output */
+
+#endif /* FSI_ULSPH_H */

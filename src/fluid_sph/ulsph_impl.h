@@ -1,0 +1,123 @@
+/* SPDX-License-Identifier: MIT
+ * fluid_sph/ulsph_impl.h - private: the UL solid's struct, the view passed to its stage kernels
+ * and the per-dimension stages (ulsph_stages.h compiled once per dimension). */
+#ifndef FSI_ULSPH_IMPL_H
+#define FSI_ULSPH_IMPL_H
+#include <math.h>
+
+#include "core/kernel.h"
+#include "core/nlist.h"
+#include "fluid_sph/ulsph.h"
+
+/* Borrowed pointers for one stage call; kernels write only to [0, n). */
+struct ulsph_view {
+    fsi_idx n;
+    const fsi_real *x, *m, *fext;
+    fsi_real *v, *rho, *S, *p, *acc;
+    fsi_real *B;  /* [n dd] gradient correction (identity unless corrected) */
+    fsi_real *G;  /* [n dd] sigma_i B_i / rho_i^2 (in-plane block) */
+    fsi_real *R;  /* [n dd] artificial stress tensor (NULL unless selected) */
+    fsi_real *dv; /* [n dim] conservative-smoothing increment */
+    const struct fsi_nlist *nl;
+    struct fsi_kernel ker;
+    const struct fsi_ulsph_params *prm;
+    fsi_real p0;    /* initial pressure -tr(S0)/3 [Pa] */
+    fsi_real w_dp;  /* W(dp), artificial stress normalisation */
+    fsi_real vmax2; /* out: largest |v|^2 */
+};
+
+/* R = sum_k r_k q_k q_k^T over the principal stresses sigma_k > 0 of the symmetric in-plane
+ * block @p sig (dim x dim), r_k = -coef sigma_k (coef = eta / rho^2). 2D in closed form, 3D by
+ * cyclic Jacobi rotations. */
+static inline void ulsph_art_stress(int dim, const fsi_real *sig, fsi_real coef, fsi_real *R)
+{
+    if (dim == 2) {
+        const fsi_real a = sig[0], b = sig[1], d = sig[3];
+        const fsi_real th = 0.5 * atan2(2 * b, a - d);
+        const fsi_real c = cos(th), s = sin(th);
+        const fsi_real s1 = c * c * a + 2 * s * c * b + s * s * d;
+        const fsi_real s2 = s * s * a - 2 * s * c * b + c * c * d;
+        const fsi_real r1 = s1 > 0 ? -coef * s1 : 0, r2 = s2 > 0 ? -coef * s2 : 0;
+        R[0] = r1 * c * c + r2 * s * s;
+        R[3] = r1 * s * s + r2 * c * c;
+        R[1] = R[2] = (r1 - r2) * s * c;
+        return;
+    }
+    fsi_real A[9], Q[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+    for (int k = 0; k < 9; k++) {
+        A[k] = sig[k];
+    }
+    for (int sweep = 0; sweep < 30; sweep++) {
+        const fsi_real off = A[1] * A[1] + A[2] * A[2] + A[5] * A[5];
+        const fsi_real diag = A[0] * A[0] + A[4] * A[4] + A[8] * A[8];
+        if (off <= 1e-30 * diag || off == 0) {
+            break;
+        }
+        for (int pq = 0; pq < 3; pq++) {
+            const int p = pq == 2 ? 1 : 0, q = pq == 0 ? 1 : 2;
+            const fsi_real apq = A[p * 3 + q];
+            if (apq == 0) {
+                continue;
+            }
+            const fsi_real theta = (A[q * 3 + q] - A[p * 3 + p]) / (2 * apq);
+            const fsi_real t = (theta >= 0 ? 1 : -1) / (fabs(theta) + sqrt(theta * theta + 1));
+            const fsi_real c = 1 / sqrt(t * t + 1), s = t * c;
+            for (int k = 0; k < 3; k++) { /* A <- A J */
+                const fsi_real akp = A[k * 3 + p], akq = A[k * 3 + q];
+                A[k * 3 + p] = c * akp - s * akq;
+                A[k * 3 + q] = s * akp + c * akq;
+            }
+            for (int k = 0; k < 3; k++) { /* A <- J^T A */
+                const fsi_real apk = A[p * 3 + k], aqk = A[q * 3 + k];
+                A[p * 3 + k] = c * apk - s * aqk;
+                A[q * 3 + k] = s * apk + c * aqk;
+            }
+            for (int k = 0; k < 3; k++) { /* Q <- Q J */
+                const fsi_real qkp = Q[k * 3 + p], qkq = Q[k * 3 + q];
+                Q[k * 3 + p] = c * qkp - s * qkq;
+                Q[k * 3 + q] = s * qkp + c * qkq;
+            }
+        }
+    }
+    for (int k = 0; k < 9; k++) {
+        R[k] = 0;
+    }
+    for (int e = 0; e < 3; e++) {
+        const fsi_real se = A[e * 4];
+        if (se <= 0) {
+            continue;
+        }
+        for (int r = 0; r < 3; r++) {
+            for (int c = 0; c < 3; c++) {
+                R[r * 3 + c] += -coef * se * Q[r * 3 + e] * Q[c * 3 + e];
+            }
+        }
+    }
+}
+
+struct fsi_ulsph {
+    struct fsi_ulsph_params prm;
+    struct fsi_particles *ps;
+    struct fsi_cellgrid grid;
+    struct fsi_nlist nl;
+    fsi_real *B, *G, *R, *dv; /* scratch per particle */
+    fsi_real p0;
+    /* watched pairs (initial neighbours, i < j) */
+    int64_t n_pairs;
+    fsi_idx *pair;  /* [2 n_pairs] */
+    fsi_real *len0; /* [n_pairs] */
+    fsi_real amax;  /* largest |a| of the last accel call */
+    int f_ref, f_acc, f_fext, f_rho, f_S, f_p, f_disp, f_stress, f_vm;
+    struct fsi_ulsph_stats stats;
+};
+
+void ulsph_correction_2d(struct ulsph_view *w);
+void ulsph_correction_3d(struct ulsph_view *w);
+void ulsph_smooth_2d(struct ulsph_view *w);
+void ulsph_smooth_3d(struct ulsph_view *w);
+void ulsph_stress_2d(struct ulsph_view *w, fsi_real dt, struct fsi_ulsph_stats *st);
+void ulsph_stress_3d(struct ulsph_view *w, fsi_real dt, struct fsi_ulsph_stats *st);
+fsi_real ulsph_forces_2d(struct ulsph_view *w);
+fsi_real ulsph_forces_3d(struct ulsph_view *w);
+
+#endif /* FSI_ULSPH_IMPL_H */
