@@ -62,6 +62,8 @@ static struct ulsph_view view_of(fsi_ulsph *u)
         .G = u->G,
         .R = u->R,
         .dv = u->dv,
+        .L = u->L,
+        .drho = u->drho,
         .nl = &u->nl,
         .ker = fsi_kernel_make(u->prm.kernel, ps->dim, u->prm.h),
         .prm = &u->prm,
@@ -109,11 +111,13 @@ fsi_err fsi_ulsph_create(const struct fsi_ulsph_params *prm, struct fsi_particle
     u->B = fsi_malloc("ulsph scratch", (size_t)n * dd + 1, sizeof(fsi_real));
     u->G = fsi_malloc("ulsph scratch", (size_t)n * dd + 1, sizeof(fsi_real));
     u->dv = fsi_malloc("ulsph scratch", (size_t)n * dim + 1, sizeof(fsi_real));
+    u->L = fsi_malloc("ulsph scratch", (size_t)n * dd + 1, sizeof(fsi_real));
+    u->drho = fsi_malloc("ulsph scratch", (size_t)n + 1, sizeof(fsi_real));
     if (prm->stab == FSI_UL_ARTIFICIAL_STRESS) {
         u->R = fsi_malloc("ulsph scratch", (size_t)n * dd + 1, sizeof(fsi_real));
         FSI_CHECK_GOTO(u->R, e, FSI_ERR_MEM, fail, "cannot allocate the artificial stress");
     }
-    FSI_CHECK_GOTO(u->B && u->G && u->dv, e, FSI_ERR_MEM, fail, "cannot allocate scratch");
+    FSI_CHECK_GOTO(u->B && u->G && u->dv && u->L && u->drho, e, FSI_ERR_MEM, fail, "cannot allocate scratch");
     for (fsi_idx i = 0; i < n; i++) {
         fsi_mat_identity(dim, u->B + (size_t)i * dd);
     }
@@ -177,6 +181,8 @@ void fsi_ulsph_destroy(fsi_ulsph **up)
     fsi_free(u->G);
     fsi_free(u->R);
     fsi_free(u->dv);
+    fsi_free(u->L);
+    fsi_free(u->drho);
     fsi_free(u->pair);
     fsi_free(u->len0);
     fsi_free(u);
@@ -314,7 +320,7 @@ void fsi_ulsph_set_track_stretch(fsi_ulsph *u, bool on)
 size_t fsi_ulsph_bytes(const fsi_ulsph *u)
 {
     const size_t n = u->ps->n_owned, dim = u->ps->dim, dd = dim * dim;
-    return sizeof(fsi_real) * n * (2 * dd + dim + (u->R ? dd : 0)) +
+    return sizeof(fsi_real) * n * (3 * dd + dim + 1 + (u->R ? dd : 0)) +
            (size_t)u->n_pairs * (2 * sizeof(fsi_idx) + sizeof(fsi_real)) +
            sizeof(fsi_idx) * ((size_t)u->nl.cap_n + 1 + u->nl.cap_nbr) +
            sizeof(fsi_idx) * ((size_t)u->grid.cap_cells + 1 + u->grid.cap_pts);

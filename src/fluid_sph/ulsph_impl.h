@@ -18,6 +18,8 @@ struct ulsph_view {
     fsi_real *G;  /* [n dd] sigma_i B_i / rho_i^2 (in-plane block) */
     fsi_real *R;  /* [n dd] artificial stress tensor (NULL unless selected) */
     fsi_real *dv; /* [n dim] conservative-smoothing increment */
+    fsi_real *L;  /* [n dd] velocity gradient */
+    fsi_real *drho; /* [n] density rate */
     const struct fsi_nlist *nl;
     struct fsi_kernel ker;
     const struct fsi_ulsph_params *prm;
@@ -100,7 +102,7 @@ struct fsi_ulsph {
     struct fsi_particles *ps;
     struct fsi_cellgrid grid;
     struct fsi_nlist nl;
-    fsi_real *B, *G, *R, *dv; /* scratch per particle */
+    fsi_real *B, *G, *R, *dv, *L, *drho; /* scratch per particle */
     fsi_real p0;
     /* watched pairs (initial neighbours, i < j) */
     int64_t n_pairs;

@@ -89,7 +89,8 @@ void UL_FN(ulsph_smooth)(struct ulsph_view *w)
     }
 }
 
-/* Velocity gradient, continuity, Jaumann update of S, EOS; then sigma B / rho^2 (and R). */
+/* Velocity gradient and density rate of every particle (from the state at the step start), then
+ * the Jaumann update of S, continuity, EOS, and sigma B / rho^2 (and R). */
 void UL_FN(ulsph_stress)(struct ulsph_view *w, fsi_real dt, struct fsi_ulsph_stats *st)
 {
     const struct fsi_nlist *nl = w->nl;
@@ -99,7 +100,8 @@ void UL_FN(ulsph_stress)(struct ulsph_view *w, fsi_real dt, struct fsi_ulsph_sta
     fsi_real vmax2 = 0;
     for (fsi_idx i = 0; i < w->n; i++) {
         const fsi_real *B = w->B + (size_t)i * DD;
-        fsi_real L[DD] = {0}, drho = 0;
+        fsi_real *L = w->L + (size_t)i * DD, drho = 0;
+        memset(L, 0, DD * sizeof(fsi_real));
         const fsi_real *vi = w->v + (size_t)i * D;
         fsi_real v2 = 0;
         for (int d = 0; d < D; d++) {
@@ -128,9 +130,11 @@ void UL_FN(ulsph_stress)(struct ulsph_view *w, fsi_real dt, struct fsi_ulsph_sta
                 }
             }
         }
-        if (corrected) {
-            drho = -w->rho[i] * fsi_mat_trace(D, L);
-        }
+        w->drho[i] = corrected ? -w->rho[i] * fsi_mat_trace(D, L) : drho;
+    }
+    w->vmax2 = vmax2;
+    for (fsi_idx i = 0; i < w->n; i++) {
+        const fsi_real *B = w->B + (size_t)i * DD, *L = w->L + (size_t)i * DD;
         /* 3x3 rate of deformation and spin (plane strain: no out-of-plane motion) */
         fsi_real D3[9] = {0}, W3[9] = {0};
         for (int a = 0; a < D; a++) {
@@ -155,7 +159,7 @@ void UL_FN(ulsph_stress)(struct ulsph_view *w, fsi_real dt, struct fsi_ulsph_sta
             for (int q = 0; q < 9; q++) {
                 S[q] += dt * Sd[q];
             }
-            w->rho[i] += dt * drho;
+            w->rho[i] += dt * w->drho[i];
         }
         const fsi_real rho = w->rho[i];
         if (!(rho > 0) || !isfinite(S[0] + S[4] + S[8] + S[1])) {
@@ -188,7 +192,6 @@ void UL_FN(ulsph_stress)(struct ulsph_view *w, fsi_real dt, struct fsi_ulsph_sta
             ulsph_art_stress(D, sig, prm->as_eta * ir2, w->R + (size_t)i * DD);
         }
     }
-    w->vmax2 = vmax2;
 }
 
 /* a_i = sum_j m_j [(G_i + G_j) g_ij + f^n (R_i + R_j) g_ij - Pi_ij g_ij] + fext_i / m_i.

@@ -1,0 +1,41 @@
+# Seed fig. 5 and 11 with the classic updated-Lagrangian SPH solid: the perturbed strip of
+# cases/perturbed_bar as a ul_solid. The deck is the tension case (initial Cauchy stress
+# +3 GPa); the compression case is --set "bodies.0.initial.stress=[-3.0e9,0,0,0,0,0]".
+# Swegle et al.: with neighbours beyond the kernel's inflection point (here q = 0.77 > 0.5 for
+# Wendland C2 at h = 1.3 dp) Eulerian-kernel SPH is unstable in tension and stable in
+# compression.
+#
+# One perturbed particle in a steel strip under 3 GPa initial tension (seed fig. 11;
+# BENCHMARKS.md 10). Both ends are held; the initial second Piola-Kirchhoff stress
+# S_xx = 3 GPa is in equilibrium. One particle near the middle is displaced by 1% of the
+# spacing across the strip. Eulerian-kernel SPH is unstable in tension (Swegle): the
+# perturbation grows. In TLSPH the kernel lives in the reference configuration and the
+# perturbation radiates away: its local amplitude decays.
+title: perturbed particle under initial tension, classic UL SPH (seed fig. 5/11)
+dimension: 2
+solver:
+  end_time: 1.0e-3             # ~12 transits L/c of the 0.5 m strip
+output:
+  snapshot_interval: 1.0e-4
+  probe_interval: 1.0e-6
+bodies:
+  - name: strip
+    kind: ul_solid
+    spacing: 0.005
+    material: {model: linear_elastic, density: 7800, young: 2.0e11, poisson: 0.3}
+    geometry:
+      - box: {min: [0, 0], max: [0.5, 0.05]}
+    regions:
+      ends: {box: {min: [-1, -1], max: [0.0101, 1]}}
+      far: {box: {min: [0.4899, -1], max: [1, 1]}}
+      kicked: {sphere: {center: [0.2525, 0.0275], radius: 0.001}}
+    constraints:
+      - {region: ends, fixed: [1, 1]}
+      - {region: far, fixed: [1, 1]}
+    initial:
+      stress: [3.0e9, 0, 0, 0, 0, 0]   # Cauchy stress for a ul_solid
+      perturb: {region: kicked, displacement: [0, 5.0e-5]}
+probes:
+  - {name: kicked, type: point, body: strip, point: [0.2525, 0.0275], quantity: displacement}
+  - {name: neighbour, type: point, body: strip, point: [0.2575, 0.0275], quantity: displacement}
+  - {name: energy, type: energy, body: strip}
