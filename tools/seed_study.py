@@ -78,7 +78,7 @@ def main():
     fig, ax = plt.subplots(1, 2, figsize=(11, 4), sharey=True)
     for k, (suffix, title) in enumerate([("", "dp = 0.02 m (5 across)"),
                                          ("_fine", "dp = 0.01 m (10 across)")]):
-        for n in ["bar_tlsph", "bar_ul_none", "bar_ul_cs", "bar_ul_as", "bar_ul_cg"]:
+        for n in ["bar_tlsph", "bar_ul_none", "bar_ul_cs", "bar_ul_as", "bar_ul_cg", "bar_ul_sp"]:
             if not have(n + suffix):
                 continue
             r = bar_numbers(R(n + suffix))
@@ -98,8 +98,8 @@ def main():
 
     # fig. 5 and 11: perturbed particle
     fig, ax = plt.subplots(figsize=(7, 4))
-    for n in ["pert_ul_tension", "pert_ul_compression", "pert_tlsph_tension",
-              "pert_tlsph_compression"]:
+    for n in ["pert_ul_tension", "pert_ul_compression", "pert_ul_sp_tension",
+              "pert_ul_sp_compression", "pert_tlsph_tension", "pert_tlsph_compression"]:
         if not have(n):
             continue
         d = deck(R(n))
@@ -141,7 +141,8 @@ def main():
     fig.savefig(os.path.join(a.png_dir, "seed_fig8_plate.png"), dpi=110)
 
     # fig. 10 and section 3.3: large bending
-    large = ["large_tlsph", "large_ul_none", "large_ul_none_av", "large_ul_as03_noav"] + \
+    large = ["large_tlsph", "large_ul_none", "large_ul_none_av", "large_ul_sp",
+             "large_ul_as03_noav"] + \
         [f"large_ul_as{e}_dp{dp}" for dp in ("002", "004") for e in ("03", "05", "08")]
     for n in large:
         if not have(n):

@@ -27,6 +27,7 @@ run bar_ul_none $BAR "${COARSE[@]}"
 run bar_ul_cs $BAR "${COARSE[@]}" --set bodies.0.stabilisation.type=conservative_smoothing --set bodies.0.stabilisation.alpha=0.1
 run bar_ul_as $BAR "${COARSE[@]}" --set bodies.0.stabilisation.type=artificial_stress
 run bar_ul_cg $BAR "${COARSE[@]}" --set bodies.0.stabilisation.type=corrected_gradient
+run bar_ul_sp $BAR "${COARSE[@]}" --set bodies.0.stabilisation.type=stress_points
 run bar_tlsph_fine cases/bar_traction/bar_traction.yml "${NOSNAP[@]}"
 run bar_ul_none_fine $BAR "${NOSNAP[@]}"
 run bar_ul_cs_fine $BAR "${NOSNAP[@]}" --set bodies.0.stabilisation.type=conservative_smoothing --set bodies.0.stabilisation.alpha=0.1
@@ -34,6 +35,8 @@ run bar_ul_cs_fine $BAR "${NOSNAP[@]}" --set bodies.0.stabilisation.type=conserv
 COMP=(--set "bodies.0.initial.stress=[-3.0e9,0,0,0,0,0]")
 run pert_ul_tension cases/seed_study/perturbed_ul.yml "${NOSNAP[@]}"
 run pert_ul_compression cases/seed_study/perturbed_ul.yml "${NOSNAP[@]}" "${COMP[@]}"
+run pert_ul_sp_tension cases/seed_study/perturbed_ul.yml "${NOSNAP[@]}" --set bodies.0.stabilisation.type=stress_points
+run pert_ul_sp_compression cases/seed_study/perturbed_ul.yml "${NOSNAP[@]}" "${COMP[@]}" --set bodies.0.stabilisation.type=stress_points
 run pert_tlsph_tension cases/perturbed_bar/perturbed_bar.yml "${NOSNAP[@]}"
 run pert_tlsph_compression cases/perturbed_bar/perturbed_bar.yml "${NOSNAP[@]}" "${COMP[@]}"
 # fig. 8: small-amplitude plate, dp = H/10, h = 1.3 dp for all, 1 s (~3 periods)
@@ -46,6 +49,7 @@ LARGE=(--set solver.end_time=0.5 --set output.snapshot_interval=0.025 --set "bod
 run large_tlsph cases/oscillating_plate/oscillating_plate.yml "${LARGE[@]}" --set bodies.0.h_factor=1.3
 run large_ul_none $PLATE "${LARGE[@]}"
 run large_ul_none_av $PLATE "${LARGE[@]}" --set bodies.0.viscosity.alpha=1 --set bodies.0.viscosity.beta=1
+run large_ul_sp $PLATE "${LARGE[@]}" --set bodies.0.stabilisation.type=stress_points
 run large_ul_as03_noav $PLATE "${LARGE[@]}" --set bodies.0.stabilisation.type=artificial_stress --set bodies.0.stabilisation.eta=0.3
 for dp in 0.002 0.004; do
   box=-0.05; [ $dp = 0.004 ] && box=-0.048   # the spacing must divide the plate box

@@ -24,7 +24,7 @@ static const char *const probe_names[] = {"point",  "energy",   "reaction", "bon
 static const char *const quantity_names[] = {"displacement", "velocity", "position"};
 static const char *const body_kind_names[] = {"tlsph_solid", "fluid", "wall", "ul_solid"};
 static const char *const stab_names[] = {"none", "conservative_smoothing", "artificial_stress",
-                                         "corrected_gradient"};
+                                         "corrected_gradient", "stress_points"};
 static const char *const model_names[] = {"linear_elastic", "svk", "neo_hookean", "j2"};
 
 /* The single shape key of @p node (one of names), or -1 with an error. */
@@ -426,12 +426,12 @@ static fsi_err read_wall(struct fsi_case *c, fsi_params *p, const fsi_pnode *nod
 }
 
 /* UL solids: stabilisation: {type: none | conservative_smoothing | artificial_stress |
- * corrected_gradient, alpha, eta, n} (seed sections 3.1-3.5). */
+ * corrected_gradient | stress_points, alpha, eta, n} (seed sections 3.1-3.5). */
 static fsi_err read_stabilisation(fsi_params *p, const fsi_pnode *node, struct fsi_ulsph_params *up)
 {
     const fsi_pnode *st;
     FSI_CALL(fsi_params_map_opt(p, node, "stabilisation", &st));
-    FSI_CALL(fsi_params_enum_opt(p, st, "type", stab_names, 4, FSI_UL_NONE, &up->stab));
+    FSI_CALL(fsi_params_enum_opt(p, st, "type", stab_names, 5, FSI_UL_NONE, &up->stab));
     if (up->stab == FSI_UL_CONSERVATIVE_SMOOTHING) {
         FSI_CALL(fsi_params_real_opt(p, st, "alpha", 0.1, &up->cs_alpha));
         FSI_CALL(fsi_params_require(p, st, "alpha", up->cs_alpha > 0 && up->cs_alpha <= 1,

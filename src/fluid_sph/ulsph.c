@@ -10,7 +10,7 @@
 #include "solid_tlsph/tlsph.h" /* the shared field names */
 
 static const char *const stab_names[FSI_UL_STAB_COUNT] = {
-    "none", "conservative_smoothing", "artificial_stress", "corrected_gradient"};
+    "none", "conservative_smoothing", "artificial_stress", "corrected_gradient", "stress_points"};
 
 const char *fsi_ulsph_stab_name(int stab)
 {
@@ -68,6 +68,7 @@ static struct ulsph_view view_of(fsi_ulsph *u)
         .ker = fsi_kernel_make(u->prm.kernel, ps->dim, u->prm.h),
         .prm = &u->prm,
         .p0 = u->p0,
+        .q = u->sp.n > 0 ? u->sp.q : NULL,
     };
     w.w_dp = fsi_kernel_w(&w.ker, u->prm.dp);
     return w;
@@ -135,6 +136,9 @@ fsi_err fsi_ulsph_create(const struct fsi_ulsph_params *prm, struct fsi_particle
     }
     /* watched pairs: the initial neighbours, i < j */
     FSI_CALL_GOTO(search(u), e, fail);
+    if (prm->stab == FSI_UL_STRESS_POINTS) {
+        FSI_CALL_GOTO(ulsph_sp_create(u), e, fail);
+    }
     int64_t np = 0;
     for (fsi_idx i = 0; i < n; i++) {
         for (fsi_idx k = u->nl.offset[i]; k < u->nl.offset[i + 1]; k++) {
@@ -177,6 +181,7 @@ void fsi_ulsph_destroy(fsi_ulsph **up)
     fsi_ulsph *u = *up;
     fsi_cellgrid_finalize(&u->grid);
     fsi_nlist_finalize(&u->nl);
+    ulsph_sp_destroy(&u->sp);
     fsi_free(u->B);
     fsi_free(u->G);
     fsi_free(u->R);
@@ -226,6 +231,9 @@ fsi_err fsi_ulsph_compute_stress(fsi_ulsph *u, fsi_real dt)
     u->stats.n_bad = 0;
     u->stats.first_bad = -1;
     dim == 2 ? ulsph_stress_2d(&w, dt, &u->stats) : ulsph_stress_3d(&w, dt, &u->stats);
+    if (u->sp.n > 0) {
+        FSI_CALL(ulsph_sp_update(u, dt));
+    }
     if (u->prm.track_stretch || u->prm.crit_stretch > 0) {
         measure_pairs(u);
     }
@@ -240,6 +248,9 @@ fsi_err fsi_ulsph_compute_accel(fsi_ulsph *u)
     FSI_CHECK(u, FSI_ERR_ARG, "NULL model");
     struct ulsph_view w = view_of(u);
     u->amax = u->ps->dim == 2 ? ulsph_forces_2d(&w) : ulsph_forces_3d(&w);
+    if (u->sp.n > 0) {
+        ulsph_sp_forces(u);
+    }
     return FSI_OK;
 }
 
@@ -308,8 +319,17 @@ void fsi_ulsph_compute_energy(const fsi_ulsph *u, struct fsi_ulsph_energy *e)
         }
         const fsi_real dpr = p[i] - u->p0;
         e->kinetic += 0.5 * m[i] * v2;
-        e->strain += m[i] / rho[i] * (ss / (4 * G) + dpr * dpr / (2 * K));
+        e->strain += (u->sp.n > 0 ? u->sp.q[i] : 1) * m[i] / rho[i] *
+                     (ss / (4 * G) + dpr * dpr / (2 * K));
     }
+    if (u->sp.n > 0) {
+        e->strain += ulsph_sp_energy(u);
+    }
+}
+
+fsi_idx fsi_ulsph_stress_point_count(const fsi_ulsph *u)
+{
+    return u->sp.n;
 }
 
 void fsi_ulsph_set_track_stretch(fsi_ulsph *u, bool on)

@@ -19,7 +19,9 @@
  *     sum_j m_i m_j f_ij^n (R_i + R_j) g_ij, f_ij = W(r_ij) / W(dp), with R_i = -eta sigma'_k / rho^2
  *     on each tensile principal stress sigma'_k > 0 (zero otherwise), rotated back;
  *   corrected gradient (Randles & Libersky; seed eq. 7): B_i = (sum_j V_j (x_j - x_i) (x) g_ij)^-T,
- *     recomputed every step, so the gradient of linear fields is exact.
+ *     recomputed every step, so the gradient of linear fields is exact;
+ *   stress points (Dyka; seed section 3.4): a second set of moving quadrature points with their
+ *     own density and stress, sharing the quadrature with the particles (ulsph_spoints.c).
  * Pairs of particles that were neighbours at the start are watched as "bonds" (they carry no
  * force): their largest stretch |x_ij| / |X_ij| - 1 and the count beyond a threshold detect the
  * numerical fracture the seed reports. The state (rho, S) is advanced by the caller's step dt
@@ -40,6 +42,7 @@ enum fsi_ulsph_stab {
     FSI_UL_CONSERVATIVE_SMOOTHING,
     FSI_UL_ARTIFICIAL_STRESS,
     FSI_UL_CORRECTED_GRADIENT,
+    FSI_UL_STRESS_POINTS,
     FSI_UL_STAB_COUNT
 };
 
@@ -97,7 +100,9 @@ void fsi_ulsph_compute_energy(const fsi_ulsph *u, struct fsi_ulsph_energy *e);
 void fsi_ulsph_set_track_stretch(fsi_ulsph *u, bool on);
 size_t fsi_ulsph_bytes(const fsi_ulsph *u);
 /** Deck name of a stabilisation ("none", "conservative_smoothing", "artificial_stress",
- *  "corrected_gradient"). */
+ *  "corrected_gradient", "stress_points"). */
+/** Number of stress points (0 without). */
+fsi_idx fsi_ulsph_stress_point_count(const fsi_ulsph *u);
 const char *fsi_ulsph_stab_name(int stab);
 
 #define FSI_ULSPH_F_DEV "deviatoric_stress" /* S, 3x3, state */

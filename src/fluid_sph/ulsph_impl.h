@@ -25,6 +25,7 @@ struct ulsph_view {
     const struct fsi_ulsph_params *prm;
     fsi_real p0;    /* initial pressure -tr(S0)/3 [Pa] */
     fsi_real w_dp;  /* W(dp), artificial stress normalisation */
+    const fsi_real *q; /* [n] particle quadrature fraction (NULL: 1) */
     fsi_real vmax2; /* out: largest |v|^2 */
 };
 
@@ -97,6 +98,20 @@ static inline void ulsph_art_stress(int dim, const fsi_real *sig, fsi_real coef,
     }
 }
 
+/* Stress points (ulsph_spoints.c). */
+struct ulsph_spoints {
+    fsi_idx n;
+    fsi_real *x;     /* [n dim] current positions */
+    fsi_real *rho;   /* [n] density */
+    fsi_real *S;     /* [n 9] deviatoric stress */
+    fsi_real *sig;   /* [n dd] in-plane Cauchy stress */
+    fsi_real mass;   /* alpha rho0 dp^dim each */
+    fsi_real *q;     /* [n_particles] particle quadrature fraction */
+    struct fsi_nlist nl; /* points -> particles within 2h */
+    fsi_real *G;     /* [nb dim] gradient weights of the list slots */
+    fsi_idx cap_G;
+};
+
 struct fsi_ulsph {
     struct fsi_ulsph_params prm;
     struct fsi_particles *ps;
@@ -111,8 +126,14 @@ struct fsi_ulsph {
     fsi_real amax;  /* largest |a| of the last accel call */
     int f_ref, f_acc, f_fext, f_rho, f_S, f_p, f_disp, f_stress, f_vm;
     struct fsi_ulsph_stats stats;
+    struct ulsph_spoints sp; /* n = 0 without stress points */
 };
 
+fsi_err ulsph_sp_create(fsi_ulsph *u);
+void ulsph_sp_destroy(struct ulsph_spoints *sp);
+fsi_err ulsph_sp_update(fsi_ulsph *u, fsi_real dt);
+void ulsph_sp_forces(fsi_ulsph *u);
+fsi_real ulsph_sp_energy(const fsi_ulsph *u);
 void ulsph_correction_2d(struct ulsph_view *w);
 void ulsph_correction_3d(struct ulsph_view *w);
 void ulsph_smooth_2d(struct ulsph_view *w);

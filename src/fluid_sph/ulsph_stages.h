@@ -176,7 +176,7 @@ void UL_FN(ulsph_stress)(struct ulsph_view *w, fsi_real dt, struct fsi_ulsph_sta
                 sig[a * D + b] = S[a * 3 + b] - (a == b ? p : 0);
             }
         }
-        const fsi_real ir2 = 1 / (rho * rho);
+        const fsi_real ir2 = (w->q ? w->q[i] : 1) / (rho * rho);
         fsi_real *Gi = w->G + (size_t)i * DD;
         if (corrected) {
             fsi_mat_mul(D, sig, B, Gi);

@@ -4,7 +4,8 @@
  * Exact checks: the artificial-stress tensor against a tensor built from known principal axes;
  * the corrected gradient reproduces a linear velocity field on a perturbed lattice (so one
  * stress update equals 2 G dt dev(A) and the density rate -rho tr A); linear momentum is
- * conserved by the forces of every variant and by conservative smoothing; the energy and the
+ * conserved by the forces of every variant (stress points included: n-1 per direction cells) and
+ * by conservative smoothing; the energy and the
  * time step follow their formulas; bad parameters are refused. */
 #define _XOPEN_SOURCE 700
 #include <setjmp.h>
@@ -190,13 +191,21 @@ static void test_momentum(void **state)
     (void)state;
     for (int dim = 2; dim <= 3; dim++) {
         for (int stab = 0; stab < FSI_UL_STAB_COUNT; stab++) {
-            struct fsi_particles *ps = block(dim, dim == 2 ? 7 : 4, 0.2);
+            /* the lattice at creation (stress points sit at its cell centres), then jittered */
+            struct fsi_particles *ps = block(dim, dim == 2 ? 7 : 4, 0);
             struct fsi_ulsph_params p = params(stab);
             p.av_alpha = 1;
             p.av_beta = 1;
             fsi_ulsph *u = NULL;
             assert_int_equal(fsi_ulsph_create(&p, ps, &u), FSI_OK);
+            if (stab == FSI_UL_STRESS_POINTS) {
+                assert_true(fsi_ulsph_stress_point_count(u) == (dim == 2 ? 36 : 27));
+            }
             const fsi_idx n = ps->n_owned;
+            fsi_real *xx = fsi_particles_real(ps, ps->f_x);
+            for (size_t q = 0; q < (size_t)n * dim; q++) {
+                xx[q] += 0.2 * DP * srand1();
+            }
             fsi_real *v = fsi_particles_real(ps, ps->f_v), *m = fsi_particles_real(ps, ps->f_m);
             fsi_real *S = fsi_particles_real(ps, fsi_particles_find(ps, FSI_ULSPH_F_DEV));
             fsi_real *rho = fsi_particles_real(ps, fsi_particles_find(ps, FSI_TLSPH_F_RHO));
