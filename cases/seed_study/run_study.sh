@@ -10,13 +10,14 @@ SPHFSI=${2:-build/sphfsi}
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 mkdir -p "$OUT"
 VF='0.05 * 57.0266 * ((sin(1.875) + sinh(1.875)) * (cos(9.375 * x) - cosh(9.375 * x)) - (cos(1.875) + cosh(1.875)) * (sin(9.375 * x) - sinh(9.375 * x))) / (2 * (cos(1.875) * sinh(1.875) - sin(1.875) * cosh(1.875))) * step(x)'
-run() { # name deck sets...
+run() { # name deck sets...  (a run with a .done marker is kept: delete OUT to redo all)
   local name=$1 deck=$2; shift 2
+  [ -e "$OUT/$name.done" ] && return 0
   local t0=$SECONDS
   "$SPHFSI" run "$deck" --out "$OUT/$name" --quiet "$@" > "$OUT/$name.log" 2>&1
   echo "$name: exit $? in $((SECONDS - t0)) s" | tee -a "$OUT/runs.txt"
+  touch "$OUT/$name.done"
 }
-: > "$OUT/runs.txt"
 BAR=cases/seed_study/bar_traction_ul.yml
 COARSE=(--set bodies.0.spacing=0.02 --set "bodies.0.regions.roller.box.max=[0.02,1,1]"
         --set "bodies.0.regions.end.box.min=[0.98,-1,-1]" --set output.snapshot_interval=0)
