@@ -8,10 +8,14 @@ import argparse
 import glob
 import os
 
+import sys
+
 import h5py
 import matplotlib
 import numpy as np
-import yaml
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tests", "cases"))
+import caselib  # noqa: E402
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
@@ -23,8 +27,7 @@ def probes(run, name):
 
 
 def deck(run):
-    with open(os.path.join(run, "deck.resolved.yml")) as f:
-        return yaml.safe_load(f)
+    return caselib.deck(run)
 
 
 def bar_numbers(run):
@@ -91,6 +94,7 @@ def main():
         ax[k].set_xlabel("t / tr")
         ax[k].grid(alpha=0.3)
     ax[0].set_ylabel("end displacement / (t0 L' / E)")
+    ax[0].legend(fontsize=8)
     ax[1].legend(fontsize=8)
     fig.suptitle("seed fig. 3/4, 7: steel bar under a linear traction ramp")
     fig.tight_layout()
@@ -151,7 +155,8 @@ def main():
         br = bo["broken"]
         first = bo["t"][np.argmax(br > 0)] if np.max(br) > 0 else float("nan")
         log = open(R(n) + ".log").read() if os.path.exists(R(n) + ".log") else ""
-        stop = " (stopped: " + log.strip().splitlines()[-1][:90] + ")" if "error" in log else ""
+        fail = [ln for ln in log.splitlines() if ln.startswith("numerical failure")]
+        stop = " (stopped: " + fail[0][19:110] + ")" if fail else ""
         dp = deck(R(n))["bodies"][0]["spacing"]
         rows.append(f"| {n} | {label(R(n))} | dp {dp} | to t = {bo['t'][-1]:.3f} s: pairs > 0.5 "
                     f"stretch max {int(np.max(br))} (first at t = {first:.4g} s), largest "
