@@ -6,6 +6,7 @@
 #define FSI_CASE_H
 #include "core/expr.h"
 #include "core/geometry.h"
+#include "contact/contact.h"
 #include "core/particles.h"
 #include "io/params.h"
 #include "fluid_sph/ulsph.h"
@@ -27,6 +28,7 @@ enum fsi_probe_kind {
     FSI_PROBE_PRESSURE,  /* fluid: kernel-interpolated pressure at a point */
     FSI_PROBE_FRONT,     /* fluid: largest x . dir over the fluid particles (surge front) */
     FSI_PROBE_MASS,      /* fluid: total mass */
+    FSI_PROBE_CONTACT,   /* contact layer: active pairs, force of the planes, penetration, work */
 };
 enum fsi_point_quantity { FSI_Q_DISPLACEMENT = 0, FSI_Q_VELOCITY, FSI_Q_POSITION };
 
@@ -110,6 +112,7 @@ struct fsi_case {
     } output;
     int n_probes;
     struct fsi_probe *probes;
+    fsi_contact *contact; /* NULL without a contact block */
     fsi_params *params; /* kept to write the resolved deck */
 };
 

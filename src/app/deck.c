@@ -19,8 +19,8 @@ static const char *const kernel_names[] = {"cubic", "wendland_c2"};
 static const char *const integrator_names[] = {"leapfrog", "arkode_erk"};
 static const char *const load_names[] = {"traction", "force", "body_force"};
 /* in the order of enum fsi_probe_kind */
-static const char *const probe_names[] = {"point",  "energy",   "reaction", "bonds", "momentum",
-                                          "stress", "pressure", "front",    "mass"};
+static const char *const probe_names[] = {"point",  "energy",   "reaction", "bonds",  "momentum",
+                                          "stress", "pressure", "front",    "mass",   "contact"};
 static const char *const quantity_names[] = {"displacement", "velocity", "position"};
 static const char *const body_kind_names[] = {"tlsph_solid", "fluid", "wall", "ul_solid"};
 static const char *const stab_names[] = {"none", "conservative_smoothing", "artificial_stress",
@@ -680,6 +680,114 @@ static fsi_err nearest_particle(const struct fsi_body *b, const fsi_real *pt, fs
     return FSI_OK;
 }
 
+/* contact: {method, friction, radius_factor, penalty_stiffness, iterations, tolerance, bodies,
+ * planes} (docs/deck.md). */
+static fsi_err read_contact(struct fsi_case *c, fsi_params *p)
+{
+    const fsi_pnode *cn = fsi_pnode_child(fsi_params_root(p), "contact");
+    if (!cn) {
+        return FSI_OK;
+    }
+    static const char *const methods[] = {"lagrange", "penalty"};
+    struct fsi_contact_params cp = {0};
+    FSI_CALL(fsi_params_map(p, fsi_params_root(p), "contact", &cn));
+    FSI_CALL(fsi_params_require(p, fsi_params_root(p), "contact",
+                                c->solver.integrator == FSI_INT_LEAPFROG,
+                                "contact is enforced by the leapfrog integrator only"));
+    FSI_CALL(fsi_params_enum_opt(p, cn, "method", methods, 2, FSI_CONTACT_LAGRANGE, &cp.method));
+    FSI_CALL(fsi_params_real_opt(p, cn, "friction", 0.0, &cp.friction));
+    FSI_CALL(fsi_params_require(p, cn, "friction", cp.friction >= 0, "must be >= 0"));
+    double it = 500;
+    FSI_CALL(fsi_params_real_opt(p, cn, "iterations", 500, &it));
+    FSI_CALL(fsi_params_require(p, cn, "iterations", it >= 1 && it <= 1e6 && it == floor(it),
+                                "must be an integer in [1, 1e6]"));
+    cp.max_iter = (int)it;
+    double rf;
+    FSI_CALL(fsi_params_real_opt(p, cn, "radius_factor", 0.5, &rf));
+    FSI_CALL(fsi_params_require(p, cn, "radius_factor", rf > 0 && rf <= 2,
+                                "must lie in (0, 2], got %g", rf));
+    /* bodies: names (default every solid) */
+    const fsi_pnode *bl = fsi_pnode_child(cn, "bodies");
+    int use[256] = {0}, any = 0;
+    FSI_CALL(fsi_params_require(p, cn, "bodies", c->n_bodies <= 256, "at most 256 bodies"));
+    if (bl) {
+        FSI_CALL(fsi_params_seq(p, cn, "bodies", &bl));
+        for (int k = 0; k < fsi_pnode_seq_len(bl); k++) {
+            const char *name = fsi_pnode_scalar(fsi_pnode_seq_at(bl, k));
+            int found = -1;
+            for (int b = 0; name && b < c->n_bodies; b++) {
+                if (strcmp(c->bodies[b].name, name) == 0) {
+                    found = b;
+                }
+            }
+            FSI_CALL(fsi_params_require(p, cn, "bodies", found >= 0, "no body named '%s'",
+                                        name ? name : "?"));
+            FSI_CALL(fsi_params_require(p, cn, "bodies", c->bodies[found].kind == FSI_BODY_TLSPH,
+                                        "'%s' is not a tlsph_solid: only TLSPH bodies take part "
+                                        "in contact for now",
+                                        name));
+            use[found] = 1;
+        }
+    } else {
+        for (int b = 0; b < c->n_bodies; b++) {
+            use[b] = c->bodies[b].kind == FSI_BODY_TLSPH;
+        }
+    }
+    fsi_real c0 = 0, estiff = 0, dpmin = INFINITY;
+    for (int b = 0; b < c->n_bodies; b++) {
+        if (use[b]) {
+            any = 1;
+            c0 = fmax(c0, c->bodies[b].tp.mat.c0);
+            estiff = fmax(estiff, c->bodies[b].tp.mat.prm.young);
+            dpmin = fmin(dpmin, c->bodies[b].dp);
+        }
+    }
+    FSI_CALL(fsi_params_require(p, fsi_params_root(p), "contact", any,
+                                "no tlsph_solid body takes part in contact"));
+    /* penalty stiffness: E dp^(dim-2) by default (a spring of one particle's face) */
+    FSI_CALL(fsi_params_real_opt(p, cn, "penalty_stiffness", estiff * (c->dim == 3 ? dpmin : 1.0),
+                                 &cp.penalty_k));
+    FSI_CALL(fsi_params_require(p, cn, "penalty_stiffness", cp.penalty_k > 0, "must be > 0"));
+    /* tolerance on the residual velocity: 1e-9 of the sound speed by default */
+    FSI_CALL(fsi_params_real_opt(p, cn, "tolerance", 1e-9 * c0, &cp.tol));
+    FSI_CALL(fsi_params_require(p, cn, "tolerance", cp.tol > 0, "must be > 0"));
+    FSI_CALL(fsi_contact_create(&cp, c->dim, &c->contact));
+    for (int b = 0; b < c->n_bodies; b++) {
+        if (!use[b]) {
+            continue;
+        }
+        struct fsi_body *bd = &c->bodies[b];
+        const fsi_idx n = bd->ps->n_owned;
+        uint8_t *rigid = fsi_malloc("deck", (size_t)n + 1, 1);
+        FSI_CHECK(rigid, FSI_ERR_MEM, "cannot allocate");
+        for (fsi_idx i = 0; i < n; i++) {
+            for (int d = 0; d < c->dim; d++) {
+                rigid[i] |= bd->cons[(size_t)i * c->dim + d] != 0;
+            }
+        }
+        fsi_err e = fsi_contact_add_body(c->contact, bd->ps, bd->dp, rf * bd->dp, rigid);
+        fsi_free(rigid);
+        FSI_CALL(e);
+    }
+    const fsi_pnode *planes;
+    FSI_CALL(fsi_params_seq_opt(p, cn, "planes", &planes));
+    for (int k = 0; k < fsi_pnode_seq_len(planes); k++) {
+        const fsi_pnode *pl = fsi_pnode_seq_at(planes, k);
+        double pt[FSI_MAXDIM], nm[FSI_MAXDIM], vl[FSI_MAXDIM];
+        const double zero[FSI_MAXDIM] = {0, 0, 0};
+        FSI_CALL(fsi_params_vec(p, pl, "point", c->dim, pt));
+        FSI_CALL(fsi_params_vec(p, pl, "normal", c->dim, nm));
+        FSI_CALL(fsi_params_vec_opt(p, pl, "velocity", c->dim, zero, vl));
+        double nn = 0;
+        for (int d = 0; d < c->dim; d++) {
+            nn += nm[d] * nm[d];
+        }
+        FSI_CALL(fsi_params_require(p, pl, "normal", nn > 0 && isfinite(nn), "must be non-zero"));
+        FSI_CALL(fsi_contact_add_plane(c->contact, pt, nm, vl));
+    }
+    return FSI_OK;
+}
+
 static fsi_err read_probes(struct fsi_case *c, fsi_params *p)
 {
     const fsi_pnode *seq;
@@ -701,7 +809,13 @@ static fsi_err read_probes(struct fsi_case *c, fsi_params *p)
                                         "probe name '%s' is used twice", s));
         }
         snprintf(pr->name, sizeof pr->name, "%s", s);
-        FSI_CALL(fsi_params_enum(p, pn, "type", probe_names, 9, &pr->kind));
+        FSI_CALL(fsi_params_enum(p, pn, "type", probe_names, 10, &pr->kind));
+        if (pr->kind == FSI_PROBE_CONTACT) {
+            FSI_CALL(fsi_params_require(p, pn, "type", c->contact != NULL,
+                                        "a contact probe needs a contact block"));
+            pr->body = -1;
+            continue;
+        }
         FSI_CALL(fsi_params_string(p, pn, "body", &s));
         pr->body = -1;
         for (int b = 0; b < c->n_bodies; b++) {
@@ -902,6 +1016,7 @@ fsi_err fsi_case_create(const char *deck, int nsets, char *const *sets, struct f
             e, fail);
     }
     FSI_CALL_GOTO(build_fluids(c, p), e, fail);
+    FSI_CALL_GOTO(read_contact(c, p), e, fail);
     FSI_CALL_GOTO(read_probes(c, p), e, fail);
     FSI_CALL_GOTO(fsi_params_check_unused(p), e, fail);
     *out = c;
@@ -937,6 +1052,7 @@ void fsi_case_destroy(struct fsi_case **cp)
         fsi_free(b->cons);
         fsi_free(b->reaction);
     }
+    fsi_contact_destroy(&c->contact);
     fsi_free(c->bodies);
     fsi_free(c->probes);
     fsi_params_destroy(&c->params);

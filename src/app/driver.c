@@ -310,6 +310,17 @@ static int probe_columns(const struct fsi_case *c, const struct fsi_probe *pr, c
     case FSI_PROBE_MASS:
         snprintf(cols[n++], 16, "mass");
         break;
+    case FSI_PROBE_CONTACT:
+        snprintf(cols[n++], 16, "active");
+        snprintf(cols[n++], 16, "candidates");
+        snprintf(cols[n++], 16, "iterations");
+        snprintf(cols[n++], 16, "residual");
+        for (int d = 0; d < dim; d++) {
+            snprintf(cols[n++], 16, "f_%s", ax[d]);
+        }
+        snprintf(cols[n++], 16, "max_penetration");
+        snprintf(cols[n++], 16, "work");
+        break;
     case FSI_PROBE_REACTION:
         for (int d = 0; d < dim; d++) {
             snprintf(cols[n++], 16, "r_%s", ax[d]);
@@ -339,6 +350,20 @@ static int probe_columns(const struct fsi_case *c, const struct fsi_probe *pr, c
 
 static int probe_values(const struct fsi_case *c, const struct fsi_probe *pr, fsi_real *val)
 {
+    if (pr->kind == FSI_PROBE_CONTACT) {
+        const struct fsi_contact_stats *cs = fsi_contact_get_stats(c->contact);
+        int n = 0;
+        val[n++] = (fsi_real)cs->n_active;
+        val[n++] = (fsi_real)cs->n_candidates;
+        val[n++] = cs->iterations;
+        val[n++] = cs->residual;
+        for (int d = 0; d < c->dim; d++) {
+            val[n++] = cs->force[d];
+        }
+        val[n++] = cs->max_penetration;
+        val[n++] = cs->work;
+        return n;
+    }
     const struct fsi_body *b = &c->bodies[pr->body];
     const struct fsi_particles *ps = b->ps;
     const int dim = ps->dim;
@@ -625,13 +650,32 @@ static fsi_err run_leapfrog(struct run *r, long max_steps, struct progress *pg)
             }
             struct fsi_particles *ps = b->ps;
             const size_t nd = (size_t)ps->n_owned * ps->dim;
-            fsi_real *x = fsi_particles_real(ps, ps->f_x);
             fsi_real *v = fsi_particles_real(ps, ps->f_v);
             const fsi_real *a = fsi_particles_real(ps, fsi_particles_find(ps, FSI_TLSPH_F_ACC));
             for (size_t q = 0; q < nd; q++) {
                 v[q] += 0.5 * dt * a[q];
             }
             constrain_velocity(b, r->t + 0.5 * dt);
+        }
+        /* contact acts on the half-step velocities so that the drift ends with no gap closed
+         * beyond contact (contact/contact.h) */
+        if (c->contact) {
+            fsi_timer_stop(FSI_TIMER_INTEGRATE);
+            fsi_timer_start(FSI_TIMER_FORCES);
+            FSI_CALL(fsi_contact_enforce(c->contact, dt));
+            fsi_timer_stop(FSI_TIMER_FORCES);
+            fsi_timer_start(FSI_TIMER_INTEGRATE);
+            fsi_contact_advance(c->contact, dt);
+        }
+        for (int k = 0; k < c->n_bodies; k++) {
+            struct fsi_body *b = &c->bodies[k];
+            if (!fsi_body_is_solid(b)) {
+                continue;
+            }
+            struct fsi_particles *ps = b->ps;
+            const size_t nd = (size_t)ps->n_owned * ps->dim;
+            fsi_real *x = fsi_particles_real(ps, ps->f_x);
+            const fsi_real *v = fsi_particles_real(ps, ps->f_v);
             for (size_t q = 0; q < nd; q++) {
                 x[q] += dt * v[q];
             }

@@ -114,6 +114,16 @@ static int cmd_check(struct fsi_case *c)
         printf("\n");
         bytes += fsi_particles_bytes(b->ps);
     }
+    if (c->contact) {
+        printf("contact: pinballs");
+        for (int k = 0, q = 0; k < c->n_bodies; k++) {
+            if (c->bodies[k].kind == FSI_BODY_TLSPH &&
+                fsi_particles_find(c->bodies[k].ps, FSI_CONTACT_F_FORCE) >= 0) {
+                printf(" %s %d", c->bodies[k].name, (int)fsi_contact_body_pinballs(c->contact, q++));
+            }
+        }
+        printf("\n");
+    }
     const fsi_real dt = fsi_case_stable_dt(c);
     const double steps = ceil(c->solver.end_time / dt);
     printf("particles: %d\n", (int)fsi_case_particles(c));

@@ -1,0 +1,438 @@
+/* SPDX-License-Identifier: MIT
+ * contact/contact.c - pinballs, their search every step, and the Lagrange-multiplier (projected
+ * Gauss-Seidel) or penalty enforcement (see contact.h). */
+#include <math.h>
+#include <string.h>
+
+#include "contact/contact.h"
+#include "core/mem.h"
+#include "core/nlist.h"
+#include "core/particles.h"
+
+struct cbody {
+    struct fsi_particles *ps;
+    fsi_real dp, radius;
+    uint8_t *rigid; /* [n] owned copy, 1 = infinite mass */
+    fsi_idx *pin;   /* boundary particles */
+    fsi_idx npin;
+    int f_force;
+};
+
+struct cplane {
+    fsi_real p[3], n[3], v[3];
+};
+
+/* One candidate constraint: pinball a against pinball b or plane (b < 0: plane -b - 1). */
+struct ccons {
+    fsi_idx a, b;
+    fsi_real n[3], g, w;
+    fsi_real lam, lt[3];
+};
+
+struct fsi_contact {
+    struct fsi_contact_params prm;
+    int dim;
+    int nb, np;
+    struct cbody *bodies;
+    struct cplane *planes;
+    /* pinball arrays, rebuilt every step */
+    fsi_idx npin, cap_pin;
+    fsi_real *px;   /* [npin dim] */
+    int *pbody;     /* [npin] */
+    fsi_idx *ppart; /* [npin] */
+    struct fsi_cellgrid grid;
+    struct fsi_nlist nl;
+    struct ccons *cons;
+    fsi_idx ncons, cap_cons;
+    struct fsi_contact_stats st;
+};
+
+fsi_err fsi_contact_create(const struct fsi_contact_params *prm, int dim, fsi_contact **out)
+{
+    FSI_CHECK(prm && out && (dim == 2 || dim == 3), FSI_ERR_ARG, "bad arguments");
+    FSI_CHECK(prm->method == FSI_CONTACT_LAGRANGE || prm->method == FSI_CONTACT_PENALTY,
+              FSI_ERR_ARG, "unknown contact method %d", prm->method);
+    FSI_CHECK(prm->friction >= 0 && prm->max_iter > 0 && prm->tol > 0, FSI_ERR_ARG,
+              "friction >= 0, iterations > 0 and tolerance > 0 needed");
+    FSI_CHECK(prm->method != FSI_CONTACT_PENALTY || prm->penalty_k > 0, FSI_ERR_ARG,
+              "the penalty method needs a stiffness > 0");
+    fsi_contact *c = fsi_malloc("contact", 1, sizeof(*c));
+    FSI_CHECK(c, FSI_ERR_MEM, "cannot allocate the contact layer");
+    c->prm = *prm;
+    c->dim = dim;
+    *out = c;
+    return FSI_OK;
+}
+
+void fsi_contact_destroy(fsi_contact **cp)
+{
+    if (!cp || !*cp) {
+        return;
+    }
+    fsi_contact *c = *cp;
+    for (int k = 0; k < c->nb; k++) {
+        fsi_free(c->bodies[k].rigid);
+        fsi_free(c->bodies[k].pin);
+    }
+    fsi_free(c->bodies);
+    fsi_free(c->planes);
+    fsi_free(c->px);
+    fsi_free(c->pbody);
+    fsi_free(c->ppart);
+    fsi_free(c->cons);
+    fsi_cellgrid_finalize(&c->grid);
+    fsi_nlist_finalize(&c->nl);
+    fsi_free(c);
+    *cp = NULL;
+}
+
+fsi_err fsi_contact_add_body(fsi_contact *c, struct fsi_particles *ps, fsi_real dp,
+                             fsi_real radius, const uint8_t *rigid)
+{
+    FSI_CHECK(c && ps && ps->dim == c->dim && dp > 0 && radius > 0, FSI_ERR_ARG,
+              "bad arguments");
+    const int f_ref = fsi_particles_find(ps, "reference");
+    FSI_CHECK(f_ref >= 0, FSI_ERR_ARG, "a contact body needs reference positions");
+    struct cbody *nbp = fsi_realloc("contact", c->bodies, (size_t)c->nb + 1, sizeof(*nbp));
+    FSI_CHECK(nbp, FSI_ERR_MEM, "cannot allocate");
+    c->bodies = nbp;
+    struct cbody *b = &c->bodies[c->nb];
+    memset(b, 0, sizeof(*b));
+    b->ps = ps;
+    b->dp = dp;
+    b->radius = radius;
+    const fsi_idx n = ps->n_owned;
+    const int dim = c->dim, full = dim == 2 ? 8 : 26;
+    b->rigid = fsi_malloc("contact", (size_t)n + 1, 1);
+    b->pin = fsi_malloc("contact", (size_t)n + 1, sizeof(fsi_idx));
+    FSI_CHECK(b->rigid && b->pin, FSI_ERR_MEM, "cannot allocate pinballs");
+    if (rigid) {
+        memcpy(b->rigid, rigid, (size_t)n);
+    }
+    /* boundary: an incomplete first lattice shell in the reference configuration */
+    const fsi_real *X = fsi_particles_real(ps, f_ref);
+    const fsi_real rs = 1.01 * sqrt((fsi_real)dim) * dp;
+    struct fsi_cellgrid g = {0};
+    struct fsi_nlist nl = {0};
+    fsi_err e = FSI_OK;
+    FSI_CALL_GOTO(fsi_cellgrid_build(&g, dim, X, n, rs), e, out);
+    FSI_CALL_GOTO(fsi_nlist_build(&nl, &g, X, n, X, rs, true), e, out);
+    for (fsi_idx i = 0; i < n; i++) {
+        if (nl.offset[i + 1] - nl.offset[i] < full) {
+            b->pin[b->npin++] = i;
+        }
+    }
+    FSI_CALL_GOTO(fsi_particles_register(ps, FSI_CONTACT_F_FORCE, FSI_T_REAL, dim, "N",
+                                         FSI_F_OUTPUT, &b->f_force),
+                  e, out);
+    c->nb++;
+out:
+    fsi_cellgrid_finalize(&g);
+    fsi_nlist_finalize(&nl);
+    return e;
+}
+
+fsi_err fsi_contact_add_plane(fsi_contact *c, const fsi_real *point, const fsi_real *normal,
+                              const fsi_real *vel)
+{
+    FSI_CHECK(c && point && normal, FSI_ERR_ARG, "bad arguments");
+    fsi_real nn = 0;
+    for (int d = 0; d < c->dim; d++) {
+        nn += normal[d] * normal[d];
+    }
+    FSI_CHECK(nn > 0 && isfinite(nn), FSI_ERR_ARG, "a plane needs a non-zero normal");
+    struct cplane *np = fsi_realloc("contact", c->planes, (size_t)c->np + 1, sizeof(*np));
+    FSI_CHECK(np, FSI_ERR_MEM, "cannot allocate");
+    c->planes = np;
+    struct cplane *pl = &c->planes[c->np++];
+    memset(pl, 0, sizeof(*pl));
+    for (int d = 0; d < c->dim; d++) {
+        pl->p[d] = point[d];
+        pl->n[d] = normal[d] / sqrt(nn);
+        pl->v[d] = vel ? vel[d] : 0;
+    }
+    return FSI_OK;
+}
+
+void fsi_contact_advance(fsi_contact *c, fsi_real dt)
+{
+    for (int k = 0; k < c->np; k++) {
+        for (int d = 0; d < c->dim; d++) {
+            c->planes[k].p[d] += dt * c->planes[k].v[d];
+        }
+    }
+}
+
+const struct fsi_contact_stats *fsi_contact_get_stats(const fsi_contact *c)
+{
+    return &c->st;
+}
+
+fsi_idx fsi_contact_body_pinballs(const fsi_contact *c, int k)
+{
+    return k >= 0 && k < c->nb ? c->bodies[k].npin : 0;
+}
+
+static fsi_err push_cons(fsi_contact *c, const struct ccons *k)
+{
+    if (c->ncons == c->cap_cons) {
+        fsi_idx cap = c->cap_cons ? 2 * c->cap_cons : 256;
+        struct ccons *nc = fsi_realloc("contact", c->cons, (size_t)cap, sizeof(*nc));
+        FSI_CHECK(nc, FSI_ERR_MEM, "cannot allocate contact constraints");
+        c->cons = nc;
+        c->cap_cons = cap;
+    }
+    c->cons[c->ncons++] = *k;
+    return FSI_OK;
+}
+
+/* Pinball positions into px, then the candidate constraints. */
+static fsi_err search(fsi_contact *c)
+{
+    const int dim = c->dim;
+    fsi_idx np = 0;
+    fsi_real rmax = 0;
+    for (int k = 0; k < c->nb; k++) {
+        np += c->bodies[k].npin;
+        rmax = fmax(rmax, c->bodies[k].radius);
+    }
+    if (np > c->cap_pin) {
+        fsi_free(c->px);
+        fsi_free(c->pbody);
+        fsi_free(c->ppart);
+        c->px = fsi_malloc("contact", (size_t)np * dim, sizeof(fsi_real));
+        c->pbody = fsi_malloc("contact", (size_t)np, sizeof(int));
+        c->ppart = fsi_malloc("contact", (size_t)np, sizeof(fsi_idx));
+        FSI_CHECK(c->px && c->pbody && c->ppart, FSI_ERR_MEM, "cannot allocate pinballs");
+        c->cap_pin = np;
+    }
+    c->npin = 0;
+    for (int k = 0; k < c->nb; k++) {
+        const struct cbody *b = &c->bodies[k];
+        const fsi_real *x = fsi_particles_real(b->ps, b->ps->f_x);
+        for (fsi_idx q = 0; q < b->npin; q++) {
+            const fsi_idx i = b->pin[q];
+            memcpy(c->px + (size_t)c->npin * dim, x + (size_t)i * dim, dim * sizeof(fsi_real));
+            c->pbody[c->npin] = k;
+            c->ppart[c->npin++] = i;
+        }
+    }
+    c->st.n_pinballs = c->npin;
+    c->ncons = 0;
+    c->st.max_penetration = 0;
+    /* margin: a pair further apart than the radii plus one radius cannot close in one step
+     * unless it moves faster than r / dt, which the CFL limit excludes */
+    const fsi_real margin = rmax;
+    if (c->nb > 1 && c->npin > 0) {
+        const fsi_real rc = 2 * rmax + margin;
+        FSI_CALL(fsi_cellgrid_build(&c->grid, dim, c->px, c->npin, rc));
+        FSI_CALL(fsi_nlist_build(&c->nl, &c->grid, c->px, c->npin, c->px, rc, true));
+        for (fsi_idx a = 0; a < c->npin; a++) {
+            for (fsi_idx s = c->nl.offset[a]; s < c->nl.offset[a + 1]; s++) {
+                const fsi_idx b = c->nl.nbr[s];
+                if (b <= a || c->pbody[a] == c->pbody[b]) {
+                    continue;
+                }
+                struct ccons k = {.a = a, .b = b};
+                fsi_real r2 = 0;
+                for (int d = 0; d < dim; d++) {
+                    k.n[d] = c->px[(size_t)a * dim + d] - c->px[(size_t)b * dim + d];
+                    r2 += k.n[d] * k.n[d];
+                }
+                const fsi_real r = sqrt(r2);
+                if (!(r > 0)) {
+                    continue; /* coincident pinballs have no normal */
+                }
+                for (int d = 0; d < dim; d++) {
+                    k.n[d] /= r;
+                }
+                k.g = r - c->bodies[c->pbody[a]].radius - c->bodies[c->pbody[b]].radius;
+                if (k.g > margin) {
+                    continue;
+                }
+                FSI_CALL(push_cons(c, &k));
+            }
+        }
+    }
+    for (int p = 0; p < c->np; p++) {
+        const struct cplane *pl = &c->planes[p];
+        for (fsi_idx a = 0; a < c->npin; a++) {
+            fsi_real g = -c->bodies[c->pbody[a]].radius;
+            for (int d = 0; d < dim; d++) {
+                g += (c->px[(size_t)a * dim + d] - pl->p[d]) * pl->n[d];
+            }
+            if (g > margin) {
+                continue;
+            }
+            struct ccons k = {.a = a, .b = -p - 1, .g = g};
+            memcpy(k.n, pl->n, sizeof k.n);
+            FSI_CALL(push_cons(c, &k));
+        }
+    }
+    c->st.n_candidates = c->ncons;
+    for (fsi_idx q = 0; q < c->ncons; q++) {
+        c->st.max_penetration = fmax(c->st.max_penetration, -c->cons[q].g);
+    }
+    return FSI_OK;
+}
+
+static inline fsi_real inv_mass(const fsi_contact *c, fsi_idx pin)
+{
+    const struct cbody *b = &c->bodies[c->pbody[pin]];
+    const fsi_idx i = c->ppart[pin];
+    if (b->rigid[i]) {
+        return 0;
+    }
+    return 1.0 / fsi_particles_real(b->ps, b->ps->f_m)[i];
+}
+
+static inline fsi_real *vel_of(const fsi_contact *c, fsi_idx pin)
+{
+    const struct cbody *b = &c->bodies[c->pbody[pin]];
+    return fsi_particles_real(b->ps, b->ps->f_v) + (size_t)c->ppart[pin] * c->dim;
+}
+
+/* Relative velocity of constraint k (a minus b or plane). */
+static inline void rel_vel(const fsi_contact *c, const struct ccons *k, fsi_real *w)
+{
+    const fsi_real *va = vel_of(c, k->a);
+    const fsi_real *vb = k->b >= 0 ? vel_of(c, k->b) : c->planes[-k->b - 1].v;
+    for (int d = 0; d < c->dim; d++) {
+        w[d] = va[d] - vb[d];
+    }
+}
+
+/* Apply the impulse vector J to a (+) and b (-). */
+static inline void apply(const fsi_contact *c, const struct ccons *k, const fsi_real *J)
+{
+    const fsi_real ia = inv_mass(c, k->a), ib = k->b >= 0 ? inv_mass(c, k->b) : 0;
+    fsi_real *va = vel_of(c, k->a);
+    for (int d = 0; d < c->dim; d++) {
+        va[d] += ia * J[d];
+    }
+    if (k->b >= 0) {
+        fsi_real *vb = vel_of(c, k->b);
+        for (int d = 0; d < c->dim; d++) {
+            vb[d] -= ib * J[d];
+        }
+    }
+}
+
+fsi_err fsi_contact_enforce(fsi_contact *c, fsi_real dt)
+{
+    FSI_CHECK(c && dt > 0, FSI_ERR_ARG, "bad arguments");
+    const int dim = c->dim;
+    FSI_CALL(search(c));
+    for (int k = 0; k < c->nb; k++) {
+        struct cbody *b = &c->bodies[k];
+        memset(fsi_particles_real(b->ps, b->f_force), 0,
+               (size_t)b->ps->n_owned * dim * sizeof(fsi_real));
+    }
+    for (fsi_idx q = 0; q < c->ncons; q++) {
+        struct ccons *k = &c->cons[q];
+        k->w = inv_mass(c, k->a) + (k->b >= 0 ? inv_mass(c, k->b) : 0);
+        k->lam = 0;
+        memset(k->lt, 0, sizeof k->lt);
+    }
+    const fsi_real mu = c->prm.friction;
+    c->st.iterations = 0;
+    c->st.residual = 0;
+    if (c->prm.method == FSI_CONTACT_PENALTY) {
+        for (fsi_idx q = 0; q < c->ncons; q++) {
+            struct ccons *k = &c->cons[q];
+            if (k->g >= 0 || k->w == 0) {
+                continue;
+            }
+            k->lam = c->prm.penalty_k * (-k->g) * dt;
+            fsi_real J[3];
+            for (int d = 0; d < dim; d++) {
+                J[d] = k->lam * k->n[d];
+            }
+            apply(c, k, J);
+        }
+    } else {
+        for (int it = 0; it < c->prm.max_iter && c->ncons > 0; it++) {
+            fsi_real res = 0;
+            for (fsi_idx q = 0; q < c->ncons; q++) {
+                struct ccons *k = &c->cons[q];
+                if (k->w == 0) {
+                    continue;
+                }
+                fsi_real w[3], u = 0;
+                rel_vel(c, k, w);
+                for (int d = 0; d < dim; d++) {
+                    u += w[d] * k->n[d];
+                }
+                const fsi_real r = k->g / dt + u; /* predicted gap rate: >= 0 wanted */
+                const fsi_real lam = fmax(0.0, k->lam - r / k->w);
+                const fsi_real dl = lam - k->lam;
+                k->lam = lam;
+                fsi_real J[3] = {0, 0, 0};
+                for (int d = 0; d < dim; d++) {
+                    J[d] = dl * k->n[d];
+                }
+                if (mu > 0) {
+                    /* tangential relative velocity after the normal update */
+                    fsi_real un = u + dl * k->w, t[3], lt[3], nt = 0;
+                    for (int d = 0; d < dim; d++) {
+                        t[d] = w[d] + dl * k->w * k->n[d] - un * k->n[d];
+                        lt[d] = k->lt[d] - t[d] / k->w;
+                        nt += lt[d] * lt[d];
+                    }
+                    const fsi_real cap = mu * k->lam;
+                    const fsi_real s = nt > cap * cap ? cap / sqrt(nt) : 1.0;
+                    for (int d = 0; d < dim; d++) {
+                        lt[d] *= s;
+                        J[d] += lt[d] - k->lt[d];
+                        res = fmax(res, fabs(lt[d] - k->lt[d]) * k->w);
+                        k->lt[d] = lt[d];
+                    }
+                }
+                apply(c, k, J);
+                res = fmax(res, fabs(dl) * k->w);
+            }
+            c->st.iterations = it + 1;
+            c->st.residual = res;
+            if (res < c->prm.tol) {
+                break;
+            }
+        }
+    }
+    /* forces, work */
+    c->st.n_active = 0;
+    fsi_real F[3] = {0, 0, 0};
+    for (fsi_idx q = 0; q < c->ncons; q++) {
+        const struct ccons *k = &c->cons[q];
+        if (k->lam <= 0) {
+            continue;
+        }
+        c->st.n_active++;
+        fsi_real J[3], w[3];
+        rel_vel(c, k, w);
+        for (int d = 0; d < dim; d++) {
+            J[d] = k->lam * k->n[d] + k->lt[d];
+            /* F . (x_{n+1} - x_n): the impulse as a force over the step, times the drift */
+            c->st.work += J[d] * w[d];
+        }
+        const struct cbody *ba = &c->bodies[c->pbody[k->a]];
+        fsi_real *fa = fsi_particles_real(ba->ps, ba->f_force) + (size_t)c->ppart[k->a] * dim;
+        for (int d = 0; d < dim; d++) {
+            fa[d] += J[d] / dt;
+        }
+        if (k->b >= 0) {
+            const struct cbody *bb = &c->bodies[c->pbody[k->b]];
+            fsi_real *fb = fsi_particles_real(bb->ps, bb->f_force) + (size_t)c->ppart[k->b] * dim;
+            for (int d = 0; d < dim; d++) {
+                fb[d] -= J[d] / dt;
+            }
+        } else {
+            for (int d = 0; d < dim; d++) {
+                F[d] += J[d] / dt; /* the planes' push on the bodies */
+            }
+        }
+    }
+    for (int d = 0; d < 3; d++) {
+        c->st.force[d] = F[d];
+    }
+    return FSI_OK;
+}

@@ -1,0 +1,77 @@
+/* SPDX-License-Identifier: MIT
+ * contact/contact.h - the pinball contact layer (Belytschko & Neal 1991; seed section 4.3).
+ *
+ * Every participating body contributes its boundary particles as pinballs: spheres (discs in
+ * 2D) of radius r at the particle positions. A particle is on the boundary when its first
+ * lattice shell (the neighbours within 1.01 sqrt(dim) dp in the reference configuration) is
+ * incomplete, i.e. it has fewer than 3^dim - 1 of them. Rigid partners are planes given by a
+ * point, an outward normal and a constant velocity. Every step the pinballs are binned on a cell
+ * grid that holds boundary particles only, and pairs of different bodies closer than the sum of
+ * their radii plus a margin become candidate constraints k with normal n_k (line of centres, or
+ * the plane's normal) and gap g_k = |x_a - x_b| - r_a - r_b.
+ *
+ * Lagrange multipliers (default): after the first kick of the leapfrog (velocities at the half
+ * step, positions at the step start), impulses lambda_k >= 0 along n_k make the predicted gap at
+ * the end of the step non-negative,
+ *   g_k + dt (v_a - v_b) . n_k >= 0,  lambda_k >= 0,  complementary,
+ * with v_a += lambda_k n_k / m_a, v_b -= lambda_k n_k / m_b (equal and opposite: momentum is
+ * exchanged exactly). The system W lambda = -(g / dt + G v), W = G M^-1 G^T, is solved by projected
+ * Gauss-Seidel sweeps until the largest complementarity residual (in m/s) is below the tolerance;
+ * redundant constraints (many pinballs on one) are harmless to it, and the gap-based right-hand
+ * side closes any penetration left over, so long contacts do not creep. Coulomb friction adds a
+ * tangential impulse bounded by mu lambda_k. Particles with a constrained velocity component act
+ * as rigid (infinite mass). The penalty method (selectable for comparison) applies instead
+ * f = k max(0, -g) n over the step.
+ * Pointers are borrowed; serial (the impulses scatter to both particles of a pair). */
+#ifndef FSI_CONTACT_H
+#define FSI_CONTACT_H
+#include "core/err.h"
+#include "core/types.h"
+
+struct fsi_particles;
+
+enum fsi_contact_method { FSI_CONTACT_LAGRANGE = 0, FSI_CONTACT_PENALTY = 1 };
+
+struct fsi_contact_params {
+    int method;          /* enum fsi_contact_method */
+    fsi_real friction;   /* Coulomb coefficient mu >= 0 */
+    fsi_real penalty_k;  /* penalty stiffness [N/m] (3D) or [N/m per m] (2D) */
+    int max_iter;        /* Gauss-Seidel sweeps at most */
+    fsi_real tol;        /* residual tolerance [m/s] */
+};
+
+struct fsi_contact_stats {
+    fsi_idx n_pinballs;       /* boundary particles over all bodies */
+    fsi_idx n_candidates;     /* pairs found by the search */
+    fsi_idx n_active;         /* constraints with lambda > 0 (or penalty force > 0) */
+    int iterations;           /* sweeps of the last solve */
+    fsi_real residual;        /* largest complementarity residual of the last solve [m/s] */
+    fsi_real max_penetration; /* largest -g over candidates at the step start [m] */
+    fsi_real force[3];        /* total contact force on the bodies (planes' reaction) [N] */
+    fsi_real work;            /* work of the contact forces so far, sum of J . (relative
+                                 velocity after the impulse) = F . dx over each step [J, J/m 2D] */
+};
+
+typedef struct fsi_contact fsi_contact;
+
+fsi_err fsi_contact_create(const struct fsi_contact_params *prm, int dim, fsi_contact **out);
+void fsi_contact_destroy(fsi_contact **c);
+/** Add a body: @p ps must carry the "reference" field (lattice positions), @p dp its spacing,
+ *  @p radius the pinball radius; @p rigid (per particle, may be NULL) marks infinite masses.
+ *  Registers a "contact_force" output field on @p ps. */
+fsi_err fsi_contact_add_body(fsi_contact *c, struct fsi_particles *ps, fsi_real dp,
+                             fsi_real radius, const uint8_t *rigid);
+/** A rigid plane through @p point with outward unit normal @p normal, moving at @p vel. */
+fsi_err fsi_contact_add_plane(fsi_contact *c, const fsi_real *point, const fsi_real *normal,
+                              const fsi_real *vel);
+/** Search and enforce over the step dt: velocities are changed in place. */
+fsi_err fsi_contact_enforce(fsi_contact *c, fsi_real dt);
+/** Move the planes by dt (after the drift). */
+void fsi_contact_advance(fsi_contact *c, fsi_real dt);
+const struct fsi_contact_stats *fsi_contact_get_stats(const fsi_contact *c);
+/** Number of pinballs of body @p k (in the order added). */
+fsi_idx fsi_contact_body_pinballs(const fsi_contact *c, int k);
+
+#define FSI_CONTACT_F_FORCE "contact_force"
+
+#endif /* FSI_CONTACT_H */

@@ -1,0 +1,58 @@
+#!/usr/bin/python3
+"""Pinball contact benchmarks (BENCHMARKS.md 9c, 9d), 2D plane-strain strips, c = sqrt(E'/rho),
+E' = E / (1 - nu^2).
+--case wall   strip on a rigid wall: contact duration (first to last probe row with an active
+              pair, widened by one row each side) within 5 % of 2L/c; rebound velocity (momentum /
+              mass at the end) within 5 % of -v0; max penetration <= 1 % of dp (--max-pen)
+--case bars   striker onto an identical strip at rest: duration within 5 % of 2L/c; the striker
+              keeps <= 5 % of v0 and the target leaves within 5 % of v0; total momentum conserved
+              to 1e-12 relative
+Prints the energy lost and the contact work.
+usage: check_contact.py OUT --case wall|bars [--max-pen 0.01]"""
+import argparse
+
+import numpy as np
+
+import caselib as cl
+
+ap = argparse.ArgumentParser()
+ap.add_argument("out")
+ap.add_argument("--case", choices=["wall", "bars"], required=True)
+ap.add_argument("--max-pen", type=float, default=0.01)
+a = ap.parse_args()
+d = cl.deck(a.out)
+b0 = d["bodies"][0]
+E, nu, rho = b0["material"]["young"], b0["material"]["poisson"], b0["material"]["density"]
+c = np.sqrt(E / (1 - nu * nu) / rho)
+box = b0["geometry"][0]["box"]
+L = box["max"][0] - box["min"][0]
+H = box["max"][1] - box["min"][1]
+dp = b0["spacing"]
+v0 = float(b0["initial"]["velocity"][0])
+mass = rho * L * H
+ct = cl.probes(a.out, "contact")
+t = ct["t"]
+act = np.where(ct["active"] > 0)[0]
+dur = t[min(act[-1] + 1, len(t) - 1)] - t[max(act[0] - 1, 0)] if len(act) else 0.0
+dur_err = dur / (2 * L / c) - 1
+pen = np.max(ct["max_penetration"]) / dp
+print(f"info: duration {dur:.5e} s vs 2L/c = {2 * L / c:.5e} s; max penetration {pen:.3e} dp; "
+      f"contact work {ct['work'][-1]:.4g} J/m; mean force while active "
+      f"{np.mean(ct['f_x'][act]) if len(act) else 0:.4g} N/m (1D: rho c v0 H = {rho * c * v0 * H:.4g})")
+cl.check("contact duration / (2L/c) - 1", dur_err, abs(dur_err) <= 0.05, "within 5%")
+if a.case == "wall":
+    m = cl.probes(a.out, "momentum")
+    vr = m["p_x"][-1] / mass / v0
+    e = cl.probes(a.out, "energy")
+    print(f"info: energy lost {1 - e['total'][-1] / e['total'][0]:.4%} of the initial")
+    cl.check("rebound velocity / v0", vr, abs(vr + 1) <= 0.05, "-1 within 5%")
+    cl.check("max penetration / dp", pen, pen <= a.max_pen, f"<= {a.max_pen}")
+else:
+    s, tg = cl.probes(a.out, "striker"), cl.probes(a.out, "target")
+    P = s["p_x"] + tg["p_x"]
+    dev = np.max(np.abs(P - P[0])) / abs(P[0])
+    vs, vt = s["p_x"][-1] / mass / v0, tg["p_x"][-1] / mass / v0
+    cl.check("striker velocity / v0 at the end", vs, abs(vs) <= 0.05, "0 within 5%")
+    cl.check("target velocity / v0 at the end", vt, abs(vt - 1) <= 0.05, "1 within 5%")
+    cl.check("max |P(t) - P(0)| / |P(0)|", dev, dev <= 1e-12, "<= 1e-12")
+cl.done()
