@@ -7,9 +7,15 @@ E' = E / (1 - nu^2).
 --case bars   striker onto an identical strip at rest: duration within 5 % of 2L/c; the striker
               keeps <= 5 % of v0 and the target leaves within 5 % of v0; total momentum conserved
               to 1e-12 relative
+--case slide  block on an incline (the plane y = 0, gravity tilted by theta): the acceleration
+              along the plane, a least-squares slope of v_x over t > 0.25 t_end, within 3 % of
+              g (sin theta - mu cos theta)
+--case stick  tan theta < mu: the block's speed stays below 1e-3 of the frictionless slide's
+              final speed g sin theta t_end
 Prints the energy lost and the contact work.
-usage: check_contact.py OUT --case wall|bars [--max-pen 0.01]"""
+usage: check_contact.py OUT --case wall|bars|slide|stick [--max-pen 0.01]"""
 import argparse
+import sys
 
 import numpy as np
 
@@ -17,7 +23,7 @@ import caselib as cl
 
 ap = argparse.ArgumentParser()
 ap.add_argument("out")
-ap.add_argument("--case", choices=["wall", "bars"], required=True)
+ap.add_argument("--case", choices=["wall", "bars", "slide", "stick"], required=True)
 ap.add_argument("--max-pen", type=float, default=0.01)
 a = ap.parse_args()
 d = cl.deck(a.out)
@@ -28,8 +34,29 @@ box = b0["geometry"][0]["box"]
 L = box["max"][0] - box["min"][0]
 H = box["max"][1] - box["min"][1]
 dp = b0["spacing"]
-v0 = float(b0["initial"]["velocity"][0])
 mass = rho * L * H
+if a.case in ("slide", "stick"):
+    gx, gy = d["gravity"][0], d["gravity"][1]
+    g, th = np.hypot(gx, gy), np.arctan2(gx, -gy)
+    mu = d["contact"]["friction"]
+    m = cl.probes(a.out, "momentum")
+    t, v = m["t"], m["p_x"] / mass
+    ct = cl.probes(a.out, "contact")
+    print(f"info: theta {np.degrees(th):.3f} deg, mu {mu}, max penetration "
+          f"{np.max(ct['max_penetration']) / dp:.3e} dp, final v_x {v[-1]:.6g} m/s")
+    if a.case == "slide":
+        sel = t > 0.25 * t[-1]
+        acc = np.polyfit(t[sel], v[sel], 1)[0]
+        ref = g * (np.sin(th) - mu * np.cos(th))
+        cl.check("a / (g (sin theta - mu cos theta))", acc / ref, abs(acc / ref - 1) <= 0.03,
+                 "1 within 3%")
+    else:
+        vmax = np.max(np.abs(v)) / (g * np.sin(th) * t[-1])
+        cl.check("max |v_x| / (g sin theta t_end)", vmax, np.tan(th) < mu and vmax < 1e-3,
+                 "< 1e-3 (sticks; tan theta < mu)")
+    cl.done()
+    sys.exit(0)
+v0 = float(b0["initial"]["velocity"][0])
 ct = cl.probes(a.out, "contact")
 t = ct["t"]
 act = np.where(ct["active"] > 0)[0]

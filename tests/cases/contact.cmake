@@ -6,3 +6,9 @@ fsi_add_case_test(contact_bar_wall_penalty DECK cases/contact/bar_wall.yml CHECK
   SET contact.method=penalty ARGS --case wall)
 fsi_add_case_test(contact_two_bars DECK cases/contact/two_bars.yml CHECK check_contact.py
   ARGS --case bars)
+# Coulomb friction: a block slides down a 30 deg incline with mu = 0.3 (a within 3 %), and
+# sticks with mu = 0.7 > tan 30 deg.
+fsi_add_case_test(contact_incline_slide DECK cases/contact/incline.yml CHECK check_contact.py
+  ARGS --case slide)
+fsi_add_case_test(contact_incline_stick DECK cases/contact/incline.yml CHECK check_contact.py
+  SET contact.friction=0.7 ARGS --case stick)
