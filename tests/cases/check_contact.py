@@ -12,8 +12,10 @@ E' = E / (1 - nu^2).
               g (sin theta - mu cos theta)
 --case stick  tan theta < mu: the block's speed stays below 1e-3 of the frictionless slide's
               final speed g sin theta t_end
+--case rings  two rings (bodies left, right) colliding: no bond broken (bonds probes), each ring
+              ends moving away from the other, total momentum conserved to 1e-12 of one ring's
 Prints the energy lost and the contact work.
-usage: check_contact.py OUT --case wall|bars|slide|stick [--max-pen 0.01]"""
+usage: check_contact.py OUT --case wall|bars|slide|stick|rings [--max-pen 0.01]"""
 import argparse
 import sys
 
@@ -23,13 +25,34 @@ import caselib as cl
 
 ap = argparse.ArgumentParser()
 ap.add_argument("out")
-ap.add_argument("--case", choices=["wall", "bars", "slide", "stick"], required=True)
+ap.add_argument("--case", choices=["wall", "bars", "slide", "stick", "rings"], required=True)
 ap.add_argument("--max-pen", type=float, default=0.01)
 a = ap.parse_args()
 d = cl.deck(a.out)
 b0 = d["bodies"][0]
 E, nu, rho = b0["material"]["young"], b0["material"]["poisson"], b0["material"]["density"]
 c = np.sqrt(E / (1 - nu * nu) / rho)
+if a.case == "rings":
+    ml, mr = cl.probes(a.out, "momentum_left"), cl.probes(a.out, "momentum_right")
+    el, er = cl.probes(a.out, "energy_left"), cl.probes(a.out, "energy_right")
+    bl, br = cl.probes(a.out, "bonds_left"), cl.probes(a.out, "bonds_right")
+    p0 = abs(ml["p_x"][0])
+    dev = max(np.max(np.abs(ml["p_x"] + mr["p_x"])), np.max(np.abs(ml["p_y"] + mr["p_y"]))) / p0
+    E0 = el["total"][0] + er["total"][0]
+    E1 = el["total"][-1] + er["total"][-1]
+    ct = cl.probes(a.out, "contact")
+    act = np.where(ct["active"] > 0)[0]
+    print(f"info: rebound p_x left/p0 {ml['p_x'][-1] / p0:.4f}, right {mr['p_x'][-1] / p0:.4f}; "
+          f"energy end/start {E1 / E0:.4f}; largest stretch {max(bl['max_stretch'].max(), br['max_stretch'].max()):.4f}; "
+          f"contact from t = {ct['t'][act[0]]:.3e} to {ct['t'][act[-1]]:.3e} s; "
+          f"mirror asymmetry max |p_y left|/p0 {np.max(np.abs(ml['p_y'])) / p0:.3e}")
+    nb = int(max(bl["broken"].max(), br["broken"].max()))
+    cl.check("broken bonds", nb, nb == 0, "0 (no numerical fracture)")
+    cl.check("rebound: p_x left / p0 at the end", ml["p_x"][-1] / p0,
+             ml["p_x"][-1] < 0 and mr["p_x"][-1] > 0, "< 0 (and right > 0)")
+    cl.check("max |P(t)| / p0", dev, dev <= 1e-12, "<= 1e-12")
+    cl.done()
+    sys.exit(0)
 box = b0["geometry"][0]["box"]
 L = box["max"][0] - box["min"][0]
 H = box["max"][1] - box["min"][1]

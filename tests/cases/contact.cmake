@@ -12,3 +12,7 @@ fsi_add_case_test(contact_incline_slide DECK cases/contact/incline.yml CHECK che
   ARGS --case slide)
 fsi_add_case_test(contact_incline_stick DECK cases/contact/incline.yml CHECK check_contact.py
   SET contact.friction=0.7 ARGS --case stick)
+# Colliding rubber rings (Gray, Monaghan & Swift 2001), TLSPH + LM contact: rebound without
+# numerical fracture, momentum to 1e-12.
+fsi_add_case_test(contact_rings DECK cases/contact/rings.yml CHECK check_contact.py
+  SET output.snapshot_interval=0 ARGS --case rings)
