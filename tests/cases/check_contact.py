@@ -14,8 +14,11 @@ E' = E / (1 - nu^2).
               final speed g sin theta t_end
 --case rings  two rings (bodies left, right) colliding: no bond broken (bonds probes), each ring
               ends moving away from the other, total momentum conserved to 1e-12 of one ring's
+--case sliding  long frictionless slide of a block on a held particle strip: the block slides
+              >= 10 spacings and the largest penetration over the run stays <= 1e-3 dp (no
+              progressive penetration); prints the effective friction of the pinball bumps
 Prints the energy lost and the contact work.
-usage: check_contact.py OUT --case wall|bars|slide|stick|rings [--max-pen 0.01]"""
+usage: check_contact.py OUT --case wall|bars|slide|stick|rings|sliding [--max-pen 0.01]"""
 import argparse
 import sys
 
@@ -25,13 +28,31 @@ import caselib as cl
 
 ap = argparse.ArgumentParser()
 ap.add_argument("out")
-ap.add_argument("--case", choices=["wall", "bars", "slide", "stick", "rings"], required=True)
+ap.add_argument("--case", choices=["wall", "bars", "slide", "stick", "rings", "sliding"], required=True)
 ap.add_argument("--max-pen", type=float, default=0.01)
 a = ap.parse_args()
 d = cl.deck(a.out)
 b0 = d["bodies"][0]
 E, nu, rho = b0["material"]["young"], b0["material"]["poisson"], b0["material"]["density"]
 c = np.sqrt(E / (1 - nu * nu) / rho)
+if a.case == "sliding":
+    blk = [b for b in d["bodies"] if b["name"] == "block"][0]
+    dpb = blk["spacing"]
+    ct, tip, mo = cl.probes(a.out, "contact"), cl.probes(a.out, "tip"), cl.probes(a.out, "momentum")
+    bb = blk["geometry"][0]["box"]
+    M = blk["material"]["density"] * (bb["max"][0] - bb["min"][0]) * (bb["max"][1] - bb["min"][1])
+    gx, gy = d["gravity"][0], d["gravity"][1]
+    t, v = mo["t"], mo["p_x"] / M
+    sel = t > 0.2 * t[-1]
+    acc = np.polyfit(t[sel], v[sel], 1)[0]
+    print(f"info: slid {tip['u_x'][-1] / dpb:.1f} dp; acceleration {acc:.4g} m/s^2 against "
+          f"{gx:.4g} frictionless: effective friction of the pinball bumps {(gx - acc) / -gy:.3f}; "
+          f"largest solver sweeps {int(np.max(ct['iterations']))}")
+    pen = np.max(ct["max_penetration"]) / dpb
+    cl.check("slide / dp", tip["u_x"][-1] / dpb, tip["u_x"][-1] >= 10 * dpb, ">= 10")
+    cl.check("max penetration / dp over the slide", pen, pen <= 1e-3, "<= 1e-3")
+    cl.done()
+    sys.exit(0)
 if a.case == "rings":
     ml, mr = cl.probes(a.out, "momentum_left"), cl.probes(a.out, "momentum_right")
     el, er = cl.probes(a.out, "energy_left"), cl.probes(a.out, "energy_right")

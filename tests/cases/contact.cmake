@@ -16,3 +16,10 @@ fsi_add_case_test(contact_incline_stick DECK cases/contact/incline.yml CHECK che
 # numerical fracture, momentum to 1e-12.
 fsi_add_case_test(contact_rings DECK cases/contact/rings.yml CHECK check_contact.py
   SET output.snapshot_interval=0 ARGS --case rings)
+# Failure modes of pinball LM (issue 4): redundant constraints -- a fine striker (dp/4) on a coarse
+# target, four pinballs on each target pinball: the velocities still swap, momentum to 1e-12 --
+# and slow progressive penetration in long sliding contact (none over a 17-spacing slide).
+fsi_add_case_test(contact_redundant_mismatched DECK cases/contact/two_bars.yml
+  CHECK check_contact.py SET bodies.0.spacing=0.00125 bodies.1.spacing=0.005 ARGS --case bars)
+fsi_add_case_test(contact_sliding_no_creep DECK cases/contact/sliding.yml CHECK check_contact.py
+  ARGS --case sliding)
