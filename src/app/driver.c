@@ -661,9 +661,9 @@ static fsi_err run_leapfrog(struct run *r, long max_steps, struct progress *pg)
          * beyond contact (contact/contact.h) */
         if (c->contact) {
             fsi_timer_stop(FSI_TIMER_INTEGRATE);
-            fsi_timer_start(FSI_TIMER_FORCES);
+            fsi_timer_start(FSI_TIMER_CONTACT);
             FSI_CALL(fsi_contact_enforce(c->contact, dt));
-            fsi_timer_stop(FSI_TIMER_FORCES);
+            fsi_timer_stop(FSI_TIMER_CONTACT);
             fsi_timer_start(FSI_TIMER_INTEGRATE);
             fsi_contact_advance(c->contact, dt);
         }

@@ -7,6 +7,7 @@
     X(FSI_TIMER_SETUP, "setup")                                                                    \
     X(FSI_TIMER_DEFGRAD, "F and stress")                                                           \
     X(FSI_TIMER_FORCES, "forces")                                                                  \
+    X(FSI_TIMER_CONTACT, "contact")                                                                \
     X(FSI_TIMER_INTEGRATE, "integrate")                                                            \
     X(FSI_TIMER_OUTPUT, "output")                                                                  \
     X(FSI_TIMER_OTHER, "other")

@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# cases/contact/run_all.sh - every contact benchmark at the resolution recorded in
+# cases/README.md into OUT (default out/contact), then the figures (tools/plot_contact.py).
+# Usage: cases/contact/run_all.sh [OUT] [sphfsi]
+set -uo pipefail
+cd "$(dirname "$0")/../.."
+OUT=${1:-out/contact}
+SPHFSI=${2:-build/sphfsi}
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+mkdir -p "$OUT"
+run() { local n=$1 deck=$2; shift 2; "$SPHFSI" run "$deck" --out "$OUT/$n" --quiet "$@" > "$OUT/$n.log" 2>&1; echo "$n: exit $?"; }
+run bar_wall cases/contact/bar_wall.yml
+run bar_wall_penalty cases/contact/bar_wall.yml --set contact.method=penalty
+run two_bars cases/contact/two_bars.yml
+run redundant cases/contact/two_bars.yml --set bodies.0.spacing=0.00125 --set bodies.1.spacing=0.005
+run incline cases/contact/incline.yml
+run incline_stick cases/contact/incline.yml --set contact.friction=0.7
+run sliding cases/contact/sliding.yml
+run rings cases/contact/rings.yml --set output.snapshot_interval=0
+run hertz cases/contact/hertz.yml --set bodies.0.spacing=0.0025
+/usr/bin/python3 tools/plot_contact.py "$OUT"
