@@ -28,12 +28,12 @@ fsi_add_case_test(seed_fig5_perturbed_tlsph_compression DECK cases/perturbed_bar
 # The plate's first-mode velocity at the paper's large amplitude V_f = 0.05.
 set(_plate_vf005 "0.05 * 57.0266 * ((sin(1.875) + sinh(1.875)) * (cos(9.375 * x) - cosh(9.375 * x)) - (cos(1.875) + cosh(1.875)) * (sin(9.375 * x) - sinh(9.375 * x))) / (2 * (cos(1.875) * sinh(1.875) - sin(1.875) * cosh(1.875))) * step(x)")
 
-# Fig. 8: conservative smoothing (alpha 0.1) damps the free small-amplitude bending: the 3rd
-# positive tip peak is below 0.8 of the 1st (measured 0.47 here; TLSPH keeps >= 0.95, asserted
-# by oscillating_plate_period; plain UL 0.998 at dp = 0.002).
+# Fig. 8: conservative smoothing (alpha 0.1) damps the free small-amplitude bending: the 2nd
+# positive tip peak is below 0.8 of the 1st (measured 0.69 here, 0.47 at the 3rd peak; TLSPH
+# keeps >= 0.95, asserted by oscillating_plate_period; plain UL 0.986 at dp = 0.002).
 fsi_add_case_test(seed_fig8_plate_ul_cs_damping DECK cases/seed_study/plate_ul.yml
   CHECK check_seed_plate.py
-  SET output.snapshot_interval=0 solver.end_time=0.75 bodies.0.spacing=0.0025
+  SET output.snapshot_interval=0 solver.end_time=0.45 bodies.0.spacing=0.0025
       bodies.0.stabilisation.type=conservative_smoothing bodies.0.stabilisation.alpha=0.1
   ARGS --expect damped --max-ratio 0.8)
 # Fig. 10: large bending, plain UL fractures numerically at the clamp (first pair beyond a 50 %
@@ -44,10 +44,10 @@ fsi_add_case_test(seed_fig10_plate_large_ul DECK cases/seed_study/plate_ul.yml
       "bodies.0.initial.velocity.1=${_plate_vf005}"
   ARGS --expect fracture)
 # Section 3.3: artificial stress (eta 0.3, n 4, with Gray et al.'s viscosity alpha = beta = 1)
-# removes the fracture at the fine resolution dp = H/10.
+# removes the fracture at the fine resolution dp = H/10 (plain UL: first pair torn at 0.013 s).
 fsi_add_case_test(seed_sec33_plate_large_ul_as DECK cases/seed_study/plate_ul.yml
   CHECK check_seed_plate.py
-  SET output.snapshot_interval=0 solver.end_time=0.15
+  SET output.snapshot_interval=0 solver.end_time=0.1
       bodies.0.stabilisation.type=artificial_stress bodies.0.stabilisation.eta=0.3
       bodies.0.viscosity.alpha=1 bodies.0.viscosity.beta=1
       "bodies.0.initial.velocity.1=${_plate_vf005}"
