@@ -697,6 +697,11 @@ static fsi_err read_contact(struct fsi_case *c, fsi_params *p)
     FSI_CALL(fsi_params_enum_opt(p, cn, "method", methods, 2, FSI_CONTACT_LAGRANGE, &cp.method));
     FSI_CALL(fsi_params_real_opt(p, cn, "friction", 0.0, &cp.friction));
     FSI_CALL(fsi_params_require(p, cn, "friction", cp.friction >= 0, "must be >= 0"));
+    static const char *const solvers[] = {"gauss_seidel", "pcg"};
+    FSI_CALL(fsi_params_enum_opt(p, cn, "solver", solvers, 2, FSI_CONTACT_PGS, &cp.solver));
+    FSI_CALL(fsi_params_require(p, cn, "solver", cp.solver != FSI_CONTACT_PCG || cp.friction == 0,
+                                "the pcg contact solver is frictionless; use gauss_seidel with "
+                                "friction"));
     double it = 500;
     FSI_CALL(fsi_params_real_opt(p, cn, "iterations", 500, &it));
     FSI_CALL(fsi_params_require(p, cn, "iterations", it >= 1 && it <= 1e6 && it == floor(it),

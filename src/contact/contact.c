@@ -4,48 +4,10 @@
 #include <math.h>
 #include <string.h>
 
-#include "contact/contact.h"
+#include "contact/contact_impl.h"
 #include "core/mem.h"
 #include "core/nlist.h"
 #include "core/particles.h"
-
-struct cbody {
-    struct fsi_particles *ps;
-    fsi_real dp, radius;
-    uint8_t *rigid; /* [n] owned copy, 1 = infinite mass */
-    fsi_idx *pin;   /* boundary particles */
-    fsi_idx npin;
-    int f_force;
-};
-
-struct cplane {
-    fsi_real p[3], n[3], v[3];
-};
-
-/* One candidate constraint: pinball a against pinball b or plane (b < 0: plane -b - 1). */
-struct ccons {
-    fsi_idx a, b;
-    fsi_real n[3], g, w;
-    fsi_real lam, lt[3];
-};
-
-struct fsi_contact {
-    struct fsi_contact_params prm;
-    int dim;
-    int nb, np;
-    struct cbody *bodies;
-    struct cplane *planes;
-    /* pinball arrays, rebuilt every step */
-    fsi_idx npin, cap_pin;
-    fsi_real *px;   /* [npin dim] */
-    int *pbody;     /* [npin] */
-    fsi_idx *ppart; /* [npin] */
-    struct fsi_cellgrid grid;
-    struct fsi_nlist nl;
-    struct ccons *cons;
-    fsi_idx ncons, cap_cons;
-    struct fsi_contact_stats st;
-};
 
 fsi_err fsi_contact_create(const struct fsi_contact_params *prm, int dim, fsi_contact **out)
 {
@@ -56,6 +18,8 @@ fsi_err fsi_contact_create(const struct fsi_contact_params *prm, int dim, fsi_co
               "friction >= 0, iterations > 0 and tolerance > 0 needed");
     FSI_CHECK(prm->method != FSI_CONTACT_PENALTY || prm->penalty_k > 0, FSI_ERR_ARG,
               "the penalty method needs a stiffness > 0");
+    FSI_CHECK(prm->solver == FSI_CONTACT_PGS || (prm->solver == FSI_CONTACT_PCG && prm->friction == 0),
+              FSI_ERR_ARG, "the PCG contact solver is frictionless: use Gauss-Seidel with friction");
     fsi_contact *c = fsi_malloc("contact", 1, sizeof(*c));
     FSI_CHECK(c, FSI_ERR_MEM, "cannot allocate the contact layer");
     c->prm = *prm;
@@ -82,6 +46,10 @@ void fsi_contact_destroy(fsi_contact **cp)
     fsi_free(c->cons);
     fsi_cellgrid_finalize(&c->grid);
     fsi_nlist_finalize(&c->nl);
+    fsi_free(c->dv);
+    if (c->sunctx) {
+        SUNContext_Free(&c->sunctx);
+    }
     fsi_free(c);
     *cp = NULL;
 }
@@ -276,48 +244,6 @@ static fsi_err search(fsi_contact *c)
     return FSI_OK;
 }
 
-static inline fsi_real inv_mass(const fsi_contact *c, fsi_idx pin)
-{
-    const struct cbody *b = &c->bodies[c->pbody[pin]];
-    const fsi_idx i = c->ppart[pin];
-    if (b->rigid[i]) {
-        return 0;
-    }
-    return 1.0 / fsi_particles_real(b->ps, b->ps->f_m)[i];
-}
-
-static inline fsi_real *vel_of(const fsi_contact *c, fsi_idx pin)
-{
-    const struct cbody *b = &c->bodies[c->pbody[pin]];
-    return fsi_particles_real(b->ps, b->ps->f_v) + (size_t)c->ppart[pin] * c->dim;
-}
-
-/* Relative velocity of constraint k (a minus b or plane). */
-static inline void rel_vel(const fsi_contact *c, const struct ccons *k, fsi_real *w)
-{
-    const fsi_real *va = vel_of(c, k->a);
-    const fsi_real *vb = k->b >= 0 ? vel_of(c, k->b) : c->planes[-k->b - 1].v;
-    for (int d = 0; d < c->dim; d++) {
-        w[d] = va[d] - vb[d];
-    }
-}
-
-/* Apply the impulse vector J to a (+) and b (-). */
-static inline void apply(const fsi_contact *c, const struct ccons *k, const fsi_real *J)
-{
-    const fsi_real ia = inv_mass(c, k->a), ib = k->b >= 0 ? inv_mass(c, k->b) : 0;
-    fsi_real *va = vel_of(c, k->a);
-    for (int d = 0; d < c->dim; d++) {
-        va[d] += ia * J[d];
-    }
-    if (k->b >= 0) {
-        fsi_real *vb = vel_of(c, k->b);
-        for (int d = 0; d < c->dim; d++) {
-            vb[d] -= ib * J[d];
-        }
-    }
-}
-
 fsi_err fsi_contact_enforce(fsi_contact *c, fsi_real dt)
 {
     FSI_CHECK(c && dt > 0, FSI_ERR_ARG, "bad arguments");
@@ -350,6 +276,8 @@ fsi_err fsi_contact_enforce(fsi_contact *c, fsi_real dt)
             }
             apply(c, k, J);
         }
+    } else if (c->prm.solver == FSI_CONTACT_PCG) {
+        FSI_CALL(contact_solve_pcg(c, dt));
     } else {
         for (int it = 0; it < c->prm.max_iter && c->ncons > 0; it++) {
             fsi_real res = 0;

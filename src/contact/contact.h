@@ -16,7 +16,8 @@
  *   g_k + dt (v_a - v_b) . n_k >= 0,  lambda_k >= 0,  complementary,
  * with v_a += lambda_k n_k / m_a, v_b -= lambda_k n_k / m_b (equal and opposite: momentum is
  * exchanged exactly). The system W lambda = -(g / dt + G v), W = G M^-1 G^T, is solved by projected
- * Gauss-Seidel sweeps until the largest complementarity residual (in m/s) is below the tolerance;
+ * Gauss-Seidel sweeps until the largest complementarity residual (in m/s) is below the tolerance,
+ * or by an active-set loop around SUNDIALS PCG (contact_pcg.c, frictionless);
  * redundant constraints (many pinballs on one) are harmless to it, and the gap-based right-hand
  * side closes any penetration left over, so long contacts do not creep. Coulomb friction adds a
  * tangential impulse bounded by mu lambda_k. Particles with a constrained velocity component act
@@ -31,9 +32,11 @@
 struct fsi_particles;
 
 enum fsi_contact_method { FSI_CONTACT_LAGRANGE = 0, FSI_CONTACT_PENALTY = 1 };
+enum fsi_contact_solver { FSI_CONTACT_PGS = 0, FSI_CONTACT_PCG = 1 };
 
 struct fsi_contact_params {
     int method;          /* enum fsi_contact_method */
+    int solver;          /* enum fsi_contact_solver (Lagrange multipliers) */
     fsi_real friction;   /* Coulomb coefficient mu >= 0 */
     fsi_real penalty_k;  /* penalty stiffness [N/m] (3D) or [N/m per m] (2D) */
     int max_iter;        /* Gauss-Seidel sweeps at most */

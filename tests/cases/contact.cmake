@@ -23,3 +23,9 @@ fsi_add_case_test(contact_redundant_mismatched DECK cases/contact/two_bars.yml
   CHECK check_contact.py SET bodies.0.spacing=0.00125 bodies.1.spacing=0.005 ARGS --case bars)
 fsi_add_case_test(contact_sliding_no_creep DECK cases/contact/sliding.yml CHECK check_contact.py
   ARGS --case sliding)
+# The PCG active-set solver on the same benchmarks (frictionless).
+fsi_add_case_test(contact_bar_wall_pcg DECK cases/contact/bar_wall.yml CHECK check_contact.py
+  SET contact.solver=pcg ARGS --case wall)
+fsi_add_case_test(contact_redundant_mismatched_pcg DECK cases/contact/two_bars.yml
+  CHECK check_contact.py SET bodies.0.spacing=0.00125 bodies.1.spacing=0.005 contact.solver=pcg
+  ARGS --case bars)

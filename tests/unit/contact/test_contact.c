@@ -4,7 +4,8 @@
  * Exact checks: boundary detection counts on lattices; a head-on pair of pinballs ends with the
  * common velocity of a plastic collision and the exact momentum; a pinball ends its step exactly
  * on a plane; Coulomb friction takes mu times the normal impulse, or all the slip if less; a
- * pinball pressed on three rigid ones (redundant constraints) stops without penetrating; the
+ * pinball pressed on three rigid ones (redundant constraints) stops without penetrating (both
+ * solvers: Gauss-Seidel and the PCG active set); the
  * penalty method pushes by k g dt; bad arguments are refused. */
 #define _XOPEN_SOURCE 700
 #include <setjmp.h>
@@ -52,7 +53,8 @@ static struct fsi_particles *make_set(int dim, fsi_idx n, const double *x, doubl
 
 static struct fsi_contact_params lm(void)
 {
-    struct fsi_contact_params p = {FSI_CONTACT_LAGRANGE, 0.0, 1.0, 1000, 1e-14};
+    struct fsi_contact_params p = {.method = FSI_CONTACT_LAGRANGE, .solver = FSI_CONTACT_PGS,
+                                   .penalty_k = 1.0, .max_iter = 1000, .tol = 1e-14};
     return p;
 }
 
@@ -95,12 +97,12 @@ static void test_boundary_counts(void **state)
 
 /* Head-on: gap 0 at the step start, closing: afterwards the normal relative velocity is 0, so
  * both move with the centre-of-mass velocity; momentum exact. */
-static void test_head_on(void **state)
+static void head_on(int solver)
 {
-    (void)state;
     const double xa[2] = {0, 0}, xb[2] = {0.01, 0}, va[2] = {3, 0.5}, vb[2] = {-1, 0};
     struct fsi_particles *a = make_set(2, 1, xa, 2.0, va), *b = make_set(2, 1, xb, 3.0, vb);
     struct fsi_contact_params p = lm();
+    p.solver = solver;
     fsi_contact *c = NULL;
     assert_int_equal(fsi_contact_create(&p, 2, &c), FSI_OK);
     assert_int_equal(fsi_contact_add_body(c, a, 0.01, 0.005, NULL), FSI_OK);
@@ -152,15 +154,15 @@ static void test_plane_and_friction(void **state)
 
 /* Redundant constraints: a pinball pressed on three rigid pinballs (2 of them enough to stop
  * it) stops; no predicted gap is negative; the solve converges. */
-static void test_redundant(void **state)
+static void redundant(int solver)
 {
-    (void)state;
     const double dt = 1e-5, r = 0.005;
     const double xa[2] = {0, 2 * r * 0.8}, va[2] = {0, -3};
     const double xb[6] = {-0.6 * r, 0, 0, 0, 0.6 * r, 0};
     struct fsi_particles *a = make_set(2, 1, xa, 1.0, va), *b = make_set(2, 3, xb, 1.0, NULL);
     const uint8_t rigid[3] = {1, 1, 1};
     struct fsi_contact_params p = lm();
+    p.solver = solver;
     fsi_contact *c = NULL;
     assert_int_equal(fsi_contact_create(&p, 2, &c), FSI_OK);
     assert_int_equal(fsi_contact_add_body(c, a, 0.01, r, NULL), FSI_OK);
@@ -182,13 +184,28 @@ static void test_redundant(void **state)
     fsi_particles_destroy(&b);
 }
 
+static void test_head_on(void **state)
+{
+    (void)state;
+    head_on(FSI_CONTACT_PGS);
+    head_on(FSI_CONTACT_PCG);
+}
+
+static void test_redundant(void **state)
+{
+    (void)state;
+    redundant(FSI_CONTACT_PGS);
+    redundant(FSI_CONTACT_PCG);
+}
+
 static void test_penalty_and_args(void **state)
 {
     (void)state;
     const double dt = 1e-5, r = 0.005, k = 1e6, m = 2.0;
     const double x[2] = {0, r - 1e-4}, v[2] = {0, 0};
     struct fsi_particles *a = make_set(2, 1, x, m, v);
-    struct fsi_contact_params p = {FSI_CONTACT_PENALTY, 0.0, k, 10, 1e-12};
+    struct fsi_contact_params p = {.method = FSI_CONTACT_PENALTY, .penalty_k = k, .max_iter = 10,
+                                   .tol = 1e-12};
     fsi_contact *c = NULL;
     assert_int_equal(fsi_contact_create(&p, 2, &c), FSI_OK);
     assert_int_equal(fsi_contact_add_body(c, a, 0.01, r, NULL), FSI_OK);
@@ -202,6 +219,10 @@ static void test_penalty_and_args(void **state)
     assert_int_equal(fsi_contact_enforce(c, 0), FSI_ERR_ARG);
     fsi_contact_destroy(&c);
     p.penalty_k = 0;
+    assert_int_equal(fsi_contact_create(&p, 2, &c), FSI_ERR_ARG);
+    p = lm();
+    p.solver = FSI_CONTACT_PCG;
+    p.friction = 0.1; /* PCG is frictionless */
     assert_int_equal(fsi_contact_create(&p, 2, &c), FSI_ERR_ARG);
     assert_null(c);
     fsi_err_clear();

@@ -1,0 +1,98 @@
+/* SPDX-License-Identifier: MIT
+ * contact/contact_impl.h - private: the contact layer's structs and the impulse helpers shared by
+ * the Gauss-Seidel (contact.c) and PCG (contact_pcg.c) solvers. */
+#ifndef FSI_CONTACT_IMPL_H
+#define FSI_CONTACT_IMPL_H
+#include <sundials/sundials_context.h>
+
+#include "contact/contact.h"
+#include "core/nlist.h"
+#include "core/particles.h"
+
+struct cbody {
+    struct fsi_particles *ps;
+    fsi_real dp, radius;
+    uint8_t *rigid; /* [n] owned copy, 1 = infinite mass */
+    fsi_idx *pin;   /* boundary particles */
+    fsi_idx npin;
+    int f_force;
+};
+
+struct cplane {
+    fsi_real p[3], n[3], v[3];
+};
+
+/* One candidate constraint: pinball a against pinball b or plane (b < 0: plane -b - 1). */
+struct ccons {
+    fsi_idx a, b;
+    fsi_real n[3], g, w;
+    fsi_real lam, lt[3];
+};
+
+struct fsi_contact {
+    struct fsi_contact_params prm;
+    int dim;
+    int nb, np;
+    struct cbody *bodies;
+    struct cplane *planes;
+    /* pinball arrays, rebuilt every step */
+    fsi_idx npin, cap_pin;
+    fsi_real *px;   /* [npin dim] */
+    int *pbody;     /* [npin] */
+    fsi_idx *ppart; /* [npin] */
+    struct fsi_cellgrid grid;
+    struct fsi_nlist nl;
+    struct ccons *cons;
+    fsi_idx ncons, cap_cons;
+    struct fsi_contact_stats st;
+    SUNContext sunctx; /* PCG solver */
+    fsi_real *dv;      /* [npin dim] PCG scratch */
+    fsi_idx cap_dv;
+};
+
+static inline fsi_real inv_mass(const fsi_contact *c, fsi_idx pin)
+{
+    const struct cbody *b = &c->bodies[c->pbody[pin]];
+    const fsi_idx i = c->ppart[pin];
+    if (b->rigid[i]) {
+        return 0;
+    }
+    return 1.0 / fsi_particles_real(b->ps, b->ps->f_m)[i];
+}
+
+static inline fsi_real *vel_of(const fsi_contact *c, fsi_idx pin)
+{
+    const struct cbody *b = &c->bodies[c->pbody[pin]];
+    return fsi_particles_real(b->ps, b->ps->f_v) + (size_t)c->ppart[pin] * c->dim;
+}
+
+/* Relative velocity of constraint k (a minus b or plane). */
+static inline void rel_vel(const fsi_contact *c, const struct ccons *k, fsi_real *w)
+{
+    const fsi_real *va = vel_of(c, k->a);
+    const fsi_real *vb = k->b >= 0 ? vel_of(c, k->b) : c->planes[-k->b - 1].v;
+    for (int d = 0; d < c->dim; d++) {
+        w[d] = va[d] - vb[d];
+    }
+}
+
+/* Apply the impulse vector J to a (+) and b (-). */
+static inline void apply(const fsi_contact *c, const struct ccons *k, const fsi_real *J)
+{
+    const fsi_real ia = inv_mass(c, k->a), ib = k->b >= 0 ? inv_mass(c, k->b) : 0;
+    fsi_real *va = vel_of(c, k->a);
+    for (int d = 0; d < c->dim; d++) {
+        va[d] += ia * J[d];
+    }
+    if (k->b >= 0) {
+        fsi_real *vb = vel_of(c, k->b);
+        for (int d = 0; d < c->dim; d++) {
+            vb[d] -= ib * J[d];
+        }
+    }
+}
+
+/** Lagrange multipliers by an active-set loop around SUNDIALS PCG (frictionless). */
+fsi_err contact_solve_pcg(fsi_contact *c, fsi_real dt);
+
+#endif /* FSI_CONTACT_IMPL_H */
