@@ -60,6 +60,57 @@ static fsi_idx WC_RATES(const struct wcsph_view *w, struct fsi_wcsph_stats *st)
         }
         fsi_real drho_i = 0, a0 = 0, a1 = 0, a2 = 0;
         const fsi_idx k1 = off[i + 1];
+#if FSI_DIM == 3
+        /* 3D: components 0 and 1 in 2-wide vectors (wcsph_stages.h), component 2 scalar. Every
+         * lane performs the scalar loop's operations in its order (r2 = (dx0 dx0 + dx1 dx1) +
+         * dx2 dx2, and so on), so the result is bit-identical to it. */
+        wc_v2 a01 = {0, 0};
+        const wc_v2 xi01 = {xi0, xi1}, vi01 = {vi0, vi1}, gi01 = {gi0, gi1};
+        for (fsi_idx k = off[i]; k < k1; k++) {
+            const fsi_idx j = nbr[k];
+            const fsi_real *xj = x + (size_t)j * D, *vj = v + (size_t)j * D;
+            const wc_v2 dx = xi01 - wc_load2(xj), dv = vi01 - wc_load2(vj);
+            const fsi_real dx2 = xi2 - xj[2], dv2 = vi2 - vj[2];
+            const wc_v2 q = dx * dx, u = dv * dx;
+            const wc_v2 rv = ((wc_v2){q[0], u[0]} + (wc_v2){q[1], u[1]}) + (wc_v2){dx2, dv2} * dx2;
+            const fsi_real r2 = rv[0], vr = rv[1];
+            const fsi_real f = cf[k];
+            const fsi_real m_j = m[j], rho_j = rho[j];
+            const fsi_real fvr = f * vr; /* v_ij . grad_i W_ij */
+            drho_i += m_j * fvr;
+            fsi_real dj = m_i * fvr;
+            if (use_grad || kdelta > 0) {
+                fsi_real gdx = 0;
+                if (use_grad) {
+                    const fsi_real *gj = grad + (size_t)j * D;
+                    const wc_v2 G = (gi01 + wc_load2(gj)) * dx;
+                    gdx = (G[0] + G[1]) + (gi2 + gj[2]) * dx2;
+                }
+                const fsi_real dif = kdelta * f * (-2.0 * (rho_j - rho_i) - gdx);
+                drho_i += vol[j] * dif;
+                dj -= vol_i * dif;
+            }
+            const fsi_real vneg = wcsph_neg(vr);
+            const fsi_real P = f * (ac2h * vneg / ((r2 + eta2) * (rho_i + rho_j)) - (pr_i + pr[j]));
+            wc_v2 F01 = P * dx;
+            fsi_real F2 = P * dx2;
+            if (visc) {
+                const fsi_real L = nu * (rho_i + rho_j) / (rho_i * rho_j) * r2 * f / (r2 + eta2);
+                F01 += L * dv;
+                F2 += L * dv2;
+            }
+            a01 += m_j * F01;
+            a2 += m_j * F2;
+            if (j < nf) {
+                fsi_real *aj = acc + (size_t)j * D;
+                wc_store2(aj, wc_load2(aj) - m_i * F01);
+                aj[2] -= m_i * F2;
+                drho[j] += dj;
+            }
+        }
+        a0 = a01[0];
+        a1 = a01[1];
+#else
         for (fsi_idx k = off[i]; k < k1; k++) {
             const fsi_idx j = nbr[k];
             const fsi_real *xj = x + (size_t)j * D, *vj = v + (size_t)j * D;
@@ -114,6 +165,7 @@ static fsi_idx WC_RATES(const struct wcsph_view *w, struct fsi_wcsph_stats *st)
                 drho[j] += dj;
             }
         }
+#endif
         if (w->walls) {
             const fsi_idx *restrict woff = w->fw->offset, *restrict wnbr = w->fw->nbr;
             const fsi_real *restrict xw = w->xw, *restrict vw = w->vw, *restrict ve = w->vext;

@@ -18,6 +18,23 @@
 
 #define D FSI_DIM
 
+#ifndef WCSPH_V2_DEFINED
+#define WCSPH_V2_DEFINED
+/* 2-wide vectors of fsi_real (GCC/Clang vector extensions; SSE2 on x86-64) for the 3D pair
+ * stage. Lane-wise + and * are the IEEE scalar operations, so results equal the scalar code's. */
+typedef fsi_real wc_v2 __attribute__((vector_size(2 * sizeof(fsi_real))));
+static inline wc_v2 wc_load2(const fsi_real *p)
+{
+    wc_v2 v;
+    memcpy(&v, p, sizeof v);
+    return v;
+}
+static inline void wc_store2(fsi_real *p, wc_v2 v)
+{
+    memcpy(p, &v, sizeof v);
+}
+#endif
+
 /* Pair stage over the half fluid-fluid Verlet list: keeps the pairs with r < 2h in the compact
  * half list (coff, cnbr) with f(r) per entry (cf), so the rate stage evaluates no kernel and
  * tests no range; and, with use_grad, the renormalised density gradient (Antuono et al. 2010,
@@ -44,7 +61,7 @@ fsi_idx WC_FN(wcsph_pairs)(const struct wcsph_view *w)
     const bool use_grad = w->use_grad;
     const fsi_idx nf = w->nf;
     fsi_idx n_coinc = 0;
-    enum { NG = WCSPH_NGSUM(D) }; /* S00 S01 S11 s0 s1 (2D); + S02 S12 S22 s2 (3D) */
+    enum { NG = WCSPH_NGSUM(D) }; /* S00 S01 S11 s0 s1 (2D); S00 S11 S01 S12 S02 S22 s0 s1 s2 (3D) */
     if (use_grad) {
         memset(gs, 0, sizeof(fsi_real) * (size_t)nf * NG);
     }
@@ -78,13 +95,65 @@ fsi_idx WC_FN(wcsph_pairs)(const struct wcsph_view *w)
             continue;
         }
         /* their gradient sums (a second short loop keeps the sums in registers) */
+#if FSI_DIM == 3
+        /* 3D: the 9 sums as 4 pairs and one scalar in 2-wide vectors, in the gsum order
+         * S00 S11 | S01 S12 | S02 S22 | s0 s1 | s2. Each lane performs exactly the scalar
+         * operations of the 2D loop below (same products, same order of the sums), so the
+         * result is bit-identical; the vector form halves the instructions and keeps the sums
+         * in registers (9 scalar sums and the pair's terms exceed the 16 SSE registers). */
+        wc_v2 SA = {0, 0}, SB = {0, 0}, SC = {0, 0}, SD = {0, 0};
         for (fsi_idx k = c0; k < c; k++) {
             const fsi_idx j = cnbr[k];
             const fsi_real *xj = x + (size_t)j * D;
-            const fsi_real dx0 = xi0 - xj[0], dx1 = xi1 - xj[1], dx2 = xi2 - xj[D - 1];
+            const fsi_real dx0 = xi0 - xj[0], dx1 = xi1 - xj[1], dx2 = xi2 - xj[2];
+            const fsi_real f = cf[k];
+            const wc_v2 F = (wc_v2){f, f} * (wc_v2){dx0, dx1}; /* f0 f1 */
+            const fsi_real f2 = f * dx2;
+            const wc_v2 A = F * (wc_v2){dx0, dx1};          /* T00 T11 */
+            const wc_v2 B = F * (wc_v2){dx1, dx2};          /* T01 T12 */
+            const wc_v2 C = (wc_v2){F[0], f2} * (wc_v2){dx2, dx2}; /* T02 T22 */
+            const fsi_real drho = rho[j] - rho_i;
+            const wc_v2 E = (wc_v2){drho, drho} * F; /* t0 t1 */
+            const fsi_real t2 = drho * f2;
+            const fsi_real vol_j = vol[j];
+            const wc_v2 vj = {vol_j, vol_j};
+            SA += vj * A;
+            SB += vj * B;
+            SC += vj * C;
+            SD += vj * E;
+            s2 += vol_j * t2;
+            if (j < nf) {
+                fsi_real *g = gs + (size_t)j * NG;
+                const wc_v2 vi = {vol_i, vol_i};
+                wc_store2(g, wc_load2(g) + vi * A);
+                wc_store2(g + 2, wc_load2(g + 2) + vi * B);
+                wc_store2(g + 4, wc_load2(g + 4) + vi * C);
+                wc_store2(g + 6, wc_load2(g + 6) + vi * E);
+                g[8] += vol_i * t2;
+            }
+        }
+        const fsi_real *gi = gs + (size_t)i * NG;
+        SA += wc_load2(gi);
+        SB += wc_load2(gi + 2);
+        SC += wc_load2(gi + 4);
+        SD += wc_load2(gi + 6);
+        s2 += gi[8];
+        S00 = SA[0];
+        S11 = SA[1];
+        S01 = SB[0];
+        S12 = SB[1];
+        S02 = SC[0];
+        S22 = SC[1];
+        s0 = SD[0];
+        s1 = SD[1];
+#else
+        for (fsi_idx k = c0; k < c; k++) {
+            const fsi_idx j = cnbr[k];
+            const fsi_real *xj = x + (size_t)j * D;
+            const fsi_real dx0 = xi0 - xj[0], dx1 = xi1 - xj[1];
             const fsi_real f = cf[k];
             /* the pair's tensor and vector without the volume: T = f dx (x) dx, t = f drho dx */
-            const fsi_real f0 = f * dx0, f1 = f * dx1, f2 = f * dx2;
+            const fsi_real f0 = f * dx0, f1 = f * dx1;
             const fsi_real T00 = f0 * dx0, T01 = f0 * dx1, T11 = f1 * dx1;
             const fsi_real drho = rho[j] - rho_i;
             const fsi_real t0 = drho * f0, t1 = drho * f1;
@@ -94,12 +163,6 @@ fsi_idx WC_FN(wcsph_pairs)(const struct wcsph_view *w)
             S11 += vol_j * T11;
             s0 += vol_j * t0;
             s1 += vol_j * t1;
-            if (D == 3) {
-                S02 += vol_j * (f0 * dx2);
-                S12 += vol_j * (f1 * dx2);
-                S22 += vol_j * (f2 * dx2);
-                s2 += vol_j * (drho * f2);
-            }
             if (j < nf) {
                 fsi_real *g = gs + (size_t)j * NG;
                 g[0] += vol_i * T00;
@@ -107,12 +170,6 @@ fsi_idx WC_FN(wcsph_pairs)(const struct wcsph_view *w)
                 g[2] += vol_i * T11;
                 g[3] += vol_i * t0;
                 g[4] += vol_i * t1;
-                if (D == 3) {
-                    g[NG - 4] += vol_i * (f0 * dx2);
-                    g[NG - 3] += vol_i * (f1 * dx2);
-                    g[NG - 2] += vol_i * (f2 * dx2);
-                    g[NG - 1] += vol_i * (drho * f2);
-                }
             }
         }
         const fsi_real *gi = gs + (size_t)i * NG;
@@ -121,12 +178,7 @@ fsi_idx WC_FN(wcsph_pairs)(const struct wcsph_view *w)
         S11 += gi[2];
         s0 += gi[3];
         s1 += gi[4];
-        if (D == 3) {
-            S02 += gi[NG - 4];
-            S12 += gi[NG - 3];
-            S22 += gi[NG - 2];
-            s2 += gi[NG - 1];
-        }
+#endif
         /* A = -S: (x_j - x_i)_b = -dx_b */
         const fsi_real S[9] = {S00, S01, S02, S01, S11, S12, S02, S12, S22};
         const fsi_real sv[3] = {s0, s1, s2};
