@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # scripts/test.sh - set up (packages, build) and run the whole test suite: the Release build with
-# -Werror, then the same suite under AddressSanitizer + UndefinedBehaviorSanitizer.
+# -Werror, then the same suite (without the `slow` label) under AddressSanitizer +
+# UndefinedBehaviorSanitizer.
 # Usage: scripts/test.sh [--no-asan] [extra ctest arguments]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -18,6 +19,8 @@ if [ $asan = 1 ]; then
   export OMPI_MCA_mca_base_component_disable_dlclose=1
   export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0"
   export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-  (cd build-asan && ctest --output-on-failure -j2 "$@")
+  # every test but the `slow` label (cantilever_3d: three resolutions of a 3D beam, ~100 s in
+  # Release, > 10 min under the sanitizers); the Release pass above runs it
+  (cd build-asan && ctest --output-on-failure -j2 -LE slow "$@")
 fi
 echo "test.sh: all tests passed"
