@@ -66,6 +66,7 @@ struct fsi_body {
     fsi_wcsph *wc; /* fluids */
     struct fsi_wcsph_params wp;
     int wall;         /* fluids: index of the wall body (-1: none) */
+    int contact_id;   /* index in the contact layer (-1: not in contact) */
     int f_v0, f_rho0; /* fluids: step-start copies for the predictor-corrector */
     int f_body, f_boundary;
     int n_regions;

@@ -466,6 +466,7 @@ static fsi_err read_body(struct fsi_case *c, fsi_params *p, const fsi_pnode *nod
     snprintf(b->name, sizeof b->name, "%s", s);
     FSI_CALL(fsi_params_enum_opt(p, node, "kind", body_kind_names, 4, FSI_BODY_TLSPH, &b->kind));
     b->wall = -1;
+    b->contact_id = -1;
     FSI_CALL(fsi_params_real(p, node, "spacing", &b->dp));
     FSI_CALL(fsi_params_require(p, node, "spacing", b->dp > 0, "must be > 0, got %g", b->dp));
     if (b->kind == FSI_BODY_WALL) {
@@ -680,6 +681,16 @@ static fsi_err nearest_particle(const struct fsi_body *b, const fsi_real *pt, fs
     return FSI_OK;
 }
 
+static bool bonded_cb(const void *ctx, fsi_idx i, fsi_idx j)
+{
+    return fsi_tlsph_bonded((const fsi_tlsph *)ctx, i, j);
+}
+
+static fsi_idx intact_cb(const void *ctx, fsi_idx i, fsi_real r)
+{
+    return fsi_tlsph_intact_within((const fsi_tlsph *)ctx, i, r);
+}
+
 /* contact: {method, friction, radius_factor, penalty_stiffness, iterations, tolerance, bodies,
  * planes} (docs/deck.md). */
 static fsi_err read_contact(struct fsi_case *c, fsi_params *p)
@@ -756,8 +767,10 @@ static fsi_err read_contact(struct fsi_case *c, fsi_params *p)
     /* tolerance on the residual velocity: 1e-9 of the sound speed by default */
     FSI_CALL(fsi_params_real_opt(p, cn, "tolerance", 1e-9 * c0, &cp.tol));
     FSI_CALL(fsi_params_require(p, cn, "tolerance", cp.tol > 0, "must be > 0"));
+    bool self;
+    FSI_CALL(fsi_params_bool_opt(p, cn, "self_contact", true, &self));
     FSI_CALL(fsi_contact_create(&cp, c->dim, &c->contact));
-    for (int b = 0; b < c->n_bodies; b++) {
+    for (int b = 0, q = 0; b < c->n_bodies; b++) {
         if (!use[b]) {
             continue;
         }
@@ -773,6 +786,10 @@ static fsi_err read_contact(struct fsi_case *c, fsi_params *p)
         fsi_err e = fsi_contact_add_body(c->contact, bd->ps, bd->dp, rf * bd->dp, rigid);
         fsi_free(rigid);
         FSI_CALL(e);
+        bd->contact_id = q++;
+        if (self) {
+            FSI_CALL(fsi_contact_set_bonds(c->contact, bd->contact_id, bd->tl, bonded_cb, intact_cb));
+        }
     }
     const fsi_pnode *planes;
     FSI_CALL(fsi_params_seq_opt(p, cn, "planes", &planes));

@@ -213,6 +213,9 @@ static fsi_err compute_forces(struct run *r, fsi_real t, fsi_real dt, int which)
                       "gradient is inverted or not finite",
                       b->name, r->step, t);
         }
+        if (c->contact && b->contact_id >= 0 && fsi_tlsph_get_stats(b->tl)->n_broken_new > 0) {
+            FSI_CALL(fsi_contact_refresh(c->contact, b->contact_id)); /* new surfaces */
+        }
         fsi_timer_start(FSI_TIMER_FORCES);
         FSI_CALL(fsi_tlsph_compute_accel(b->tl));
         fsi_timer_stop(FSI_TIMER_FORCES);
@@ -621,6 +624,44 @@ static void progress_line(struct progress *pg, const struct run *r, fsi_real dt,
     fflush(stdout);
 }
 
+/* The stable step fell below 1e-9 of the first one: a blow-up that stays finite. Name the solid
+ * particle with the largest acceleration (the usual culprit), or the fluid's. */
+static fsi_err dt_collapse(struct run *r, fsi_real dt, fsi_real dt0)
+{
+    const struct fsi_case *c = r->c;
+    fsi_real amax = -1;
+    int kb = -1;
+    fsi_idx ib = -1;
+    for (int k = 0; k < c->n_bodies; k++) {
+        const struct fsi_particles *ps = c->bodies[k].ps;
+        int f = fsi_particles_find(ps, FSI_TLSPH_F_ACC);
+        if (f < 0) {
+            f = fsi_particles_find(ps, FSI_WCSPH_F_ACC);
+        }
+        if (f < 0) {
+            continue;
+        }
+        const fsi_real *a = fsi_particles_real(ps, f);
+        for (fsi_idx i = 0; i < ps->n_owned; i++) {
+            fsi_real a2 = 0;
+            for (int d = 0; d < ps->dim; d++) {
+                a2 += a[(size_t)i * ps->dim + d] * a[(size_t)i * ps->dim + d];
+            }
+            if (a2 > amax) {
+                amax = a2;
+                kb = k;
+                ib = i;
+            }
+        }
+    }
+    const fsi_gid *gid = kb >= 0 ? fsi_particles_gid(c->bodies[kb].ps, c->bodies[kb].ps->f_gid) : NULL;
+    FSI_CHECK(0, FSI_ERR_NUMERIC,
+              "body '%s', particle %lld, step %ld (t = %.6e s): the stable time step collapsed to "
+              "%.3e s (%.1e of the first step's); largest acceleration %.3e m/s^2 there",
+              kb >= 0 ? c->bodies[kb].name : "?", gid ? (long long)gid[ib] : -1LL, r->step, r->t,
+              dt, dt / dt0, sqrt(fmax(amax, 0)));
+}
+
 /* --- leapfrog --------------------------------------------------------------------------------- */
 
 static fsi_err run_leapfrog(struct run *r, long max_steps, struct progress *pg)
@@ -628,11 +669,17 @@ static fsi_err run_leapfrog(struct run *r, long max_steps, struct progress *pg)
     struct fsi_case *c = r->c;
     const fsi_real T = c->solver.end_time;
     fsi_real next_probe = c->output.probe_interval, next_snap = c->output.snapshot_interval;
-    fsi_real dt = 0;
+    fsi_real dt = 0, dt0 = 0;
     while (r->t < T * (1 - 1e-12) && (max_steps <= 0 || r->step < max_steps)) {
         FSI_CHECK(r->step < c->solver.max_steps, FSI_ERR_NUMERIC,
                   "max_steps = %ld reached at t = %.6e s", c->solver.max_steps, r->t);
         dt = fsi_case_stable_dt(c);
+        if (r->step == 0) {
+            dt0 = dt;
+        }
+        if (!(dt > 1e-9 * dt0)) {
+            return dt_collapse(r, dt, dt0);
+        }
         if (r->t + dt > T) {
             dt = T - r->t;
         }

@@ -100,6 +100,34 @@ out:
     return e;
 }
 
+fsi_err fsi_contact_set_bonds(fsi_contact *c, int k, const void *ctx, fsi_contact_bonded_fn bonded,
+                              fsi_contact_intact_fn intact)
+{
+    FSI_CHECK(c && k >= 0 && k < c->nb && ctx && bonded && intact, FSI_ERR_ARG, "bad arguments");
+    c->bodies[k].bctx = ctx;
+    c->bodies[k].bonded = bonded;
+    c->bodies[k].intact = intact;
+    return FSI_OK;
+}
+
+fsi_err fsi_contact_refresh(fsi_contact *c, int k)
+{
+    FSI_CHECK(c && k >= 0 && k < c->nb, FSI_ERR_ARG, "bad arguments");
+    struct cbody *b = &c->bodies[k];
+    if (!b->intact) {
+        return FSI_OK;
+    }
+    const int dim = c->dim, full = dim == 2 ? 8 : 26;
+    const fsi_real rs = 1.01 * sqrt((fsi_real)dim) * b->dp;
+    b->npin = 0;
+    for (fsi_idx i = 0; i < b->ps->n_owned; i++) {
+        if (b->intact(b->bctx, i, rs) < full) {
+            b->pin[b->npin++] = i;
+        }
+    }
+    return FSI_OK;
+}
+
 fsi_err fsi_contact_add_plane(fsi_contact *c, const fsi_real *point, const fsi_real *normal,
                               const fsi_real *vel)
 {
@@ -191,15 +219,25 @@ static fsi_err search(fsi_contact *c)
     /* margin: a pair further apart than the radii plus one radius cannot close in one step
      * unless it moves faster than r / dt, which the CFL limit excludes */
     const fsi_real margin = rmax;
-    if (c->nb > 1 && c->npin > 0) {
+    bool self = false;
+    for (int k = 0; k < c->nb; k++) {
+        self = self || c->bodies[k].bonded;
+    }
+    if ((c->nb > 1 || self) && c->npin > 0) {
         const fsi_real rc = 2 * rmax + margin;
         FSI_CALL(fsi_cellgrid_build(&c->grid, dim, c->px, c->npin, rc));
         FSI_CALL(fsi_nlist_build(&c->nl, &c->grid, c->px, c->npin, c->px, rc, true));
         for (fsi_idx a = 0; a < c->npin; a++) {
             for (fsi_idx s = c->nl.offset[a]; s < c->nl.offset[a + 1]; s++) {
                 const fsi_idx b = c->nl.nbr[s];
-                if (b <= a || c->pbody[a] == c->pbody[b]) {
+                if (b <= a) {
                     continue;
+                }
+                if (c->pbody[a] == c->pbody[b]) { /* self-contact: unbonded pairs only */
+                    const struct cbody *bd = &c->bodies[c->pbody[a]];
+                    if (!bd->bonded || bd->bonded(bd->bctx, c->ppart[a], c->ppart[b])) {
+                        continue;
+                    }
                 }
                 struct ccons k = {.a = a, .b = b};
                 fsi_real r2 = 0;

@@ -23,6 +23,9 @@
  * tangential impulse bounded by mu lambda_k. Particles with a constrained velocity component act
  * as rigid (infinite mass). The penalty method (selectable for comparison) applies instead
  * f = k max(0, -g) n over the step.
+ * Self-contact: with bond queries set (fsi_contact_set_bonds), pinballs of one body that share
+ * no intact bond (a body folding onto itself, fragments after fracture) form pairs too, and the
+ * pinballs are refreshed from the intact bonds when bonds break.
  * Pointers are borrowed; serial (the impulses scatter to both particles of a pair). */
 #ifndef FSI_CONTACT_H
 #define FSI_CONTACT_H
@@ -64,6 +67,15 @@ void fsi_contact_destroy(fsi_contact **c);
  *  Registers a "contact_force" output field on @p ps. */
 fsi_err fsi_contact_add_body(fsi_contact *c, struct fsi_particles *ps, fsi_real dp,
                              fsi_real radius, const uint8_t *rigid);
+/** Bond queries of body @p k for self-contact and pinball refresh: @p bonded(ctx, i, j) tells
+ *  whether particles i and j are bonded (pairs of one body count only if not), @p intact(ctx,
+ *  i, r) how many intact bonds of i are shorter than r in the reference (boundary test). */
+typedef bool (*fsi_contact_bonded_fn)(const void *ctx, fsi_idx i, fsi_idx j);
+typedef fsi_idx (*fsi_contact_intact_fn)(const void *ctx, fsi_idx i, fsi_real r);
+fsi_err fsi_contact_set_bonds(fsi_contact *c, int k, const void *ctx, fsi_contact_bonded_fn bonded,
+                              fsi_contact_intact_fn intact);
+/** Recompute body k's pinballs from its intact bonds (after bonds broke). */
+fsi_err fsi_contact_refresh(fsi_contact *c, int k);
 /** A rigid plane through @p point with outward unit normal @p normal, moving at @p vel. */
 fsi_err fsi_contact_add_plane(fsi_contact *c, const fsi_real *point, const fsi_real *normal,
                               const fsi_real *vel);

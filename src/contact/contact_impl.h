@@ -16,6 +16,9 @@ struct cbody {
     fsi_idx *pin;   /* boundary particles */
     fsi_idx npin;
     int f_force;
+    const void *bctx; /* bond queries (NULL: no self-contact) */
+    fsi_contact_bonded_fn bonded;
+    fsi_contact_intact_fn intact;
 };
 
 struct cplane {

@@ -539,6 +539,37 @@ void fsi_tlsph_set_track_stretch(fsi_tlsph *t, bool on)
     t->prm.track_stretch = on;
 }
 
+bool fsi_tlsph_bonded(const fsi_tlsph *t, fsi_idx i, fsi_idx j)
+{
+    const struct tlsph_bonds *b = &t->bonds;
+    for (fsi_idx k = b->off[i]; k < b->off[i + 1]; k++) {
+        if (b->j[k] == j) {
+            return !b->broken[k];
+        }
+    }
+    return false;
+}
+
+fsi_idx fsi_tlsph_intact_within(const fsi_tlsph *t, fsi_idx i, fsi_real r)
+{
+    const struct tlsph_bonds *b = &t->bonds;
+    const int dim = t->ps->dim;
+    const fsi_real *X = fsi_particles_real(t->ps, t->f_ref);
+    fsi_idx n = 0;
+    for (fsi_idx k = b->off[i]; k < b->off[i + 1]; k++) {
+        if (b->broken[k]) {
+            continue;
+        }
+        fsi_real r2 = 0;
+        for (int d = 0; d < dim; d++) {
+            const fsi_real dx = X[(size_t)b->j[k] * dim + d] - X[(size_t)i * dim + d];
+            r2 += dx * dx;
+        }
+        n += r2 < r * r;
+    }
+    return n;
+}
+
 fsi_idx fsi_tlsph_stress_point_count(const fsi_tlsph *t)
 {
     return t->spoints.n;

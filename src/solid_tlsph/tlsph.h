@@ -68,6 +68,10 @@ void fsi_tlsph_compute_energy(const fsi_tlsph *t, struct fsi_tlsph_energy *e);
 void fsi_tlsph_bond_counts(const fsi_tlsph *t, int64_t *n_pairs, fsi_real *mean_per_particle);
 /** Measure the largest bond stretch every step (stats.max_stretch) even without fracture. */
 void fsi_tlsph_set_track_stretch(fsi_tlsph *t, bool on);
+/** True if particles i and j (owned indices) share an intact bond. */
+bool fsi_tlsph_bonded(const fsi_tlsph *t, fsi_idx i, fsi_idx j);
+/** Intact bonds of particle i whose reference length is below @p r. */
+fsi_idx fsi_tlsph_intact_within(const fsi_tlsph *t, fsi_idx i, fsi_real r);
 /** Number of stress points (0 without). */
 fsi_idx fsi_tlsph_stress_point_count(const fsi_tlsph *t);
 /** Bytes held by the model (bonds and scratch), excluding the particle fields. */

@@ -17,9 +17,12 @@ E' = E / (1 - nu^2).
 --case sliding  long frictionless slide of a block on a held particle strip: the block slides
               >= 10 spacings and the largest penetration over the run stays <= 1e-3 dp (no
               progressive penetration); prints the effective friction of the pinball bumps
+--case fragments  a strip torn apart whose fragments meet again: bonds broke, and over every
+              snapshot no two particles come closer than 0.5 dp (no interpenetration)
 Prints the energy lost and the contact work.
-usage: check_contact.py OUT --case wall|bars|slide|stick|rings|sliding [--max-pen 0.01]"""
+usage: check_contact.py OUT --case wall|bars|slide|stick|rings|sliding|fragments [--max-pen 0.01]"""
 import argparse
+import os
 import sys
 
 import numpy as np
@@ -28,13 +31,38 @@ import caselib as cl
 
 ap = argparse.ArgumentParser()
 ap.add_argument("out")
-ap.add_argument("--case", choices=["wall", "bars", "slide", "stick", "rings", "sliding"], required=True)
+ap.add_argument("--case", choices=["wall", "bars", "slide", "stick", "rings", "sliding", "fragments"], required=True)
 ap.add_argument("--max-pen", type=float, default=0.01)
 a = ap.parse_args()
 d = cl.deck(a.out)
 b0 = d["bodies"][0]
 E, nu, rho = b0["material"]["young"], b0["material"]["poisson"], b0["material"]["density"]
 c = np.sqrt(E / (1 - nu * nu) / rho)
+if a.case == "fragments":
+    import glob
+
+    import h5py
+
+    dpf = d["bodies"][0]["spacing"]
+    nb = int(np.max(cl.probes(a.out, "bonds")["broken"]))
+    worst, tw, ns = np.inf, 0.0, 0
+    for fn in sorted(glob.glob(os.path.join(a.out, "snapshots", "*.h5"))):
+        with h5py.File(fn, "r") as f:
+            g = f[list(f.keys())[0]]
+            x, t = g["position"][:, :2], f.attrs["time"]
+        dd = np.sqrt(((x[:, None, :] - x[None, :, :]) ** 2).sum(-1))
+        np.fill_diagonal(dd, np.inf)
+        ns += 1
+        if dd.min() < worst:
+            worst, tw = dd.min(), t
+    ct = cl.probes(a.out, "contact")
+    print(f"info: {nb} bonds broken; {ns} snapshots; closest particles {worst / dpf:.4f} dp at "
+          f"t = {tw:.4g} s; most active pairs {int(np.max(ct['active']))}")
+    cl.check("broken bonds", nb, nb > 0, "> 0 (the strip fractures)")
+    cl.check("closest two particles / dp", worst / dpf, ns > 5 and worst >= 0.5 * dpf,
+             ">= 0.5 (no interpenetration)")
+    cl.done()
+    sys.exit(0)
 if a.case == "sliding":
     blk = [b for b in d["bodies"] if b["name"] == "block"][0]
     dpb = blk["spacing"]

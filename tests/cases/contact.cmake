@@ -29,3 +29,6 @@ fsi_add_case_test(contact_bar_wall_pcg DECK cases/contact/bar_wall.yml CHECK che
 fsi_add_case_test(contact_redundant_mismatched_pcg DECK cases/contact/two_bars.yml
   CHECK check_contact.py SET bodies.0.spacing=0.00125 bodies.1.spacing=0.005 contact.solver=pcg
   ARGS --case bars)
+# Fragments of a fractured strip collide: self-contact keeps them apart (>= 0.5 dp).
+fsi_add_case_test(contact_fragments DECK cases/contact/fragments.yml CHECK check_contact.py
+  ARGS --case fragments)
