@@ -3,14 +3,18 @@
 # full runs and their numbers are in docs/seed_study.md.
 set(_bar_coarse bodies.0.spacing=0.02 "bodies.0.regions.roller.box.max=[0.02,1,1]"
     "bodies.0.regions.end.box.min=[0.98,-1,-1]" output.snapshot_interval=0)
+set(_bar_coarser bodies.0.spacing=0.025 "bodies.0.regions.roller.box.max=[0.025,1,1]"
+    "bodies.0.regions.end.box.min=[0.975,-1,-1]" output.snapshot_interval=0)
 
-# Fig. 3/4: plain UL departs from the analytical end displacement (TLSPH: bar_traction, 2 %).
+# Fig. 3/4: plain UL departs from the analytical end displacement (TLSPH: bar_traction, 2 %):
+# A = 1.64 at dp = 0.025 (1.50 at 0.02, 3.25 at 0.01).
 fsi_add_case_test(seed_fig3_bar_traction_ul DECK cases/seed_study/bar_traction_ul.yml
-  CHECK check_seed_bar.py SET ${_bar_coarse} ARGS --expect depart)
-# Corrected-gradient UL meets the analytical value like TLSPH.
+  CHECK check_seed_bar.py SET ${_bar_coarser} ARGS --expect depart)
+# Corrected-gradient UL meets the analytical value like TLSPH (0.984 at dp = 0.02; 0.976 at
+# 0.025 misses 2 % as TLSPH does there). Label slow: Release only (several minutes under ASan).
 fsi_add_case_test(seed_fig3_bar_traction_ul_corrected DECK cases/seed_study/bar_traction_ul.yml
   CHECK check_seed_bar.py SET ${_bar_coarse} bodies.0.stabilisation.type=corrected_gradient
-  ARGS --expect within --tol 0.02)
+  ARGS --expect within --tol 0.02 LABELS slow)
 
 # Fig. 5 vs 11: one perturbed particle, UL grows in tension and stays bounded in compression;
 # TLSPH decays in both (tension: perturbed_bar_tension).
