@@ -23,9 +23,10 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cases/CMakeLists.txt)
 endif()
 
 # Malformed decks: exit status 2, a file:line:col message naming the key, no output written.
+# 56 sphfsi start-ups (check and run per deck): ~5 minutes under the sanitizers.
 add_test(NAME deck_errors COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bad_decks/run_bad_decks.sh
          $<TARGET_FILE:sphfsi> ${CMAKE_CURRENT_SOURCE_DIR}/bad_decks ${CMAKE_BINARY_DIR}/tests/bad_decks)
-set_tests_properties(deck_errors PROPERTIES LABELS "unit;deck" TIMEOUT 300
+set_tests_properties(deck_errors PROPERTIES LABELS "unit;deck" TIMEOUT 900
                      ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 
 # ParaView reads the XDMF index as a time series (only where pvbatch is installed: Debian's

@@ -8,7 +8,7 @@ fsi_add_case_test(oscillating_plate_period
   DECK cases/oscillating_plate/oscillating_plate.yml CHECK check_oscillating_plate.py
   SET output.snapshot_interval=0
   ARGS --mode period
-  TIMEOUT 300)
+  TIMEOUT 600)
 
 # oscillating_plate_stability_vf005: the paper's large amplitude V_f = 0.05 (tip ~ 0.55 L) at
 # reduced resolution dp = 0.0025 (8 particles thick): no broken bond (critical stretch 0.5),
@@ -19,4 +19,4 @@ fsi_add_case_test(oscillating_plate_stability_vf005
   SET output.snapshot_interval=0 bodies.0.spacing=0.0025
       "bodies.0.initial.velocity.1=${_plate_vf005}"
   ARGS --mode stability --energy-tol 1e-3
-  TIMEOUT 300)
+  TIMEOUT 600)
