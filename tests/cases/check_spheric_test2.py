@@ -15,7 +15,7 @@ artificial viscosity's friction on the no-slip floor: +0.059 at alpha = 0.005, a
 never reaches 0.5 by T = 2.11, which fails the band).
 Reports (does not assert) the P1 and P3 peaks and their times against the experiment, raw and
 after a moving average over about 10 ms (the raw WCSPH impact peak is an acoustic spike).
-usage: check_spheric_test2.py OUT [--png FILE]"""
+usage: check_spheric_test2.py OUT [--png FILE [--compare OUT2 ...]]   (--compare: more runs on the plot)"""
 import argparse
 import glob
 import os
@@ -31,6 +31,7 @@ ARRIVAL_LATE = 0.25  # allowed lag behind the experiment's arrival [T]
 ap = argparse.ArgumentParser()
 ap.add_argument("out")
 ap.add_argument("--png")
+ap.add_argument("--compare", action="append", default=[], help="another run to draw on the plot")
 a = ap.parse_args()
 d = cl.deck(a.out)
 fl = [b for b in d["bodies"] if b.get("kind") == "fluid"][0]
@@ -146,6 +147,12 @@ if a.png:
         nw = max(1, int(round(0.01 / np.median(np.diff(sim[k]["t"])))))
         pm = np.convolve(ps, np.ones(nw) / nw, mode="same")
         for ax, zoom in zip(row, (False, True)):
+            for c, other in enumerate(a.compare):
+                od = cl.deck(other)
+                odp = [b for b in od["bodies"] if b.get("kind") == "fluid"][0]["spacing"]
+                op = cl.probes(other, k)
+                ax.plot(Ts * op["t"], Ps * op["p"], lw=0.6, color=f"C{c + 2}", alpha=0.8,
+                        label=f"sphfsi WCSPH, dp = {odp:g} m (H/dp = {H / odp:.0f})")
             ax.plot(ts, ps, lw=0.7, color="C0", label=f"sphfsi WCSPH, dp = {dp:g} m (H/dp = {H / dp:.0f})")
             if zoom:
                 ax.plot(ts, pm, lw=1.2, color="C1", label=f"same, {nw}-sample (~10 ms) moving average")
