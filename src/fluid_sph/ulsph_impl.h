@@ -98,6 +98,38 @@ static inline void ulsph_art_stress(int dim, const fsi_real *sig, fsi_real coef,
     }
 }
 
+/* The hypoelastic update S += dt (2 G dev(D) + W S - S W) (Jaumann rate) from the in-plane
+ * velocity gradient L (dim x dim; plane strain: no out-of-plane motion); returns tr D. With
+ * dt = 0, S is left alone. */
+static inline fsi_real ulsph_jaumann(int dim, const fsi_real *L, fsi_real G, fsi_real dt,
+                                     fsi_real *S)
+{
+    fsi_real D3[9] = {0}, W3[9] = {0};
+    for (int a = 0; a < dim; a++) {
+        for (int b = 0; b < dim; b++) {
+            D3[a * 3 + b] = 0.5 * (L[a * dim + b] + L[b * dim + a]);
+            W3[a * 3 + b] = 0.5 * (L[a * dim + b] - L[b * dim + a]);
+        }
+    }
+    const fsi_real trD = D3[0] + D3[4] + D3[8];
+    if (dt > 0) {
+        fsi_real Sd[9];
+        for (int a = 0; a < 3; a++) {
+            for (int b = 0; b < 3; b++) {
+                fsi_real ws = 0;
+                for (int c = 0; c < 3; c++) {
+                    ws += W3[a * 3 + c] * S[c * 3 + b] - S[a * 3 + c] * W3[c * 3 + b];
+                }
+                Sd[a * 3 + b] = 2 * G * (D3[a * 3 + b] - (a == b ? trD / 3 : 0)) + ws;
+            }
+        }
+        for (int q = 0; q < 9; q++) {
+            S[q] += dt * Sd[q];
+        }
+    }
+    return trD;
+}
+
 /* Stress points (ulsph_spoints.c). */
 struct ulsph_spoints {
     fsi_idx n;

@@ -177,29 +177,9 @@ fsi_err ulsph_sp_update(fsi_ulsph *u, fsi_real dt)
                 }
             }
         }
-        fsi_real D3[9] = {0}, W3[9] = {0};
-        for (int a = 0; a < dim; a++) {
-            for (int b = 0; b < dim; b++) {
-                D3[a * 3 + b] = 0.5 * (L[a * dim + b] + L[b * dim + a]);
-                W3[a * 3 + b] = 0.5 * (L[a * dim + b] - L[b * dim + a]);
-            }
-        }
-        const fsi_real trD = D3[0] + D3[4] + D3[8];
         fsi_real *S = sp->S + (size_t)s * 9;
+        const fsi_real trD = ulsph_jaumann(dim, L, G, dt, S);
         if (dt > 0) {
-            fsi_real Sd[9];
-            for (int a = 0; a < 3; a++) {
-                for (int b = 0; b < 3; b++) {
-                    fsi_real ws = 0;
-                    for (int c = 0; c < 3; c++) {
-                        ws += W3[a * 3 + c] * S[c * 3 + b] - S[a * 3 + c] * W3[c * 3 + b];
-                    }
-                    Sd[a * 3 + b] = 2 * G * (D3[a * 3 + b] - (a == b ? trD / 3 : 0)) + ws;
-                }
-            }
-            for (int q = 0; q < 9; q++) {
-                S[q] += dt * Sd[q];
-            }
             sp->rho[s] *= 1 - dt * trD;
         }
         const fsi_real p = u->p0 + K * (sp->rho[s] / rho0 - 1);

@@ -135,30 +135,9 @@ void UL_FN(ulsph_stress)(struct ulsph_view *w, fsi_real dt, struct fsi_ulsph_sta
     w->vmax2 = vmax2;
     for (fsi_idx i = 0; i < w->n; i++) {
         const fsi_real *B = w->B + (size_t)i * DD, *L = w->L + (size_t)i * DD;
-        /* 3x3 rate of deformation and spin (plane strain: no out-of-plane motion) */
-        fsi_real D3[9] = {0}, W3[9] = {0};
-        for (int a = 0; a < D; a++) {
-            for (int b = 0; b < D; b++) {
-                D3[a * 3 + b] = 0.5 * (L[a * D + b] + L[b * D + a]);
-                W3[a * 3 + b] = 0.5 * (L[a * D + b] - L[b * D + a]);
-            }
-        }
-        const fsi_real trD = D3[0] + D3[4] + D3[8];
         fsi_real *S = w->S + (size_t)i * 9;
+        ulsph_jaumann(D, L, G, dt, S);
         if (dt > 0) {
-            fsi_real Sd[9];
-            for (int a = 0; a < 3; a++) {
-                for (int b = 0; b < 3; b++) {
-                    fsi_real ws = 0;
-                    for (int c = 0; c < 3; c++) {
-                        ws += W3[a * 3 + c] * S[c * 3 + b] - S[a * 3 + c] * W3[c * 3 + b];
-                    }
-                    Sd[a * 3 + b] = 2 * G * (D3[a * 3 + b] - (a == b ? trD / 3 : 0)) + ws;
-                }
-            }
-            for (int q = 0; q < 9; q++) {
-                S[q] += dt * Sd[q];
-            }
             w->rho[i] += dt * w->drho[i];
         }
         const fsi_real rho = w->rho[i];
