@@ -53,6 +53,7 @@ add_subdirectory(src/io)
 add_subdirectory(src/solid_tlsph)
 add_subdirectory(src/fluid_sph)
 add_subdirectory(src/contact)
+add_subdirectory(src/coupling)
 add_subdirectory(src/app)
 
 if(FSI_BUILD_TESTS)

@@ -7,6 +7,7 @@
 #include "core/expr.h"
 #include "core/geometry.h"
 #include "contact/contact.h"
+#include "coupling/coupling.h"
 #include "core/particles.h"
 #include "io/params.h"
 #include "fluid_sph/ulsph.h"
@@ -29,6 +30,7 @@ enum fsi_probe_kind {
     FSI_PROBE_FRONT,     /* fluid: largest x . dir over the fluid particles (surge front) */
     FSI_PROBE_MASS,      /* fluid: total mass */
     FSI_PROBE_CONTACT,   /* contact layer: active pairs, force of the planes, penetration, work */
+    FSI_PROBE_COUPLING,  /* fluid-structure coupling: force on the solids, fluid-solid gap */
 };
 enum fsi_point_quantity { FSI_Q_DISPLACEMENT = 0, FSI_Q_VELOCITY, FSI_Q_POSITION };
 
@@ -67,6 +69,7 @@ struct fsi_body {
     struct fsi_wcsph_params wp;
     int wall;         /* fluids: index of the wall body (-1: none) */
     int contact_id;   /* index in the contact layer (-1: not in contact) */
+    int coupling_id;  /* index in the fluid-structure coupling (-1: not coupled) */
     int f_v0, f_rho0; /* fluids: step-start copies for the predictor-corrector */
     int f_body, f_boundary;
     int n_regions;
@@ -114,6 +117,9 @@ struct fsi_case {
     int n_probes;
     struct fsi_probe *probes;
     fsi_contact *contact; /* NULL without a contact block */
+    fsi_coupling *coupling; /* NULL without a coupling block */
+    struct fsi_particles *coupling_walls; /* the fluid's wall set when no wall body (owned) */
+    int fluid_body;                       /* the coupled fluid body (-1: none) */
     fsi_params *params; /* kept to write the resolved deck */
 };
 
@@ -123,7 +129,11 @@ fsi_err fsi_case_create(const char *deck, int nsets, char *const *sets, struct f
 void fsi_case_destroy(struct fsi_case **c);
 /** Particles in all bodies. */
 fsi_idx fsi_case_particles(const struct fsi_case *c);
-/** Smallest stable dt over bodies. */
+/** Smallest stable dt over bodies (solver.dt when set). */
 fsi_real fsi_case_stable_dt(const struct fsi_case *c);
+/** The same, and separately the smallest over the solids and over the fluids (INFINITY: none;
+ *  both solver.dt when set). */
+fsi_real fsi_case_stable_dt_parts(const struct fsi_case *c, fsi_real *dt_solid,
+                                  fsi_real *dt_fluid);
 
 #endif /* FSI_CASE_H */

@@ -20,7 +20,8 @@ static const char *const integrator_names[] = {"leapfrog", "arkode_erk"};
 static const char *const load_names[] = {"traction", "force", "body_force"};
 /* in the order of enum fsi_probe_kind */
 static const char *const probe_names[] = {"point",  "energy",   "reaction", "bonds",  "momentum",
-                                          "stress", "pressure", "front",    "mass",   "contact"};
+                                          "stress", "pressure", "front",    "mass",   "contact",
+                                          "coupling"};
 static const char *const quantity_names[] = {"displacement", "velocity", "position"};
 static const char *const body_kind_names[] = {"tlsph_solid", "fluid", "wall", "ul_solid"};
 static const char *const stab_names[] = {"none", "conservative_smoothing", "artificial_stress",
@@ -467,6 +468,7 @@ static fsi_err read_body(struct fsi_case *c, fsi_params *p, const fsi_pnode *nod
     FSI_CALL(fsi_params_enum_opt(p, node, "kind", body_kind_names, 4, FSI_BODY_TLSPH, &b->kind));
     b->wall = -1;
     b->contact_id = -1;
+    b->coupling_id = -1;
     FSI_CALL(fsi_params_real(p, node, "spacing", &b->dp));
     FSI_CALL(fsi_params_require(p, node, "spacing", b->dp > 0, "must be > 0, got %g", b->dp));
     if (b->kind == FSI_BODY_WALL) {
@@ -691,6 +693,39 @@ static fsi_idx intact_cb(const void *ctx, fsi_idx i, fsi_real r)
     return fsi_tlsph_intact_within((const fsi_tlsph *)ctx, i, r);
 }
 
+/* bodies: a sequence of body names in block @p node (default: every tlsph_solid), flagged in
+ * use[0 .. n_bodies); only TLSPH bodies may be named. @p what names the layer in messages. */
+static fsi_err read_tlsph_set(const struct fsi_case *c, fsi_params *p, const fsi_pnode *node,
+                              const char *what, int *use)
+{
+    FSI_CALL(fsi_params_require(p, node, "bodies", c->n_bodies <= 256, "at most 256 bodies"));
+    const fsi_pnode *bl = fsi_pnode_child(node, "bodies");
+    if (!bl) {
+        for (int b = 0; b < c->n_bodies; b++) {
+            use[b] = c->bodies[b].kind == FSI_BODY_TLSPH;
+        }
+        return FSI_OK;
+    }
+    FSI_CALL(fsi_params_seq(p, node, "bodies", &bl));
+    for (int k = 0; k < fsi_pnode_seq_len(bl); k++) {
+        const char *name = fsi_pnode_scalar(fsi_pnode_seq_at(bl, k));
+        int found = -1;
+        for (int b = 0; name && b < c->n_bodies; b++) {
+            if (strcmp(c->bodies[b].name, name) == 0) {
+                found = b;
+            }
+        }
+        FSI_CALL(fsi_params_require(p, node, "bodies", found >= 0, "no body named '%s'",
+                                    name ? name : "?"));
+        FSI_CALL(fsi_params_require(p, node, "bodies", c->bodies[found].kind == FSI_BODY_TLSPH,
+                                    "'%s' is not a tlsph_solid: only TLSPH bodies take part in "
+                                    "%s for now",
+                                    name, what));
+        use[found] = 1;
+    }
+    return FSI_OK;
+}
+
 /* contact: {method, friction, radius_factor, penalty_stiffness, iterations, tolerance, bodies,
  * planes} (docs/deck.md). */
 static fsi_err read_contact(struct fsi_case *c, fsi_params *p)
@@ -722,33 +757,8 @@ static fsi_err read_contact(struct fsi_case *c, fsi_params *p)
     FSI_CALL(fsi_params_real_opt(p, cn, "radius_factor", 0.5, &rf));
     FSI_CALL(fsi_params_require(p, cn, "radius_factor", rf > 0 && rf <= 2,
                                 "must lie in (0, 2], got %g", rf));
-    /* bodies: names (default every solid) */
-    const fsi_pnode *bl = fsi_pnode_child(cn, "bodies");
     int use[256] = {0}, any = 0;
-    FSI_CALL(fsi_params_require(p, cn, "bodies", c->n_bodies <= 256, "at most 256 bodies"));
-    if (bl) {
-        FSI_CALL(fsi_params_seq(p, cn, "bodies", &bl));
-        for (int k = 0; k < fsi_pnode_seq_len(bl); k++) {
-            const char *name = fsi_pnode_scalar(fsi_pnode_seq_at(bl, k));
-            int found = -1;
-            for (int b = 0; name && b < c->n_bodies; b++) {
-                if (strcmp(c->bodies[b].name, name) == 0) {
-                    found = b;
-                }
-            }
-            FSI_CALL(fsi_params_require(p, cn, "bodies", found >= 0, "no body named '%s'",
-                                        name ? name : "?"));
-            FSI_CALL(fsi_params_require(p, cn, "bodies", c->bodies[found].kind == FSI_BODY_TLSPH,
-                                        "'%s' is not a tlsph_solid: only TLSPH bodies take part "
-                                        "in contact for now",
-                                        name));
-            use[found] = 1;
-        }
-    } else {
-        for (int b = 0; b < c->n_bodies; b++) {
-            use[b] = c->bodies[b].kind == FSI_BODY_TLSPH;
-        }
-    }
+    FSI_CALL(read_tlsph_set(c, p, cn, "contact", use));
     fsi_real c0 = 0, estiff = 0, dpmin = INFINITY;
     for (int b = 0; b < c->n_bodies; b++) {
         if (use[b]) {
@@ -831,10 +841,16 @@ static fsi_err read_probes(struct fsi_case *c, fsi_params *p)
                                         "probe name '%s' is used twice", s));
         }
         snprintf(pr->name, sizeof pr->name, "%s", s);
-        FSI_CALL(fsi_params_enum(p, pn, "type", probe_names, 10, &pr->kind));
+        FSI_CALL(fsi_params_enum(p, pn, "type", probe_names, 11, &pr->kind));
         if (pr->kind == FSI_PROBE_CONTACT) {
             FSI_CALL(fsi_params_require(p, pn, "type", c->contact != NULL,
                                         "a contact probe needs a contact block"));
+            pr->body = -1;
+            continue;
+        }
+        if (pr->kind == FSI_PROBE_COUPLING) {
+            FSI_CALL(fsi_params_require(p, pn, "type", c->coupling != NULL,
+                                        "a coupling probe needs a coupling block"));
             pr->body = -1;
             continue;
         }
@@ -888,6 +904,58 @@ static fsi_err read_probes(struct fsi_case *c, fsi_params *p)
     return FSI_OK;
 }
 
+/* coupling: {method, substeps, max_substeps, impedance, wall_acceleration, bodies} (docs/deck.md): the solids' particles join
+ * the wall set *ws of fluid body @p fluid (a set of the coupling's own when there is no wall). */
+static fsi_err read_coupling(struct fsi_case *c, fsi_params *p, int fluid,
+                             struct fsi_particles **ws)
+{
+    const fsi_pnode *cn = fsi_pnode_child(fsi_params_root(p), "coupling");
+    if (!cn) {
+        return FSI_OK;
+    }
+    static const char *const methods[] = {"wall"};
+    struct fsi_coupling_params cp;
+    fsi_coupling_params_default(&cp);
+    FSI_CALL(fsi_params_map(p, fsi_params_root(p), "coupling", &cn));
+    FSI_CALL(fsi_params_require(p, fsi_params_root(p), "coupling",
+                                c->solver.integrator == FSI_INT_LEAPFROG,
+                                "fluid-structure coupling runs with the leapfrog integrator only"));
+    FSI_CALL(fsi_params_enum_opt(p, cn, "method", methods, 1, FSI_COUPLING_WALL, &cp.method));
+    FSI_CALL(fsi_params_int_opt(p, cn, "substeps", 0, &cp.substeps));
+    FSI_CALL(fsi_params_require(p, cn, "substeps", cp.substeps >= 0 && cp.substeps <= 100000,
+                                "must lie in [0, 100000] (0 = automatic, 1 = single rate)"));
+    FSI_CALL(fsi_params_int_opt(p, cn, "max_substeps", 1000, &cp.max_substeps));
+    FSI_CALL(fsi_params_require(p, cn, "max_substeps",
+                                cp.max_substeps >= 1 && cp.max_substeps <= 100000,
+                                "must lie in [1, 100000]"));
+    FSI_CALL(fsi_params_real_opt(p, cn, "impedance", 1.0, &cp.impedance));
+    FSI_CALL(fsi_params_require(p, cn, "impedance", cp.impedance >= 0 && cp.impedance <= 10,
+                                "must lie in [0, 10] (1 = the fluid's rho0 c0, 0 = off)"));
+    FSI_CALL(fsi_params_bool_opt(p, cn, "wall_acceleration", false, &cp.wall_acceleration));
+    int use[256] = {0}, any = 0;
+    FSI_CALL(read_tlsph_set(c, p, cn, "coupling", use));
+    for (int b = 0; b < c->n_bodies; b++) {
+        any |= use[b];
+    }
+    FSI_CALL(fsi_params_require(p, fsi_params_root(p), "coupling", any,
+                                "no tlsph_solid body to couple with the fluid"));
+    if (!*ws) {
+        FSI_CALL(fsi_particles_create(c->dim, 0, &c->coupling_walls));
+        *ws = c->coupling_walls;
+    }
+    const struct fsi_body *fb = &c->bodies[fluid];
+    FSI_CALL(fsi_coupling_create(&cp, *ws, fb->rho0, fb->wp.c0, &c->coupling));
+    c->fluid_body = fluid;
+    for (int b = 0; b < c->n_bodies; b++) {
+        if (use[b]) {
+            struct fsi_body *bd = &c->bodies[b];
+            FSI_CALL(fsi_coupling_add_solid(c->coupling, bd->ps, bd->rho0, bd->dp,
+                                            &bd->coupling_id));
+        }
+    }
+    return FSI_OK;
+}
+
 /* The fluid models, once every body exists: each fluid takes the wall body as its wall set. One
  * fluid and one wall body per case for now (a wall set carries one fluid's extrapolated
  * pressure). */
@@ -927,8 +995,12 @@ static fsi_err build_fluids(struct fsi_case *c, fsi_params *p)
             ws = w->ps;
             b->wall = wall;
         }
+        FSI_CALL(read_coupling(c, p, k, &ws));
         FSI_CALL(fsi_wcsph_create(&b->wp, b->ps, ws, &b->wc));
     }
+    FSI_CALL(fsi_params_require(p, fsi_params_root(p), "coupling",
+                                !fsi_pnode_child(fsi_params_root(p), "coupling") || nf == 1,
+                                "fluid-structure coupling needs a fluid body"));
     return FSI_OK;
 }
 
@@ -937,6 +1009,7 @@ fsi_err fsi_case_create(const char *deck, int nsets, char *const *sets, struct f
     FSI_CHECK(deck && out, FSI_ERR_ARG, "NULL argument");
     struct fsi_case *c = fsi_malloc("case", 1, sizeof(*c));
     FSI_CHECK(c, FSI_ERR_MEM, "cannot allocate the case");
+    c->fluid_body = -1;
     snprintf(c->deck, sizeof c->deck, "%s", deck);
     fsi_err e;
     FSI_CALL_GOTO(fsi_params_load(deck, &c->params), e, fail);
@@ -1075,6 +1148,8 @@ void fsi_case_destroy(struct fsi_case **cp)
         fsi_free(b->reaction);
     }
     fsi_contact_destroy(&c->contact);
+    fsi_coupling_destroy(&c->coupling);
+    fsi_particles_destroy(&c->coupling_walls);
     fsi_free(c->bodies);
     fsi_free(c->probes);
     fsi_params_destroy(&c->params);
@@ -1091,22 +1166,34 @@ fsi_idx fsi_case_particles(const struct fsi_case *c)
     return n;
 }
 
-fsi_real fsi_case_stable_dt(const struct fsi_case *c)
+fsi_real fsi_case_stable_dt_parts(const struct fsi_case *c, fsi_real *dt_solid,
+                                   fsi_real *dt_fluid)
 {
-    fsi_real dt = INFINITY;
+    fsi_real ds = INFINITY, df = INFINITY;
     for (int b = 0; b < c->n_bodies; b++) {
         if (c->bodies[b].tl) {
-            dt = fmin(dt, fsi_tlsph_stable_dt(c->bodies[b].tl, c->solver.cfl));
+            ds = fmin(ds, fsi_tlsph_stable_dt(c->bodies[b].tl, c->solver.cfl));
         }
         if (c->bodies[b].ul) {
-            dt = fmin(dt, fsi_ulsph_stable_dt(c->bodies[b].ul, c->solver.cfl));
+            ds = fmin(ds, fsi_ulsph_stable_dt(c->bodies[b].ul, c->solver.cfl));
         }
         if (c->bodies[b].wc) {
-            dt = fmin(dt, fsi_wcsph_stable_dt(c->bodies[b].wc));
+            df = fmin(df, fsi_wcsph_stable_dt(c->bodies[b].wc));
         }
     }
     if (c->solver.dt > 0) {
-        dt = c->solver.dt;
+        ds = df = c->solver.dt;
     }
-    return dt;
+    if (dt_solid) {
+        *dt_solid = ds;
+    }
+    if (dt_fluid) {
+        *dt_fluid = df;
+    }
+    return fmin(ds, df);
+}
+
+fsi_real fsi_case_stable_dt(const struct fsi_case *c)
+{
+    return fsi_case_stable_dt_parts(c, NULL, NULL);
 }

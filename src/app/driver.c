@@ -33,7 +33,9 @@ struct run {
     long step;
     fsi_real t;
     long rhs_evals;
-    long last_snap; /* step of the last snapshot written (-1: none) */
+    long last_snap;   /* step of the last snapshot written (-1: none) */
+    long solid_steps; /* solid (sub)steps taken */
+    int substeps;     /* solid substeps in the last fluid step */
 };
 
 /* --- loads and constraints ------------------------------------------------------------------ */
@@ -43,7 +45,7 @@ static fsi_real ramp_at(const struct fsi_load *ld, fsi_real t)
     return ld->ramp ? fsi_expr_eval(ld->ramp, 0, 0, 0, t) : 1.0;
 }
 
-/* fext = gravity + loads at time t. */
+/* fext = gravity + the fluid's coupling force + loads at time t. */
 static void apply_loads(const struct fsi_case *c, struct fsi_body *b, fsi_real t)
 {
     struct fsi_particles *ps = b->ps;
@@ -56,6 +58,9 @@ static void apply_loads(const struct fsi_case *c, struct fsi_body *b, fsi_real t
         for (int d = 0; d < dim; d++) {
             f[(size_t)i * dim + d] = m[i] * c->gravity[d];
         }
+    }
+    if (c->coupling && b->coupling_id >= 0) {
+        fsi_coupling_add_force(c->coupling, b->coupling_id, f); /* the fluid's, held */
     }
     const fsi_real area = dim == 2 ? b->tp.dp : b->tp.dp * b->tp.dp;
     for (int k = 0; k < b->n_loads; k++) {
@@ -149,16 +154,20 @@ static fsi_real ext_power(const struct fsi_body *b)
 }
 
 /* Forces at time t for every body: loads, F, stress, accelerations, constraints. */
-enum { FORCES_ALL = 0, FORCES_FLUIDS = 1 };
+enum { FORCES_ALL = 0, FORCES_FLUIDS = 1, FORCES_SOLIDS = 2 };
 
 /* Forces at time t: for TLSPH bodies loads, F, stress, accelerations and constraints; for fluids
- * the WCSPH rates (neighbour search included). @p which: FORCES_ALL or FORCES_FLUIDS. */
+ * the WCSPH rates (neighbour search included). @p which: FORCES_ALL, FORCES_FLUIDS or
+ * FORCES_SOLIDS; @p dt the solid step just taken (UL solids advance their state by it). */
 static fsi_err compute_forces(struct run *r, fsi_real t, fsi_real dt, int which)
 {
     struct fsi_case *c = r->c;
     for (int k = 0; k < c->n_bodies; k++) {
         struct fsi_body *b = &c->bodies[k];
         if (b->kind == FSI_BODY_FLUID) {
+            if (which == FORCES_SOLIDS) {
+                continue;
+            }
             fsi_timer_start(FSI_TIMER_FORCES);
             fsi_err e = fsi_wcsph_compute_rates(b->wc);
             fsi_timer_stop(FSI_TIMER_FORCES);
@@ -180,7 +189,7 @@ static fsi_err compute_forces(struct run *r, fsi_real t, fsi_real dt, int which)
         if (b->kind == FSI_BODY_UL) {
             /* the state (density, stress) advances by the step just taken; none at the start */
             fsi_timer_start(FSI_TIMER_DEFGRAD);
-            fsi_err e = fsi_ulsph_compute_stress(b->ul, r->step == 0 ? 0 : dt);
+            fsi_err e = fsi_ulsph_compute_stress(b->ul, r->solid_steps == 0 ? 0 : dt);
             fsi_timer_stop(FSI_TIMER_DEFGRAD);
             if (e != FSI_OK) {
                 const struct fsi_ulsph_stats *st = fsi_ulsph_get_stats(b->ul);
@@ -324,6 +333,15 @@ static int probe_columns(const struct fsi_case *c, const struct fsi_probe *pr, c
         snprintf(cols[n++], 16, "max_penetration");
         snprintf(cols[n++], 16, "work");
         break;
+    case FSI_PROBE_COUPLING:
+        for (int d = 0; d < dim; d++) {
+            snprintf(cols[n++], 16, "f_%s", ax[d]);
+        }
+        snprintf(cols[n++], 16, "loaded");
+        snprintf(cols[n++], 16, "min_gap");
+        snprintf(cols[n++], 16, "min_gap_inner");
+        snprintf(cols[n++], 16, "substeps");
+        break;
     case FSI_PROBE_REACTION:
         for (int d = 0; d < dim; d++) {
             snprintf(cols[n++], 16, "r_%s", ax[d]);
@@ -351,8 +369,21 @@ static int probe_columns(const struct fsi_case *c, const struct fsi_probe *pr, c
     return n;
 }
 
-static int probe_values(const struct fsi_case *c, const struct fsi_probe *pr, fsi_real *val)
+static int probe_values(const struct run *r, const struct fsi_probe *pr, fsi_real *val)
 {
+    const struct fsi_case *c = r->c;
+    if (pr->kind == FSI_PROBE_COUPLING) {
+        const struct fsi_coupling_stats *cs = fsi_coupling_get_stats(c->coupling);
+        int n = 0;
+        for (int d = 0; d < c->dim; d++) {
+            val[n++] = cs->force[d];
+        }
+        val[n++] = (fsi_real)cs->n_loaded;
+        val[n++] = isfinite(cs->min_gap) ? cs->min_gap : -1;
+        val[n++] = isfinite(cs->min_gap_interior) ? cs->min_gap_interior : -1;
+        val[n++] = r->substeps;
+        return n;
+    }
     if (pr->kind == FSI_PROBE_CONTACT) {
         const struct fsi_contact_stats *cs = fsi_contact_get_stats(c->contact);
         int n = 0;
@@ -535,7 +566,7 @@ static fsi_err write_probes(struct run *r)
     }
     for (int k = 0; k < r->c->n_probes; k++) {
         fsi_real val[16];
-        probe_values(r->c, &r->c->probes[k], val);
+        probe_values(r, &r->c->probes[k], val);
         FSI_CALL(fsi_probe_file_row(r->probes[k], r->t, val));
     }
     return FSI_OK;
@@ -664,16 +695,106 @@ static fsi_err dt_collapse(struct run *r, fsi_real dt, fsi_real dt0)
 
 /* --- leapfrog --------------------------------------------------------------------------------- */
 
+/* One leapfrog step of length h of every solid from time t: kick, contact, drift, forces at
+ * t + h, kick (the fluid's coupling force is held). */
+static fsi_err solid_step(struct run *r, fsi_real t, fsi_real h)
+{
+    struct fsi_case *c = r->c;
+    fsi_timer_start(FSI_TIMER_INTEGRATE);
+    for (int k = 0; k < c->n_bodies; k++) {
+        struct fsi_body *b = &c->bodies[k];
+        if (!fsi_body_is_solid(b)) {
+            continue;
+        }
+        struct fsi_particles *ps = b->ps;
+        const size_t nd = (size_t)ps->n_owned * ps->dim;
+        fsi_real *v = fsi_particles_real(ps, ps->f_v);
+        const fsi_real *a = fsi_particles_real(ps, fsi_particles_find(ps, FSI_TLSPH_F_ACC));
+        for (size_t q = 0; q < nd; q++) {
+            v[q] += 0.5 * h * a[q];
+        }
+        constrain_velocity(b, t + 0.5 * h);
+    }
+    /* contact acts on the half-step velocities so that the drift ends with no gap closed
+     * beyond contact (contact/contact.h) */
+    if (c->contact) {
+        fsi_timer_stop(FSI_TIMER_INTEGRATE);
+        fsi_timer_start(FSI_TIMER_CONTACT);
+        FSI_CALL(fsi_contact_enforce(c->contact, h));
+        fsi_timer_stop(FSI_TIMER_CONTACT);
+        fsi_timer_start(FSI_TIMER_INTEGRATE);
+        fsi_contact_advance(c->contact, h);
+    }
+    for (int k = 0; k < c->n_bodies; k++) {
+        struct fsi_body *b = &c->bodies[k];
+        if (!fsi_body_is_solid(b)) {
+            continue;
+        }
+        struct fsi_particles *ps = b->ps;
+        const size_t nd = (size_t)ps->n_owned * ps->dim;
+        fsi_real *x = fsi_particles_real(ps, ps->f_x);
+        const fsi_real *v = fsi_particles_real(ps, ps->f_v);
+        for (size_t q = 0; q < nd; q++) {
+            x[q] += h * v[q];
+        }
+        b->ext_work += 0.5 * h * ext_power(b);
+    }
+    fsi_timer_stop(FSI_TIMER_INTEGRATE);
+    r->solid_steps++;
+    FSI_CALL(compute_forces(r, t + h, h, FORCES_SOLIDS));
+    fsi_timer_start(FSI_TIMER_INTEGRATE);
+    for (int k = 0; k < c->n_bodies; k++) {
+        struct fsi_body *b = &c->bodies[k];
+        if (!fsi_body_is_solid(b)) {
+            continue;
+        }
+        struct fsi_particles *ps = b->ps;
+        const size_t nd = (size_t)ps->n_owned * ps->dim;
+        fsi_real *v = fsi_particles_real(ps, ps->f_v);
+        const fsi_real *a = fsi_particles_real(ps, fsi_particles_find(ps, FSI_TLSPH_F_ACC));
+        b->ext_work += 0.5 * h * ext_power(b); /* v is still v(n+1/2) here */
+        for (size_t q = 0; q < nd; q++) {
+            v[q] += 0.5 * h * a[q];
+        }
+        constrain_velocity(b, t + h);
+    }
+    fsi_timer_stop(FSI_TIMER_INTEGRATE);
+    return FSI_OK;
+}
+
+/* The coupling force of the fluid's last rate evaluation, handed to the solids. */
+static void coupling_gather(struct fsi_case *c)
+{
+    if (!c->coupling) {
+        return;
+    }
+    const struct fsi_body *fb = &c->bodies[c->fluid_body];
+    fsi_coupling_gather(c->coupling, fsi_particles_real(fb->ps, fb->ps->f_x),
+                        fsi_wcsph_get_nlist(fb->wc, FSI_WCSPH_LIST_FW));
+}
+
+/* A step of length dt: the fluids by the symplectic predictor-corrector, the solids by k leapfrog
+ * substeps of dt/k inside it (k = 1 without coupling; coupling/coupling.h). */
 static fsi_err run_leapfrog(struct run *r, long max_steps, struct progress *pg)
 {
     struct fsi_case *c = r->c;
     const fsi_real T = c->solver.end_time;
     fsi_real next_probe = c->output.probe_interval, next_snap = c->output.snapshot_interval;
     fsi_real dt = 0, dt0 = 0;
+    bool fluids = false, solids = false;
+    for (int k = 0; k < c->n_bodies; k++) {
+        fluids = fluids || c->bodies[k].kind == FSI_BODY_FLUID;
+        solids = solids || fsi_body_is_solid(&c->bodies[k]);
+    }
     while (r->t < T * (1 - 1e-12) && (max_steps <= 0 || r->step < max_steps)) {
         FSI_CHECK(r->step < c->solver.max_steps, FSI_ERR_NUMERIC,
                   "max_steps = %ld reached at t = %.6e s", c->solver.max_steps, r->t);
-        dt = fsi_case_stable_dt(c);
+        fsi_real dt_s, dt_f;
+        dt = fsi_case_stable_dt_parts(c, &dt_s, &dt_f);
+        int k_sub = 1;
+        if (c->coupling) {
+            k_sub = fsi_coupling_substeps(c->coupling, dt_f, dt_s, &dt);
+        }
         if (r->step == 0) {
             dt0 = dt;
         }
@@ -683,80 +804,43 @@ static fsi_err run_leapfrog(struct run *r, long max_steps, struct progress *pg)
         if (r->t + dt > T) {
             dt = T - r->t;
         }
+        r->substeps = k_sub;
         fsi_timer_start(FSI_TIMER_INTEGRATE);
-        bool fluids = false;
         for (int k = 0; k < c->n_bodies; k++) {
-            struct fsi_body *b = &c->bodies[k];
-            if (b->kind == FSI_BODY_FLUID) {
-                fluid_predict(b, dt);
-                fluids = true;
-                continue;
+            if (c->bodies[k].kind == FSI_BODY_FLUID) {
+                fluid_predict(&c->bodies[k], dt);
             }
-            if (!fsi_body_is_solid(b)) {
-                continue;
-            }
-            struct fsi_particles *ps = b->ps;
-            const size_t nd = (size_t)ps->n_owned * ps->dim;
-            fsi_real *v = fsi_particles_real(ps, ps->f_v);
-            const fsi_real *a = fsi_particles_real(ps, fsi_particles_find(ps, FSI_TLSPH_F_ACC));
-            for (size_t q = 0; q < nd; q++) {
-                v[q] += 0.5 * dt * a[q];
-            }
-            constrain_velocity(b, r->t + 0.5 * dt);
-        }
-        /* contact acts on the half-step velocities so that the drift ends with no gap closed
-         * beyond contact (contact/contact.h) */
-        if (c->contact) {
-            fsi_timer_stop(FSI_TIMER_INTEGRATE);
-            fsi_timer_start(FSI_TIMER_CONTACT);
-            FSI_CALL(fsi_contact_enforce(c->contact, dt));
-            fsi_timer_stop(FSI_TIMER_CONTACT);
-            fsi_timer_start(FSI_TIMER_INTEGRATE);
-            fsi_contact_advance(c->contact, dt);
-        }
-        for (int k = 0; k < c->n_bodies; k++) {
-            struct fsi_body *b = &c->bodies[k];
-            if (!fsi_body_is_solid(b)) {
-                continue;
-            }
-            struct fsi_particles *ps = b->ps;
-            const size_t nd = (size_t)ps->n_owned * ps->dim;
-            fsi_real *x = fsi_particles_real(ps, ps->f_x);
-            const fsi_real *v = fsi_particles_real(ps, ps->f_v);
-            for (size_t q = 0; q < nd; q++) {
-                x[q] += dt * v[q];
-            }
-            b->ext_work += 0.5 * dt * ext_power(b);
         }
         fsi_timer_stop(FSI_TIMER_INTEGRATE);
+        if (c->coupling) {
+            fsi_coupling_begin(c->coupling);
+        }
+        const fsi_real h = dt / k_sub;
+        for (int s = 0; solids && s < k_sub; s++) {
+            FSI_CALL(solid_step(r, r->t + s * h, h));
+        }
         if (fluids) {
+            if (c->coupling) {
+                fsi_coupling_sync(c->coupling, dt, 0.5); /* the solids at mid-step */
+            }
             FSI_CALL(compute_forces(r, r->t + 0.5 * dt, dt, FORCES_FLUIDS));
+            fsi_timer_start(FSI_TIMER_INTEGRATE);
             for (int k = 0; k < c->n_bodies; k++) {
                 if (c->bodies[k].kind == FSI_BODY_FLUID) {
                     fluid_correct(&c->bodies[k], dt);
                 }
             }
+            fsi_timer_stop(FSI_TIMER_INTEGRATE);
         }
         r->t += dt;
         r->step++;
-        FSI_CALL(compute_forces(r, r->t, dt, FORCES_ALL));
-        fsi_timer_start(FSI_TIMER_INTEGRATE);
-        for (int k = 0; k < c->n_bodies; k++) {
-            struct fsi_body *b = &c->bodies[k];
-            if (!fsi_body_is_solid(b)) {
-                continue;
+        if (fluids) {
+            if (c->coupling) {
+                fsi_coupling_sync(c->coupling, dt, 1.0); /* the solids now */
             }
-            struct fsi_particles *ps = b->ps;
-            const size_t nd = (size_t)ps->n_owned * ps->dim;
-            fsi_real *v = fsi_particles_real(ps, ps->f_v);
-            const fsi_real *a = fsi_particles_real(ps, fsi_particles_find(ps, FSI_TLSPH_F_ACC));
-            b->ext_work += 0.5 * dt * ext_power(b); /* v is still v(n+1/2) here */
-            for (size_t q = 0; q < nd; q++) {
-                v[q] += 0.5 * dt * a[q];
-            }
-            constrain_velocity(b, r->t);
+            FSI_CALL(compute_forces(r, r->t, dt, FORCES_FLUIDS));
+            coupling_gather(c); /* the force the solids carry through the next step */
         }
-        fsi_timer_stop(FSI_TIMER_INTEGRATE);
         fsi_err e = guard_finite(r);
         if (e != FSI_OK) {
             fsi_err e2 = write_snapshot(r); /* the state that failed, for inspection */
@@ -952,6 +1036,10 @@ fsi_err fsi_run(struct fsi_case *c, const char *outdir, long max_steps, bool qui
         if (fsi_body_is_solid(&c->bodies[k])) {
             constrain_velocity(&c->bodies[k], 0);
         }
+    }
+    if (c->coupling) { /* the solids start under the fluid's initial load */
+        FSI_CALL_GOTO(compute_forces(&r, 0, fsi_case_stable_dt(c), FORCES_FLUIDS), e, out);
+        coupling_gather(c);
     }
     FSI_CALL_GOTO(compute_forces(&r, 0, fsi_case_stable_dt(c), FORCES_ALL), e, out);
     if (outdir) {

@@ -129,6 +129,8 @@ fsi_err fsi_wcsph_create(const struct fsi_wcsph_params *prm, struct fsi_particle
             fail);
         FSI_CALL_GOTO(field_of(wall, FSI_WCSPH_F_WALL_VEXT, dim, "m/s", H, &w->w_vext, &created), e,
                       fail);
+        FSI_CALL_GOTO(field_of(wall, FSI_WCSPH_F_WALL_FORCE, dim, "N", O, &w->w_force, &created), e,
+                      fail);
     }
     w->stats.first_bad = -1;
     *out = w;
@@ -370,6 +372,7 @@ static struct wcsph_view view_of(fsi_wcsph *w)
         v.pw = fsi_particles_real(wl, w->w_p);
         v.rhow = fsi_particles_real(wl, w->w_rho);
         v.vext = fsi_particles_real(wl, w->w_vext);
+        v.fwall = fsi_particles_real(wl, w->w_force);
         v.mws = w->mws;
         v.prw = w->prw;
     }

@@ -135,5 +135,9 @@ size_t fsi_wcsph_bytes(const fsi_wcsph *w);
 #define FSI_WCSPH_F_WALL_RHO "density"                /* rho_w = EOS^-1(p_w) [kg/m^3] */
 #define FSI_WCSPH_F_WALL_ACC "acceleration"           /* a_w, caller-set [m/s^2], dim */
 #define FSI_WCSPH_F_WALL_VEXT "velocity_extrapolated" /* 2 v_w - v~_f [m/s], dim */
+/* Force the fluid exerts on each owned wall particle [N, or N/m in 2D], dim: minus the sum of the
+ * fluid-wall pair forces m_i m*_w F_iw of the momentum equation, so that summed over the walls it
+ * is exactly the reaction of the wall force on the fluid (written by compute_rates). */
+#define FSI_WCSPH_F_WALL_FORCE "fluid_force"
 
 #endif /* FSI_WCSPH_H */

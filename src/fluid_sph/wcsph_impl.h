@@ -90,6 +90,7 @@ struct wcsph_view {
     fsi_idx nw; /* owned wall particles (0 without walls) */
     const fsi_real *restrict xw, *restrict vw, *restrict aw;
     fsi_real *restrict pw, *restrict rhow, *restrict vext;
+    fsi_real *restrict fwall;                    /* force of the fluid on each wall [N], dim */
     const fsi_real *restrict mws, *restrict prw; /* m*_w = rho_w m_w/rho0, p_w/rho_w^2 */
     const struct fsi_nlist *hf, *fw, *wf;        /* Verlet lists; fw, wf unused without walls */
     /* the pairs of hf within the support at this call, with f(r) per entry (pair stage) */
@@ -109,7 +110,7 @@ struct fsi_wcsph {
     struct fsi_kernel ker;
     struct fsi_particles *fl, *wl; /* wl NULL without walls */
     int f_rho, f_p, f_acc, f_drho, f_grad;
-    int w_p, w_rho, w_acc, w_vext;
+    int w_p, w_rho, w_acc, w_vext, w_force;
     struct fsi_cellgrid grid_f, grid_w;
     struct fsi_nlist ff, fw, wf;
     struct fsi_nlist hf; /* the half of ff with j > i (each fluid pair once), built with it */

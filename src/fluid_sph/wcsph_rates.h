@@ -16,7 +16,8 @@
  *   mu_ib = h v_ib . dx / (r^2 + eta^2), eta^2 = 0.01 h^2                       (Monaghan 1992)
  * where b runs over fluid and wall neighbours. For a wall neighbour m*_w = rho_w m_w/rho0
  * (= rho_w V_w), p_w and rho_w are the extrapolated values, v_w the prescribed wall velocity
- * (continuity) and v_ib = v_i - v~_w with the no-slip velocity (viscous terms).
+ * (continuity) and v_ib = v_i - v~_w with the no-slip velocity (viscous terms). Each fluid-wall
+ * pair also adds -m_i m*_w F to the wall's "fluid_force" (action = reaction).
  * A fluid pair (i < j, from the compact half list with f cached) gives, with the symmetric
  *   P = f (-(p_i/rho_i^2 + p_j/rho_j^2) - Pi_ij),
  *   L = nu (rho_i + rho_j)/(rho_i rho_j) r^2 f/(r^2 + eta^2),   F = P dx + L v_ij,
@@ -45,6 +46,10 @@ static fsi_idx WC_RATES(const struct wcsph_view *w, struct fsi_wcsph_stats *st)
     if (nf > 0) {
         memset(acc, 0, sizeof(fsi_real) * (size_t)nf * D);
         memset(drho, 0, sizeof(fsi_real) * (size_t)nf);
+    }
+    fsi_real *restrict fwall = w->fwall;
+    if (w->walls && w->nw > 0) {
+        memset(fwall, 0, sizeof(fsi_real) * (size_t)w->nw * D);
     }
     fsi_idx n_coinc = 0, n_bad = 0, first_bad = -1;
     for (fsi_idx i = 0; i < nf; i++) {
@@ -206,6 +211,15 @@ static fsi_idx WC_RATES(const struct wcsph_view *w, struct fsi_wcsph_stats *st)
                 a1 += m_j * F1;
                 if (D == 3) {
                     a2 += m_j * F2;
+                }
+                if (j < w->nw) { /* the reaction on an owned wall particle */
+                    const fsi_real mm = m_i * m_j;
+                    fsi_real *fj = fwall + (size_t)j * D;
+                    fj[0] -= mm * F0;
+                    fj[1] -= mm * F1;
+                    if (D == 3) {
+                        fj[D - 1] -= mm * F2;
+                    }
                 }
             }
         }

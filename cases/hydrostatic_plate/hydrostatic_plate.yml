@@ -1,0 +1,54 @@
+# Hydrostatic water column on an elastic plate (BENCHMARKS.md 6; Fourey et al. 2017, O'Connor &
+# Rogers 2021, the SPHinXsys/TrixiParticles case). Plane strain. Water 1.0 m wide x 2.0 m deep
+# stands on an aluminium plate of span L = 1.0 m (x = 0 .. 1) and thickness t = 0.05 m
+# (y = -0.05 .. 0), clamped at both ends: the plate runs on 4 spacings beyond each end, where its
+# particles are held fixed under the tank's side walls. The plate is the tank's floor and enters
+# the fluid as moving wall particles (coupling method wall); the water starts from its
+# hydrostatic density, so the plate is loaded from t = 0 and oscillates about its static
+# deflection, which the mean of the mid-span displacement over the second half of the run
+# estimates. Static solution (clamped-clamped strip, cylindrical bending, self-weight included):
+#   w = q L^4 / (384 D),  q = g (rho_f H + rho_s t) = 20944.35 Pa,
+#   D = E t^3 / (12 (1 - nu^2)) = 795030.5 N m  ->  w = 6.8604e-5 m  (nu = 0.34).
+title: hydrostatic water column on an elastic plate
+dimension: 2
+gravity: [0, -9.81]
+solver:
+  end_time: 1.0
+  cfl: 0.3
+output:
+  snapshot_interval: 0.05
+  probe_interval: 0.0005
+coupling:
+  method: wall
+  substeps: 0                  # automatic: ceil(dt_fluid / dt_solid)
+bodies:
+  - name: water
+    kind: fluid
+    spacing: 0.02
+    material: {density: 1000, sound_speed: 44.3}    # 10 sqrt(g H)
+    geometry:
+      - box: {min: [0, 0], max: [1.0, 2.0]}
+  - name: tank
+    kind: wall
+    spacing: 0.02
+    geometry:
+      - box: {min: [-0.06, 0], max: [1.06, 2.2]}
+      - box: {min: [0, 0], max: [1.0, 2.3]}
+        subtract: true
+  - name: plate
+    spacing: 0.00625           # t / 8
+    h_factor: 1.0
+    material: {model: linear_elastic, density: 2700, young: 67.5e9, poisson: 0.34}
+    geometry:
+      - box: {min: [-0.025, -0.05], max: [1.025, 0]}
+    regions:
+      left: {box: {min: [-1, -1], max: [0, 1]}}
+      right: {box: {min: [1.0, -1], max: [2, 1]}}
+    constraints:
+      - {region: left, fixed: true}
+      - {region: right, fixed: true}
+probes:
+  - {name: mid, type: point, body: plate, point: [0.5, -0.025], quantity: displacement}
+  - {name: coupling, type: coupling}
+  - {name: bottom, type: pressure, body: water, point: [0.5, 0.03]}
+  - {name: mass, type: mass, body: water}

@@ -1,0 +1,318 @@
+/* SPDX-License-Identifier: MIT
+ * coupling/coupling.c - solid particles as moving wall particles of the fluid, the fluid's force
+ * on them handed back to the solids, and the multirate step choice (coupling.h). */
+#include "coupling/coupling.h"
+
+#include <math.h>
+#include <stdint.h>
+#include <string.h>
+
+#include "core/mem.h"
+#include "core/nlist.h"
+#include "core/particles.h"
+#include "fluid_sph/wcsph.h"
+
+#define FSI_COUPLING_MAX_SOLIDS 16
+/* The solid's acceleration field (solid_tlsph/tlsph.h FSI_TLSPH_F_ACC; the UL solid uses it too). */
+#define SOLID_ACC "acceleration"
+
+struct solid {
+    struct fsi_particles *ps;
+    fsi_idx first, n;  /* mirrors [first, first + n) of the wall set */
+    fsi_real dp;
+    fsi_real *x0, *v0; /* state at fsi_coupling_begin, dim per particle */
+    fsi_real *force;   /* coupling force [N], dim per particle */
+    fsi_real *zn;      /* Z A_i n_i [kg/s / 1], dim per particle (impedance along the normal) */
+    fsi_real *vbar;    /* the velocity the fluid saw at the gather, dim per particle */
+};
+
+struct fsi_coupling {
+    struct fsi_coupling_params prm;
+    struct fsi_particles *walls;
+    fsi_real rho0_f, c0_f;
+    int n_solids;
+    struct solid solids[FSI_COUPLING_MAX_SOLIDS];
+    uint8_t *interior; /* per mirror of [solids[0].first, end): an interior solid particle */
+    struct fsi_coupling_stats stats;
+};
+
+void fsi_coupling_params_default(struct fsi_coupling_params *p)
+{
+    memset(p, 0, sizeof(*p));
+    p->method = FSI_COUPLING_WALL;
+    p->substeps = 0;
+    p->max_substeps = 1000;
+    p->impedance = 1.0;
+}
+
+fsi_err fsi_coupling_create(const struct fsi_coupling_params *prm, struct fsi_particles *walls,
+                            fsi_real rho0_fluid, fsi_real c0_fluid, fsi_coupling **out)
+{
+    FSI_CHECK(prm && walls && out, FSI_ERR_ARG, "NULL argument");
+    *out = NULL;
+    FSI_CHECK(prm->method == FSI_COUPLING_WALL, FSI_ERR_ARG, "unknown coupling method %d",
+              prm->method);
+    FSI_CHECK(prm->substeps >= 0 && prm->max_substeps >= 1, FSI_ERR_ARG,
+              "substeps must be >= 0 and max_substeps >= 1 (got %d, %d)", prm->substeps,
+              prm->max_substeps);
+    FSI_CHECK(rho0_fluid > 0 && isfinite(rho0_fluid) && c0_fluid > 0 && isfinite(c0_fluid),
+              FSI_ERR_ARG, "fluid density %g, sound speed %g", rho0_fluid, c0_fluid);
+    FSI_CHECK(prm->impedance >= 0 && isfinite(prm->impedance), FSI_ERR_ARG,
+              "impedance factor %g (must be >= 0)", prm->impedance);
+    if (fsi_particles_find(walls, FSI_WCSPH_F_WALL_ACC) < 0) { /* the fluid model keeps it */
+        int id;
+        FSI_CALL(fsi_particles_register(walls, FSI_WCSPH_F_WALL_ACC, FSI_T_REAL, walls->dim,
+                                        "m/s^2", FSI_F_RESTART | FSI_F_HALO, &id));
+    }
+    fsi_coupling *cp = fsi_malloc("coupling", 1, sizeof(*cp));
+    FSI_CHECK(cp, FSI_ERR_MEM, "cannot allocate the coupling");
+    memset(cp, 0, sizeof(*cp));
+    cp->prm = *prm;
+    cp->walls = walls;
+    cp->rho0_f = rho0_fluid;
+    cp->c0_f = c0_fluid;
+    cp->stats.min_gap = cp->stats.min_gap_interior = INFINITY;
+    *out = cp;
+    return FSI_OK;
+}
+
+void fsi_coupling_destroy(fsi_coupling **cp)
+{
+    if (!cp || !*cp) {
+        return;
+    }
+    for (int k = 0; k < (*cp)->n_solids; k++) {
+        struct solid *s = &(*cp)->solids[k];
+        fsi_free(s->x0);
+        fsi_free(s->v0);
+        fsi_free(s->force);
+        fsi_free(s->zn);
+        fsi_free(s->vbar);
+    }
+    fsi_free((*cp)->interior);
+    fsi_free(*cp);
+    *cp = NULL;
+}
+
+fsi_err fsi_coupling_add_solid(fsi_coupling *cp, struct fsi_particles *solid, fsi_real rho0_solid,
+                               fsi_real dp, int *id)
+{
+    FSI_CHECK(cp && solid && id, FSI_ERR_ARG, "NULL argument");
+    FSI_CHECK(cp->n_solids < FSI_COUPLING_MAX_SOLIDS, FSI_ERR_ARG, "more than %d coupled solids",
+              FSI_COUPLING_MAX_SOLIDS);
+    FSI_CHECK(solid->dim == cp->walls->dim, FSI_ERR_ARG, "solid is %dD, the wall set %dD",
+              solid->dim, cp->walls->dim);
+    FSI_CHECK(rho0_solid > 0 && dp > 0, FSI_ERR_ARG, "solid density %g, spacing %g", rho0_solid,
+              dp);
+    FSI_CHECK(fsi_particles_find(solid, SOLID_ACC) >= 0, FSI_ERR_ARG,
+              "the solid set has no '%s' field", SOLID_ACC);
+    const int dim = solid->dim;
+    const fsi_idx n = solid->n_owned;
+    struct solid *s = &cp->solids[cp->n_solids];
+    memset(s, 0, sizeof(*s));
+    s->ps = solid;
+    s->n = n;
+    s->dp = dp;
+    s->x0 = fsi_malloc("coupling x0", (size_t)n * dim, sizeof(fsi_real));
+    s->v0 = fsi_malloc("coupling v0", (size_t)n * dim, sizeof(fsi_real));
+    s->force = fsi_malloc("coupling force", (size_t)n * dim, sizeof(fsi_real));
+    s->zn = fsi_malloc("coupling force", (size_t)n * dim, sizeof(fsi_real));
+    s->vbar = fsi_malloc("coupling force", (size_t)n * dim, sizeof(fsi_real));
+    FSI_CHECK(n == 0 || (s->x0 && s->v0 && s->force && s->zn && s->vbar), FSI_ERR_MEM,
+              "cannot allocate the coupling state of %lld particles", (long long)n);
+    if (n > 0) { /* fsi_malloc zero-fills: no force and no response before the first gather */
+        memset(s->force, 0, (size_t)n * dim * sizeof(fsi_real));
+    }
+    struct fsi_particles *w = cp->walls;
+    FSI_CALL(fsi_particles_add(w, n, &s->first));
+    const fsi_real *ms = fsi_particles_real(solid, solid->f_m);
+    const fsi_gid *gs = fsi_particles_gid(solid, solid->f_gid);
+    fsi_real *mw = fsi_particles_real(w, w->f_m);
+    fsi_gid *gw = fsi_particles_gid(w, w->f_gid);
+    /* mirror gids continue after the largest wall gid so that they stay unique in the set */
+    fsi_gid g0 = 0;
+    for (fsi_idx i = 0; i < s->first; i++) {
+        g0 = gw[i] + 1 > g0 ? gw[i] + 1 : g0;
+    }
+    for (fsi_idx i = 0; i < n; i++) {
+        mw[s->first + i] = cp->rho0_f * ms[i] / rho0_solid;
+        gw[s->first + i] = g0 + gs[i];
+    }
+    /* interior flags of the mirrors, over every solid's range */
+    const fsi_idx lo = cp->n_solids ? cp->solids[0].first : s->first;
+    const fsi_idx len = s->first + n - lo;
+    uint8_t *fl = fsi_realloc("coupling", cp->interior, (size_t)len + 1, 1);
+    FSI_CHECK(fl, FSI_ERR_MEM, "cannot allocate the coupling flags");
+    cp->interior = fl;
+    const int fb = fsi_particles_find(solid, "boundary");
+    const int32_t *bnd =
+        fb >= 0 && solid->fields[fb].type == FSI_T_INT ? fsi_particles_int(solid, fb) : NULL;
+    for (fsi_idx i = 0; i < n; i++) {
+        fl[s->first - lo + i] = !(bnd && bnd[i]);
+    }
+    *id = cp->n_solids++;
+    fsi_coupling_begin(cp);
+    fsi_coupling_sync(cp, 0, 1);
+    return FSI_OK;
+}
+
+void fsi_coupling_begin(fsi_coupling *cp)
+{
+    for (int k = 0; k < cp->n_solids; k++) {
+        struct solid *s = &cp->solids[k];
+        const size_t nd = (size_t)s->n * s->ps->dim;
+        memcpy(s->x0, fsi_particles_real(s->ps, s->ps->f_x), nd * sizeof(fsi_real));
+        memcpy(s->v0, fsi_particles_real(s->ps, s->ps->f_v), nd * sizeof(fsi_real));
+    }
+}
+
+void fsi_coupling_sync(fsi_coupling *cp, fsi_real dt, fsi_real frac)
+{
+    struct fsi_particles *w = cp->walls;
+    const int dim = w->dim;
+    fsi_real *xw = fsi_particles_real(w, w->f_x), *vw = fsi_particles_real(w, w->f_v);
+    fsi_real *aw = fsi_particles_real(w, fsi_particles_find(w, FSI_WCSPH_F_WALL_ACC));
+    for (int k = 0; k < cp->n_solids; k++) {
+        const struct solid *s = &cp->solids[k];
+        const size_t nd = (size_t)s->n * dim, o = (size_t)s->first * dim;
+        const fsi_real *x = fsi_particles_real(s->ps, s->ps->f_x);
+        const fsi_real *v = fsi_particles_real(s->ps, s->ps->f_v);
+        if (!(dt > 0)) { /* no step yet: the current state, at rest */
+            memcpy(xw + o, x, nd * sizeof(fsi_real));
+            memcpy(vw + o, v, nd * sizeof(fsi_real));
+            memset(aw + o, 0, nd * sizeof(fsi_real));
+            continue;
+        }
+        const fsi_real inv = 1.0 / dt, ainv = cp->prm.wall_acceleration ? inv : 0.0;
+        for (size_t q = 0; q < nd; q++) {
+            xw[o + q] = s->x0[q] + frac * (x[q] - s->x0[q]);
+            vw[o + q] = (x[q] - s->x0[q]) * inv;
+            aw[o + q] = (v[q] - s->v0[q]) * ainv;
+        }
+    }
+}
+
+void fsi_coupling_gather(fsi_coupling *cp, const fsi_real *xf, const struct fsi_nlist *fw)
+{
+    struct fsi_particles *w = cp->walls;
+    const int dim = w->dim;
+    const fsi_real *fwall = fsi_particles_real(w, fsi_particles_find(w, FSI_WCSPH_F_WALL_FORCE));
+    const fsi_real *xw = fsi_particles_real(w, w->f_x), *vw = fsi_particles_real(w, w->f_v);
+    const fsi_real *pw = fsi_particles_real(w, fsi_particles_find(w, FSI_WCSPH_F_WALL_P));
+    const fsi_real zfac = cp->prm.impedance * cp->rho0_f * cp->c0_f;
+    struct fsi_coupling_stats *st = &cp->stats;
+    memset(st->force, 0, sizeof st->force);
+    st->n_loaded = 0;
+    st->min_gap = st->min_gap_interior = INFINITY;
+    fsi_idx lo = w->n_owned, hi = 0;
+    fsi_real dpmin = INFINITY;
+    for (int k = 0; k < cp->n_solids; k++) {
+        struct solid *s = &cp->solids[k];
+        const size_t nd = (size_t)s->n * dim, o = (size_t)s->first * dim;
+        memcpy(s->force, fwall + o, nd * sizeof(fsi_real));
+        memcpy(s->vbar, vw + o, nd * sizeof(fsi_real));
+        const fsi_real amax = 2.0 * (dim == 2 ? s->dp : s->dp * s->dp), z = zfac;
+        for (fsi_idx i = 0; i < s->n; i++) {
+            const fsi_real *fi = s->force + (size_t)i * dim;
+            fsi_real f2 = 0;
+            for (int d = 0; d < dim; d++) {
+                st->force[d] += fi[d];
+                f2 += fi[d] * fi[d];
+            }
+            st->n_loaded += f2 > 0;
+            /* Z A_i n_i = Z (|F|/p) F/|F| = (Z/p) F, with A_i capped */
+            const fsi_real p = pw[s->first + i], fn = sqrt(f2);
+            fsi_real c = 0;
+            if (p > 0 && fn > 0) {
+                c = z * fmin(fn / p, amax) / fn;
+            }
+            for (int d = 0; d < dim; d++) {
+                s->zn[(size_t)i * dim + d] = c * fi[d];
+            }
+        }
+        lo = s->first < lo ? s->first : lo;
+        hi = s->first + s->n > hi ? s->first + s->n : hi;
+        dpmin = fmin(dpmin, s->dp);
+    }
+    if (!fw || !xf) {
+        return;
+    }
+    fsi_real d2min = INFINITY, d2int = INFINITY;
+    for (fsi_idx i = 0; i < fw->n; i++) {
+        const fsi_real *xi = xf + (size_t)i * dim;
+        for (fsi_idx k = fw->offset[i]; k < fw->offset[i + 1]; k++) {
+            const fsi_idx j = fw->nbr[k];
+            if (j < lo || j >= hi) {
+                continue;
+            }
+            fsi_real r2 = 0;
+            for (int d = 0; d < dim; d++) {
+                const fsi_real dx = xi[d] - xw[(size_t)j * dim + d];
+                r2 += dx * dx;
+            }
+            d2min = fmin(d2min, r2);
+            if (cp->interior[j - lo]) {
+                d2int = fmin(d2int, r2);
+            }
+        }
+    }
+    st->min_gap = sqrt(d2min) / dpmin;
+    st->min_gap_interior = sqrt(d2int) / dpmin;
+}
+
+void fsi_coupling_add_force(const fsi_coupling *cp, int id, fsi_real *fext)
+{
+    const struct solid *s = &cp->solids[id];
+    const int dim = s->ps->dim;
+    const fsi_real *v = fsi_particles_real(s->ps, s->ps->f_v);
+    for (fsi_idx i = 0; i < s->n; i++) {
+        const size_t o = (size_t)i * dim;
+        const fsi_real *zn = s->zn + o;
+        /* zn = Z A n: Z A ((v - vbar) . n) n = ((v - vbar) . zn / |zn|) zn */
+        fsi_real zz = 0, zdv = 0;
+        for (int d = 0; d < dim; d++) {
+            zz += zn[d] * zn[d];
+            zdv += zn[d] * (v[o + d] - s->vbar[o + d]);
+        }
+        const fsi_real c = zz > 0 ? zdv / sqrt(zz) : 0; /* (v - vbar) . n */
+        for (int d = 0; d < dim; d++) {
+            fext[o + d] += s->force[o + d] - c * zn[d];
+        }
+    }
+}
+
+int fsi_coupling_substeps(const fsi_coupling *cp, fsi_real dt_fluid, fsi_real dt_solid,
+                          fsi_real *dt)
+{
+    const int want = cp->prm.substeps;
+    if (want == 1 || !(dt_solid < dt_fluid)) {
+        *dt = fmin(dt_fluid, dt_solid);
+        return 1;
+    }
+    if (want >= 2) {
+        *dt = fmin(dt_fluid, want * dt_solid);
+        return want;
+    }
+    fsi_real k = ceil(dt_fluid / dt_solid * (1 - 1e-12));
+    if (k > cp->prm.max_substeps) {
+        k = cp->prm.max_substeps;
+    }
+    *dt = fmin(dt_fluid, k * dt_solid);
+    return (int)k;
+}
+
+const struct fsi_coupling_stats *fsi_coupling_get_stats(const fsi_coupling *cp)
+{
+    return &cp->stats;
+}
+
+const struct fsi_coupling_params *fsi_coupling_get_params(const fsi_coupling *cp)
+{
+    return &cp->prm;
+}
+
+void fsi_coupling_mirrors(const fsi_coupling *cp, int id, fsi_idx *first, fsi_idx *n)
+{
+    *first = cp->solids[id].first;
+    *n = cp->solids[id].n;
+}

@@ -1,0 +1,109 @@
+/* SPDX-License-Identifier: MIT
+ * coupling/coupling.h - fluid-structure coupling of a WCSPH fluid with TLSPH solids.
+ *
+ * Method `wall` (DESIGN.md section 6, second path): every particle of a coupled solid is mirrored
+ * as a moving wall particle of the fluid (fluid_sph/wcsph.h, Adami, Hu & Adams 2012: pressure
+ * extrapolated from the fluid, no-slip velocity, the wall's acceleration in the pressure term),
+ * with the mass rho0_f V_s (V_s = m_s/rho0_s, the solid particle's reference volume). The fluid
+ * model writes the force the fluid exerts on each wall particle ("fluid_force", minus the sum of
+ * the fluid-wall pair forces), and the coupling hands it to the solid particle the mirror stands
+ * for: action equals reaction pair by pair, so the force on the solids and the force on the fluid
+ * from the coupled walls sum to zero to round-off.
+ *
+ * Multirate (the solid's sound speed is often 10-100x the fluid's numerical one): the solids take
+ * k substeps of their own leapfrog inside each fluid step with the fluid force frozen; the fluid's
+ * mid-step rate evaluation sees the solids at the average of their start and end positions
+ * (velocity (x1 - x0)/dt, acceleration (v1 - v0)/dt), and its end-of-step one at their current
+ * state. The mirrors occupy [first, first + n) of the wall set, after the tank's own walls.
+ * Serial for now (owned particles only); pointers are borrowed. */
+#ifndef FSI_COUPLING_H
+#define FSI_COUPLING_H
+#include "core/err.h"
+#include "core/types.h"
+
+#include <stdbool.h>
+
+struct fsi_particles; /* core/particles.h */
+struct fsi_nlist;     /* core/nlist.h */
+
+enum fsi_coupling_method {
+    FSI_COUPLING_WALL = 0, /* solid particles as moving Adami wall particles of the fluid */
+};
+
+struct fsi_coupling_params {
+    int method;      /* enum fsi_coupling_method */
+    int substeps;    /* solid substeps per fluid step: 0 = automatic (ceil(dt_f/dt_s)), 1 = single
+                      * rate (one step of min(dt_f, dt_s) for both), k >= 2 fixed */
+    int max_substeps; /* cap of the automatic choice (default 1000) */
+    fsi_real impedance; /* factor of the fluid's acoustic impedance in the substep response
+                         * (default 1, 0 = off; see fsi_coupling_add_force) */
+    bool wall_acceleration; /* the mirrors carry the solid's mean acceleration into the wall
+                             * pressure (default false: see below) */
+};
+
+/* Statistics of the last fsi_coupling_gather call. */
+struct fsi_coupling_stats {
+    fsi_real force[3];     /* total force of the fluid on the coupled solids [N or N/m] */
+    fsi_real min_gap;      /* smallest distance from a fluid particle to a mirror, / solid dp */
+    fsi_real min_gap_interior; /* the same to a mirror of an interior solid particle (one that
+                                * is not flagged "boundary"): below about 1, a fluid particle
+                                * is inside the body beyond its surface layer */
+    fsi_idx n_loaded;      /* solid particles with a non-zero fluid force */
+};
+
+typedef struct fsi_coupling fsi_coupling; /* opaque */
+
+void fsi_coupling_params_default(struct fsi_coupling_params *p); /**< wall, automatic, 1000. */
+
+/** A coupling whose mirrors go to the wall set @p walls (the fluid's wall set, which it must be
+ *  created with after the solids are added); @p rho0_fluid, @p c0_fluid the fluid's reference
+ *  density and sound speed. */
+fsi_err fsi_coupling_create(const struct fsi_coupling_params *prm, struct fsi_particles *walls,
+                            fsi_real rho0_fluid, fsi_real c0_fluid, fsi_coupling **out);
+void fsi_coupling_destroy(fsi_coupling **cp); /**< NULL-safe; sets *cp = NULL. */
+
+/** Mirror every owned particle of the solid set @p solid (reference density @p rho0_solid, its
+ *  particle spacing @p dp) as wall particles appended to the wall set; @p id receives the solid's
+ *  index in the coupling. An int field "boundary" on the solid (non-zero: surface particle) marks
+ *  the particles left out of min_gap_interior (without it every particle counts as interior). The solid set must not be reordered afterwards (TLSPH never is). */
+fsi_err fsi_coupling_add_solid(fsi_coupling *cp, struct fsi_particles *solid, fsi_real rho0_solid,
+                               fsi_real dp, int *id);
+
+/** Save the solids' positions and velocities at the start of a fluid step. */
+void fsi_coupling_begin(fsi_coupling *cp);
+/** Mirrors to the solids over the fluid step of length @p dt they took since fsi_coupling_begin:
+ *  positions x0 + frac (x - x0) (frac 0.5: mid-step, 1: now), velocities the step's mean
+ *  (x - x0)/dt, so that the fluid never samples the solids' own fast vibration; accelerations
+ *  (v - v0)/dt with wall_acceleration, else 0; @p dt = 0: the current positions and velocities.
+ *  Why no acceleration by default: Adami's wall pressure p_w = ... + rho_f (g - a_w) . r_wf makes
+ *  the held fluid force answer the solid's own acceleration one step late with an added mass of
+ *  about rho_f times the kernel reach per unit area, more than a rubber gate's particle layer
+ *  (rho_s dp): the explicit loop then has a gain above 1 and diverges within 2 ms
+ *  (cases/README.md). Left out, p_w misses rho_f a_w . r, about 1 % of the gate's load. */
+void fsi_coupling_sync(fsi_coupling *cp, fsi_real dt, fsi_real frac);
+/** Take the wall set's "fluid_force" of the mirrors as the solids' coupling force (held until the
+ *  next gather) and fill the statistics; the gap is measured over the fluid-wall list @p fw (the
+ *  fluid model's, fsi_wcsph_get_nlist) with the fluid positions @p xf (NULL @p fw: no gap). */
+void fsi_coupling_gather(fsi_coupling *cp, const fsi_real *xf, const struct fsi_nlist *fw);
+/** Add the coupling force of solid @p id at its current velocities to its external force array
+ *  @p fext (dim per particle): the force of the last gather, plus the fluid's acoustic response
+ *  to the solid's velocity change since then,
+ *    F_i = F_i(gather) - Z A_i ((v_i - vbar_i) . n_i) n_i,   Z = impedance rho0_f c0_f,
+ *  n_i = F_i/|F_i| and A_i = |F_i|/p_i (p_i the mirror's extrapolated pressure, A_i <= 2 dp^(dim-1);
+ *  none where p_i <= 0), vbar_i the velocity the fluid saw. A wall moving into the fluid at u
+ *  raises its pressure by rho c u at once; the held force only answers one fluid step later, and
+ *  that lag drives particle-scale oscillations of the solid (negative damping of about 0.16 Z A
+ *  at the fluid's Courant number 0.25) unless the response is applied in the substeps. */
+void fsi_coupling_add_force(const fsi_coupling *cp, int id, fsi_real *fext);
+
+/** Solid substeps and their length for a fluid step: from the stable steps @p dt_fluid and
+ *  @p dt_solid, returns k and sets *dt to the fluid step (k substeps of *dt / k each). */
+int fsi_coupling_substeps(const fsi_coupling *cp, fsi_real dt_fluid, fsi_real dt_solid,
+                          fsi_real *dt);
+
+const struct fsi_coupling_stats *fsi_coupling_get_stats(const fsi_coupling *cp);
+const struct fsi_coupling_params *fsi_coupling_get_params(const fsi_coupling *cp);
+/** The first wall index and the count of the mirrors of solid @p id. */
+void fsi_coupling_mirrors(const fsi_coupling *cp, int id, fsi_idx *first, fsi_idx *n);
+
+#endif /* FSI_COUPLING_H */
