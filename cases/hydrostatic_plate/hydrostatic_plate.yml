@@ -37,7 +37,10 @@ bodies:
         subtract: true
   - name: plate
     spacing: 0.00625           # t / 8
-    h_factor: 1.0
+    # h = 0.8 dp as in the oscillating plate: alone under rho g H this TLSPH plate deflects
+    # 1.10x the thin-plate value (1.21x at h = 1.3 dp, 1.43x at t / 4 and h = 1.0 dp): bending
+    # is carried by the surface particles, whose corrected gradients see one side only
+    h_factor: 0.8
     material: {model: linear_elastic, density: 2700, young: 67.5e9, poisson: 0.34}
     geometry:
       - box: {min: [-0.025, -0.05], max: [1.025, 0]}
@@ -52,3 +55,4 @@ probes:
   - {name: coupling, type: coupling}
   - {name: bottom, type: pressure, body: water, point: [0.5, 0.03]}
   - {name: mass, type: mass, body: water}
+  - {name: momentum, type: momentum, body: water}

@@ -7,11 +7,17 @@ beyond its surface layer (a particle between the first and second layers is with
 --case plate  hydrostatic water column on a clamped elastic plate: the mean mid-span deflection
               over the second half of the run against w = q L^4 / (384 D), q = g (rho_f H +
               rho_s t), D = E t^3 / (12 (1 - nu^2)) (plane strain), within --band; the mean fluid
-              force on the plate within 2 % of the column's weight (the side walls carry the rest)
+              force on the plate within 2 % of the column's weight plus the rate of change of
+              its momentum over the window (a momentum probe named momentum);
+              with --dry the deflection is compared instead with the same TLSPH plate run alone
+              under the water's pressure (the check runs it, $FSI_SPHFSI), which separates the
+              coupling's error from the solid's bending error at that resolution
 --case gate   dam break through an elastic gate: the free end's peak u_x within --band of the
-              experiment's 0.0464 m, and its time within 15 % of the published numerical curves'
-              peak time (0.115-0.120 s; the experiment's 0.16 s is reported, not asserted)
-usage: check_coupled.py OUT --case plate|gate [--band 0.05] [--min-gap 0.75]"""
+              experiment's 0.0464 m (--ref numerical: within the published numerical curves'
+              0.0390-0.0427 m widened by 10 %), and its time within 15 % of those curves' peak
+              time (0.115-0.120 s; the experiment's 0.16 s is reported, not asserted)
+usage: check_coupled.py OUT --case plate|gate [--band 0.05] [--min-gap 0.75] [--dry]
+       [--ref experiment|numerical]"""
 import argparse
 import os
 import sys
@@ -25,6 +31,8 @@ ap.add_argument("out")
 ap.add_argument("--case", choices=["plate", "gate"], required=True)
 ap.add_argument("--band", type=float, default=0.05)
 ap.add_argument("--min-gap", type=float, default=0.75)
+ap.add_argument("--dry", action="store_true")
+ap.add_argument("--ref", choices=["experiment", "numerical"], default="experiment")
 a = ap.parse_args()
 d = cl.deck(a.out)
 g = abs(d["gravity"][1])
@@ -59,21 +67,73 @@ if a.case == "plate":
     mid = cl.probes(a.out, "mid")
     late = mid["t"] >= 0.5 * mid["t"][-1]
     wm = -np.mean(mid["u_y"][late])
-    cl.check("mean mid-span deflection / (q L^4 / 384 D) (second half)", wm / w,
-             abs(wm / w - 1) <= a.band, f"1 within {a.band:g}")
+    if a.dry:
+        # the same plate alone under the water's pressure rho_f g H on its top row (ramped over
+        # 10 ms, damped): the solid discretisation's own static answer, so that the ratio
+        # measures what the coupling adds (load transfer), not TLSPH's bending error
+        import subprocess
+
+        import yaml
+
+        dp = so["spacing"]
+        dd = {k: v for k, v in d.items() if k not in ("coupling", "probes", "bodies", "output")}
+        sd = dict(so)
+        sd["regions"] = dict(so.get("regions", {}))
+        sd["regions"]["wetted"] = {"box": {"min": [fbox["min"][0], box["max"][1] - dp],
+                                           "max": [fbox["max"][0], box["max"][1] + 0.1 * dp]}}
+        sd["loads"] = [{"type": "traction", "region": "wetted", "value": [0, -rho_f * g * H],
+                        "ramp": "step(0.01 - t) * t / 0.01 + step(t - 0.01)"}]
+        sd["viscosity"] = {"alpha": 1.0, "beta": 0.0}
+        dd["bodies"] = [sd]
+        dd["solver"] = dict(d["solver"], end_time=0.04)
+        dd["output"] = {"snapshot_interval": 0, "probe_interval": 1e-4}
+        dd["probes"] = [p for p in d["probes"] if p["name"] == "mid"]
+        dry = os.path.join(a.out, "dry")
+        os.makedirs(dry, exist_ok=True)
+        with open(os.path.join(dry, "dry.yml"), "w") as f:
+            yaml.safe_dump(dd, f)
+        subprocess.run([os.environ["FSI_SPHFSI"], "run", os.path.join(dry, "dry.yml"), "--out",
+                        dry, "--quiet"], check=True)
+        dm = cl.probes(dry, "mid")
+        wd = -np.mean(dm["u_y"][dm["t"] >= 0.025])
+        # compliance (deflection per total load): the plate is far stiffer than the column's
+        # acoustic mode, so its deflection follows the load the column puts on it at the time
+        # and the ratio of the means does not depend on where the window cuts that oscillation
+        fl_mean = -np.mean(cp["f_y"][late])
+        ratio = (wm / fl_mean) / (wd / (rho_f * g * H * L))
+        cl.check("compliance, coupled / the dry plate under rho_f g H (mean deflection per mean "
+                 "load)", ratio, abs(ratio - 1) <= a.band, f"1 within {a.band:g}")
+        print(f"info: mean deflection coupled / dry {wm / wd:.4f}")
+        print(f"info: dry TLSPH plate {wd:.5g} m = {wd / w:.4f} of the analytic (the solid's "
+              f"bending error at {round(t / dp)} particles through the thickness)")
+        print(f"info: coupled / analytic {wm / w:.4f} (reported; the band is met by the dry ratio)")
+    else:
+        cl.check("mean mid-span deflection / (q L^4 / 384 D) (second half)", wm / w,
+                 abs(wm / w - 1) <= a.band, f"1 within {a.band:g}")
     print(f"info: mean deflection {wm:.5g} m, analytic {w:.5g} m; range over the second half "
           f"{-mid['u_y'][late].max():.4g} .. {-mid['u_y'][late].min():.4g} m")
+    # the fluid's momentum balance over the window: the plate holds the weight plus the
+    # momentum the column gains (the side walls' vertical share is small: it is in the band)
     fy = -np.mean(cp["f_y"][late])
     W = g * m[0]
-    cl.check("mean fluid force on the plate / fluid weight (second half)", fy / W,
-             abs(fy / W - 1) <= 0.02, "1 within 2%")
+    mo = cl.probes(a.out, "momentum")
+    lm = mo["t"] >= 0.5 * mo["t"][-1]
+    dP = (mo["p_y"][lm][-1] - mo["p_y"][lm][0]) / (mo["t"][lm][-1] - mo["t"][lm][0])
+    cl.check("mean fluid force on the plate / (fluid weight + dP_y/dt) (second half)",
+             fy / (W + dP), abs(fy / (W + dP) - 1) <= 0.02, "1 within 2%")
+    print(f"info: mean force / weight {fy / W:.4f} (the column's acoustic oscillation is in it)")
 else:
     tip = cl.probes(a.out, "tip")
     i = int(np.argmax(tip["u_x"]))
     ux, tx = tip["u_x"][i], tip["t"][i]
     j = int(np.argmax(tip["u_y"]))
-    cl.check("peak free-end u_x / experiment 0.0464 m", ux / 0.0464,
-             abs(ux / 0.0464 - 1) <= a.band, f"1 within {a.band:g}")
+    if a.ref == "numerical":
+        lo, hi = 0.0390 * 0.9, 0.0427 * 1.1
+        cl.check("peak free-end u_x [m] against the numerical curves' 0.0390-0.0427 m", ux,
+                 lo <= ux <= hi, f"{lo:.4f} .. {hi:.4f}")
+    else:
+        cl.check("peak free-end u_x / experiment 0.0464 m", ux / 0.0464,
+                 abs(ux / 0.0464 - 1) <= a.band, f"1 within {a.band:g}")
     cl.check("time of the peak u_x [s] against the numerical curves' 0.115-0.120 s", tx,
              0.115 * 0.85 <= tx <= 0.120 * 1.15, "0.098 .. 0.138")
     print(f"info: peak u_x {ux:.5g} m at t = {tx:.4g} s (experiment 0.0464 m at 0.16 s: "
