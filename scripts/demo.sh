@@ -1,15 +1,19 @@
 #!/usr/bin/env bash
-# scripts/demo.sh - set up (packages, build) and run the demo case: for now the 3D TLSPH
-# cantilever under large deflection. Prints where the ParaView file and the PNG plot are.
+# scripts/demo.sh - set up (packages, build) and run the main job: water hitting a deformable
+# structure, the dam break through an elastic gate (Antoci et al. 2007, cases/elastic_gate) at
+# the deck's resolution (9,440 particles, about 1.5 minutes on one core). Writes the ParaView
+# file, a PNG of the gate's free-end displacement against the experiment and an animated GIF.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 scripts/setup.sh
-OUT=out/demo_cantilever
+OUT=out/demo_elastic_gate
 rm -rf "$OUT"
-build/sphfsi run cases/cantilever_3d/cantilever_3d.yml --out "$OUT" --set bodies.0.spacing=0.02
-/usr/bin/python3 tools/plot_probe.py "$OUT/probes/tip.csv" --columns u_z --ylabel "tip deflection u_z [m]" \
-  --title "3D TLSPH cantilever, tip deflection" --out "$OUT/tip.png"
+build/sphfsi run cases/elastic_gate/elastic_gate.yml --out "$OUT"
+/usr/bin/python3 tools/plot_coupled.py gate "$OUT" --labels sphfsi --png "$OUT/tip.png"
+/usr/bin/python3 tools/animate.py "$OUT" --gif "$OUT/gate.gif" --xlim=-0.01,0.51 --ylim=-0.01,0.2
+/usr/bin/python3 tests/cases/check_coupled.py "$OUT" --case gate --band 0.15 || true
 echo
 echo "demo: ParaView file: $PWD/$OUT/snapshot.xdmf"
 echo "demo: plot:          $PWD/$OUT/tip.png"
+echo "demo: animation:     $PWD/$OUT/gate.gif"

@@ -77,9 +77,8 @@ void fsi_coupling_begin(fsi_coupling *cp);
  *  (v - v0)/dt with wall_acceleration, else 0; @p dt = 0: the current positions and velocities.
  *  Why no acceleration by default: Adami's wall pressure p_w = ... + rho_f (g - a_w) . r_wf makes
  *  the held fluid force answer the solid's own acceleration one step late with an added mass of
- *  about rho_f times the kernel reach per unit area, more than a rubber gate's particle layer
- *  (rho_s dp): the explicit loop then has a gain above 1 and diverges within 2 ms
- *  (cases/README.md). Left out, p_w misses rho_f a_w . r, about 1 % of the gate's load. */
+ *  the order of rho_f h per unit area, more than a rubber gate's particle layer (rho_s dp): the
+ *  explicit loop then has a gain above 1 and diverges within 2 ms (docs/coupling.md). Left out, p_w misses rho_f a_w . r, about 1 % of the gate's load. */
 void fsi_coupling_sync(fsi_coupling *cp, fsi_real dt, fsi_real frac);
 /** Take the wall set's "fluid_force" of the mirrors as the solids' coupling force (held until the
  *  next gather) and fill the statistics; the gap is measured over the fluid-wall list @p fw (the
