@@ -1,9 +1,10 @@
 #!/usr/bin/python3
 """tools/plot_coupled.py - figures of the fluid-structure coupling cases (cases/README.md).
-usage: tools/plot_coupled.py gate OUT [OUT2 ...] [--labels a,b] [--png FILE]
-       tools/plot_coupled.py plate OUT [OUT2 ...] [--labels a,b] [--png FILE]
+usage: tools/plot_coupled.py gate|plate|obstacle OUT [OUT2 ...] [--labels "a;b"] [--png FILE]
 gate:  the free end's u_x and u_y against time with the experiment (Antoci et al. 2007) and the
        published numerical curves (cases/elastic_gate/reference/); every run OUT is one line.
+obstacle: the top's u_x against time with the published numerical curves
+       (cases/elastic_obstacle/reference/).
 plate: the mid-span deflection against time with the static solution q L^4 / (384 D) read from
        the resolved deck (self-weight included), and the fluid force on the plate over the
        column's weight."""
@@ -53,6 +54,31 @@ def gate(runs, labels, png):
     print(f"wrote {png}")
 
 
+def obstacle(runs, labels, png):
+    ref = os.path.join(HERE, "..", "cases", "elastic_obstacle", "reference")
+    names = {"idelsohn_2008_pfrem": "Idelsohn et al. 2008 (PFEM)",
+             "bogaers_2016_qn_ls": "Bogaers et al. 2016 (QN-LS)",
+             "liu_2013_sph": "Liu et al. 2013 (SPH)",
+             "sun_2019_mps_dem": "Sun et al. 2019 (MPS-DEM)"}
+    fig, ax = plt.subplots(figsize=(8, 4.5))
+    for key, lab in names.items():
+        f = glob.glob(os.path.join(ref, f"*_x_displacement_{key}.csv"))
+        if f:
+            d = np.loadtxt(f[0], delimiter=",")
+            ax.plot(d[:, 0], d[:, 1] * 1e3, "--", lw=1, label=lab)
+    for out, lab in zip(runs, labels):
+        tip = cl.probes(out, "tip")
+        ax.plot(tip["t"], tip["u_x"] * 1e3, lw=2, label=lab)
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("top u_x [mm]")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    ax.set_title("dam break on an elastic obstacle (Walhorn et al. 2005)")
+    fig.tight_layout()
+    fig.savefig(png, dpi=110)
+    print(f"wrote {png}")
+
+
 def plate(runs, labels, png):
     fig, ax = plt.subplots(1, 2, figsize=(12, 4.5))
     w = None
@@ -87,15 +113,15 @@ def plate(runs, labels, png):
 
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("case", choices=["gate", "plate"])
+    ap.add_argument("case", choices=["gate", "plate", "obstacle"])
     ap.add_argument("runs", nargs="+")
-    ap.add_argument("--labels", default=None)
+    ap.add_argument("--labels", default=None, help="labels separated by ;")
     ap.add_argument("--png", default=None)
     a = ap.parse_args()
-    labels = a.labels.split(",") if a.labels else ["sphfsi " + os.path.basename(r.rstrip("/"))
+    labels = a.labels.split(";") if a.labels else ["sphfsi " + os.path.basename(r.rstrip("/"))
                                                     for r in a.runs]
     png = a.png or os.path.join(a.runs[0], f"{a.case}.png")
-    (gate if a.case == "gate" else plate)(a.runs, labels, png)
+    {"gate": gate, "plate": plate, "obstacle": obstacle}[a.case](a.runs, labels, png)
 
 
 if __name__ == "__main__":

@@ -1,6 +1,6 @@
 # A 3D water column collapsing onto a flexible plate in a tank (issue 5's 3D case). The tank is
 # 0.4 m long, 0.2 m wide and 0.3 m high; the water column, 0.1 m long over the tank's width and
-# 0.15 m high, stands at the left wall. A rubber-like plate (rho 2500, E 1 MPa, nu 0.3, neo-
+# 0.15 m high, stands at the left wall. A rubber-like plate (rho 2500, E 0.25 MPa, nu 0.3, neo-
 # Hookean), 0.024 m thick, 0.1 m wide and 0.08 m high, stands on the floor across the middle of
 # the tank (x = 0.25 .. 0.274, y = 0.05 .. 0.15), clamped in the floor over 3 spacings (the
 # floor's wall particles are cut away there): the surge wraps round and over it and bends it.
@@ -36,7 +36,7 @@ bodies:
   - name: plate
     spacing: 0.008             # 3 particles through the thickness
     h_factor: 1.0
-    material: {model: neo_hookean, density: 2500, young: 1.0e6, poisson: 0.3}
+    material: {model: neo_hookean, density: 2500, young: 2.5e5, poisson: 0.3}
     geometry:
       - box: {min: [0.25, 0.054, -0.024], max: [0.274, 0.15, 0.08]}
     regions:

@@ -16,7 +16,12 @@ beyond its surface layer (a particle between the first and second layers is with
               experiment's 0.0464 m (--ref numerical: within the published numerical curves'
               0.0390-0.0427 m widened by 10 %), and its time within 15 % of those curves' peak
               time (0.115-0.120 s; the experiment's 0.16 s is reported, not asserted)
-usage: check_coupled.py OUT --case plate|gate [--band 0.05] [--min-gap 0.75] [--dry]
+--case obstacle  dam break on an elastic obstacle: the first peak (t <= 0.3 s) of the top's u_x
+              within the published numerical band 0.0450-0.0483 m widened by 10 %, its time
+              within 0.217-0.260 s widened by 15 %
+--case column3d  3D column onto a flexible plate (no reference): the invariants above, and the
+              surge bends the plate's top downstream by more than half a spacing
+usage: check_coupled.py OUT --case plate|gate|obstacle|column3d [--band 0.05] [--min-gap 0.75] [--dry]
        [--ref experiment|numerical]"""
 import argparse
 import os
@@ -28,7 +33,7 @@ import caselib as cl
 
 ap = argparse.ArgumentParser()
 ap.add_argument("out")
-ap.add_argument("--case", choices=["plate", "gate"], required=True)
+ap.add_argument("--case", choices=["plate", "gate", "obstacle", "column3d"], required=True)
 ap.add_argument("--band", type=float, default=0.05)
 ap.add_argument("--min-gap", type=float, default=0.75)
 ap.add_argument("--dry", action="store_true")
@@ -122,6 +127,23 @@ if a.case == "plate":
     cl.check("mean fluid force on the plate / (fluid weight + dP_y/dt) (second half)",
              fy / (W + dP), abs(fy / (W + dP) - 1) <= 0.02, "1 within 2%")
     print(f"info: mean force / weight {fy / W:.4f} (the column's acoustic oscillation is in it)")
+elif a.case == "column3d":
+    top = cl.probes(a.out, "top")
+    i = int(np.argmax(top["u_x"]))
+    dp = so["spacing"]
+    cl.check("peak downstream deflection of the plate's top [plate spacings]",
+             top["u_x"][i] / dp, top["u_x"][i] > 0.5 * dp, "> 0.5 (the surge bends it)")
+    print(f"info: peak top u_x {top['u_x'][i]:.5g} m at t = {top['t'][i]:.4g} s")
+elif a.case == "obstacle":
+    tip = cl.probes(a.out, "tip")
+    first = tip["t"] <= 0.3
+    i = int(np.argmax(tip["u_x"][first]))
+    ux, tx = tip["u_x"][i], tip["t"][i]
+    lo, hi = 0.04503 * 0.9, 0.04834 * 1.1
+    cl.check("first peak of the top's u_x [m] against the references' 0.0450-0.0483 m", ux,
+             lo <= ux <= hi, f"{lo:.4f} .. {hi:.4f}")
+    cl.check("its time [s] against the references' 0.217-0.260 s", tx,
+             0.217 * 0.85 <= tx <= 0.260 * 1.15, f"{0.217 * 0.85:.3f} .. {0.260 * 1.15:.3f}")
 else:
     tip = cl.probes(a.out, "tip")
     i = int(np.argmax(tip["u_x"]))
