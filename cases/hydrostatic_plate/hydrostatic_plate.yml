@@ -38,8 +38,8 @@ bodies:
   - name: plate
     spacing: 0.00625           # t / 8
     # h = 0.8 dp as in the oscillating plate: alone under rho g H this TLSPH plate deflects
-    # 1.10x the thin-plate value (1.21x at h = 1.3 dp, 1.43x at t / 4 and h = 1.0 dp): bending
-    # is carried by the surface particles, whose corrected gradients see one side only
+    # 1.10x the thin-plate value (1.21x at h = 1.3 dp, 1.43x at t / 4 and h = 1.0 dp): the
+    # lattice clamp, nodal quadrature and shear deflection (cases/README.md)
     h_factor: 0.8
     material: {model: linear_elastic, density: 2700, young: 67.5e9, poisson: 0.34}
     geometry:

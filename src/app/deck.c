@@ -515,6 +515,12 @@ static fsi_err read_body(struct fsi_case *c, fsi_params *p, const fsi_pnode *nod
         FSI_CALL(fsi_params_require(p, node, "stress_points",
                                     !(tp->stress_points && tp->crit_stretch > 0),
                                     "stress points cannot be combined with fracture yet"));
+        static const char *const grad_names[] = {"linear", "quadratic"};
+        int grad = 0;
+        FSI_CALL(fsi_params_enum_opt(p, node, "gradient", grad_names, 2, 0, &grad));
+        tp->quadratic = grad == 1;
+        FSI_CALL(fsi_params_require(p, node, "gradient", !(tp->quadratic && tp->stress_points),
+                                    "quadratic gradients cannot be combined with stress points"));
     } else {
         FSI_CALL(read_stabilisation(p, node, &b->up));
     }

@@ -695,12 +695,10 @@ static fsi_err dt_collapse(struct run *r, fsi_real dt, fsi_real dt0)
 
 /* --- leapfrog --------------------------------------------------------------------------------- */
 
-/* One leapfrog step of length h of every solid from time t: kick, contact, drift, forces at
- * t + h, kick (the fluid's coupling force is held). */
-static fsi_err solid_step(struct run *r, fsi_real t, fsi_real h)
+/* Half kick of every solid, v += h/2 a, then the constrained velocities at time @p t_after;
+ * @p work: first add the half step's external work with the velocities before the kick. */
+static void solids_kick(struct fsi_case *c, fsi_real h, fsi_real t_after, bool work)
 {
-    struct fsi_case *c = r->c;
-    fsi_timer_start(FSI_TIMER_INTEGRATE);
     for (int k = 0; k < c->n_bodies; k++) {
         struct fsi_body *b = &c->bodies[k];
         if (!fsi_body_is_solid(b)) {
@@ -710,11 +708,23 @@ static fsi_err solid_step(struct run *r, fsi_real t, fsi_real h)
         const size_t nd = (size_t)ps->n_owned * ps->dim;
         fsi_real *v = fsi_particles_real(ps, ps->f_v);
         const fsi_real *a = fsi_particles_real(ps, fsi_particles_find(ps, FSI_TLSPH_F_ACC));
+        if (work) {
+            b->ext_work += 0.5 * h * ext_power(b); /* v is still v(n+1/2) here */
+        }
         for (size_t q = 0; q < nd; q++) {
             v[q] += 0.5 * h * a[q];
         }
-        constrain_velocity(b, t + 0.5 * h);
+        constrain_velocity(b, t_after);
     }
+}
+
+/* One leapfrog step of length h of every solid from time t: kick, contact, drift, forces at
+ * t + h, kick (the fluid's coupling force is held). */
+static fsi_err solid_step(struct run *r, fsi_real t, fsi_real h)
+{
+    struct fsi_case *c = r->c;
+    fsi_timer_start(FSI_TIMER_INTEGRATE);
+    solids_kick(c, h, t + 0.5 * h, false);
     /* contact acts on the half-step velocities so that the drift ends with no gap closed
      * beyond contact (contact/contact.h) */
     if (c->contact) {
@@ -743,21 +753,7 @@ static fsi_err solid_step(struct run *r, fsi_real t, fsi_real h)
     r->solid_steps++;
     FSI_CALL(compute_forces(r, t + h, h, FORCES_SOLIDS));
     fsi_timer_start(FSI_TIMER_INTEGRATE);
-    for (int k = 0; k < c->n_bodies; k++) {
-        struct fsi_body *b = &c->bodies[k];
-        if (!fsi_body_is_solid(b)) {
-            continue;
-        }
-        struct fsi_particles *ps = b->ps;
-        const size_t nd = (size_t)ps->n_owned * ps->dim;
-        fsi_real *v = fsi_particles_real(ps, ps->f_v);
-        const fsi_real *a = fsi_particles_real(ps, fsi_particles_find(ps, FSI_TLSPH_F_ACC));
-        b->ext_work += 0.5 * h * ext_power(b); /* v is still v(n+1/2) here */
-        for (size_t q = 0; q < nd; q++) {
-            v[q] += 0.5 * h * a[q];
-        }
-        constrain_velocity(b, t + h);
-    }
+    solids_kick(c, h, t + h, true);
     fsi_timer_stop(FSI_TIMER_INTEGRATE);
     return FSI_OK;
 }
@@ -1050,7 +1046,20 @@ fsi_err fsi_run(struct fsi_case *c, const char *outdir, long max_steps, bool qui
     if (c->solver.integrator == FSI_INT_ARKODE_ERK) {
         FSI_CALL_GOTO(run_arkode(&r, max_steps, &pg), e, out);
     } else {
-        FSI_CALL_GOTO(run_leapfrog(&r, max_steps, &pg), e, out);
+        e = run_leapfrog(&r, max_steps, &pg);
+        if (e == FSI_ERR_NUMERIC && outdir) {
+            /* a located failure (body, particle, step): the state it happened in, for
+             * inspection, after the probes' last rows (the message stays the one to read) */
+            char msg[2048];
+            snprintf(msg, sizeof msg, "%s", fsi_err_message());
+            if (write_snapshot(&r) != FSI_OK) {
+                fsi_err_clear(); /* keep the failure's own message */
+                fsi_err_set(e, __FILE__, __LINE__, __func__, "%s", msg);
+            }
+        }
+        if (e != FSI_OK) {
+            goto out;
+        }
     }
     double wall = fsi_wtime() - pg.t0;
     if (outdir && r.snap) {

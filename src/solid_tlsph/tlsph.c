@@ -22,6 +22,8 @@ static fsi_err check_params(const struct fsi_tlsph_params *p)
     FSI_CHECK(p->mat.c0 > 0, FSI_ERR_ARG, "material not initialised");
     FSI_CHECK(!(p->stress_points && p->crit_stretch > 0), FSI_ERR_ARG,
               "stress points and fracture cannot be combined (stress-point bonds do not break)");
+    FSI_CHECK(!(p->stress_points && p->quadratic), FSI_ERR_ARG,
+              "stress points and quadratic gradients cannot be combined");
     return FSI_OK;
 }
 
@@ -95,6 +97,25 @@ static fsi_err build_bonds(fsi_tlsph *t)
             b->w0[k] = fsi_kernel_w(&ker, r);
             for (int d = 0; d < dim; d++) {
                 b->g[(size_t)k * dim + d] = dw * R[d] / r;
+            }
+        }
+    }
+    if (t->prm.quadratic) {
+        b->gam = fsi_malloc("tlsph bonds", (size_t)nb * dim + 1, sizeof(fsi_real));
+        b->rev = fsi_malloc("tlsph bonds", (size_t)nb + 1, sizeof(fsi_idx));
+        FSI_CHECK_GOTO(b->gam && b->rev, e, FSI_ERR_MEM, out, "cannot allocate %d bonds",
+                       (int)nb);
+        /* the reverse of every bond: the lists are symmetric (same cutoff both ways) */
+        for (fsi_idx i = 0; i < n; i++) {
+            for (fsi_idx k = b->off[i]; k < b->off[i + 1]; k++) {
+                const fsi_idx j = b->j[k];
+                fsi_idx r = -1;
+                for (fsi_idx q = b->off[j]; q < b->off[j + 1] && r < 0; q++) {
+                    r = b->j[q] == i ? q : -1;
+                }
+                FSI_CHECK_GOTO(r >= 0, e, FSI_ERR_INTERNAL, out,
+                               "bond %d -> %d has no reverse", (int)i, (int)j);
+                b->rev[k] = r;
             }
         }
     }
@@ -368,6 +389,8 @@ void fsi_tlsph_destroy(fsi_tlsph **tp)
     fsi_free(b->broken);
     fsi_free(b->n_intact);
     fsi_free(b->n_init);
+    fsi_free(b->gam);
+    fsi_free(b->rev);
     free_spoints(&t->spoints);
     fsi_free(t->L);
     fsi_free(t->B);

@@ -27,6 +27,8 @@ struct fsi_tlsph_params {
     fsi_real crit_stretch;   /* bond breaks when |x_ij|/|X_ij| - 1 exceeds this (<= 0: never) */
     bool stress_points;      /* add stress points at the lattice cell centres (no fracture) */
     bool track_stretch;      /* measure the largest bond stretch even without fracture */
+    bool quadratic;          /* quadratically complete gradient weights (tlsph_impl.h; not with
+                              * stress points) instead of the first-order correction L g */
     fsi_real S0[9];          /* initial (pre-)stress, 2nd Piola-Kirchhoff, 3x3 [Pa] */
 };
 

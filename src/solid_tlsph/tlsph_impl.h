@@ -17,6 +17,18 @@ struct tlsph_bonds {
     uint8_t *broken;   /* [nb] 1 once broken */
     fsi_idx *n_intact; /* [n] intact bonds per particle */
     fsi_idx *n_init;   /* [n] bonds at creation */
+    /* quadratic gradients only (NULL otherwise): the weights gamma_ij of
+     *   F_i = sum_j V0_j (x_j - x_i) (x) gamma_ij,
+     * exact for every displacement field of degree <= 2 (moving least squares with the basis
+     * m = (R, R (x) R) of R = X_j - X_i, weights V0_j W_ij: gamma_ij = W_ij [I 0] M_i^-1 m_ij,
+     * M_i = sum_j V0_j W_ij m_ij m_ij^T). The first-order L_i g_ij is exact for linear fields
+     * only, and at a free surface, where the neighbourhood is one-sided, a bending field's
+     * gradient comes out O(h) too small there: plates too soft in bending (cases/README.md).
+     * The internal force is the derivative of sum_i V0_i Psi(F_i):
+     *   f_i = sum_j V0_i V0_j (P_i gamma_ij - P_j gamma_ji),
+     * so momentum and angular momentum stay exact. */
+    fsi_real *gam;     /* [nb * dim] */
+    fsi_idx *rev;      /* [nb] the bond j -> i of bond i -> j */
 };
 
 /* Stress points (Dyka 1995; Rabczuk, Belytschko & Xiao 2004) in total-Lagrangian form: a second

@@ -14,6 +14,142 @@
 /* L_i = (sum_j V0_j g_ij (x) R_ij)^-1 over intact bonds, for particles with which[i] != 0 (all
  * if which is NULL). A particle whose moment matrix is singular (too few intact bonds, e.g. a
  * fragment) falls back to the isotropic -I / m with m = -tr(M)/dim, or -I if no bond is left. */
+/* The quadratic basis of R/h: (R, R_a R_b for a <= b), NQ entries. */
+#define NQ (D + D * (D + 1) / 2)
+static inline void TL_FN(qbasis)(const fsi_real *R, fsi_real inv_h, fsi_real *m)
+{
+    fsi_real u[D];
+    for (int d = 0; d < D; d++) {
+        u[d] = R[d] * inv_h;
+        m[d] = u[d];
+    }
+    int q = D;
+    for (int a = 0; a < D; a++) {
+        for (int c = a; c < D; c++) {
+            m[q++] = u[a] * u[c];
+        }
+    }
+}
+
+/* Solve M X = E for the first D columns of the identity E (NQ x NQ, Gauss-Jordan with partial
+ * pivoting, M overwritten); X is NQ x D row-major. Returns false when a pivot falls below
+ * 1e-10 of the largest diagonal entry (a neighbourhood too thin for a quadratic fit). */
+static bool TL_FN(qsolve)(fsi_real *M, fsi_real *X)
+{
+    fsi_real E[NQ * D] = {0};
+    fsi_real dmax = 0;
+    for (int r = 0; r < NQ; r++) {
+        dmax = fmax(dmax, fabs(M[r * NQ + r]));
+    }
+    for (int d = 0; d < D; d++) {
+        E[d * D + d] = 1;
+    }
+    for (int c = 0; c < NQ; c++) {
+        int p = c;
+        for (int r = c + 1; r < NQ; r++) {
+            p = fabs(M[r * NQ + c]) > fabs(M[p * NQ + c]) ? r : p;
+        }
+        if (!(fabs(M[p * NQ + c]) > 1e-10 * dmax)) {
+            return false;
+        }
+        if (p != c) {
+            for (int k = 0; k < NQ; k++) {
+                const fsi_real t = M[c * NQ + k];
+                M[c * NQ + k] = M[p * NQ + k];
+                M[p * NQ + k] = t;
+            }
+            for (int k = 0; k < D; k++) {
+                const fsi_real t = E[c * D + k];
+                E[c * D + k] = E[p * D + k];
+                E[p * D + k] = t;
+            }
+        }
+        const fsi_real inv = 1.0 / M[c * NQ + c];
+        for (int r = 0; r < NQ; r++) {
+            if (r == c) {
+                continue;
+            }
+            const fsi_real f = M[r * NQ + c] * inv;
+            if (f == 0) {
+                continue;
+            }
+            for (int k = c; k < NQ; k++) {
+                M[r * NQ + k] -= f * M[c * NQ + k];
+            }
+            for (int k = 0; k < D; k++) {
+                E[r * D + k] -= f * E[c * D + k];
+            }
+        }
+    }
+    for (int r = 0; r < NQ; r++) {
+        const fsi_real inv = 1.0 / M[r * NQ + r];
+        for (int k = 0; k < D; k++) {
+            X[r * D + k] = E[r * D + k] * inv;
+        }
+    }
+    return true;
+}
+
+/* The quadratic basis of bond k of particle i. */
+static inline void TL_FN(qbond)(const struct tlsph_view *w, fsi_idx i, fsi_idx k, fsi_real inv_h,
+                                fsi_real *m)
+{
+    const fsi_idx j = w->b->j[k];
+    fsi_real R[D];
+    for (int d = 0; d < D; d++) {
+        R[d] = w->X[(size_t)j * D + d] - w->X[(size_t)i * D + d];
+    }
+    TL_FN(qbasis)(R, inv_h, m);
+}
+
+/* gamma_ij of particle i over its intact bonds (tlsph_impl.h), or the first-order L_i g_ij
+ * where the quadratic fit is singular (too few bonds left, a thin corner). */
+static void TL_FN(qweights)(struct tlsph_view *w, fsi_idx i)
+{
+    const struct tlsph_bonds *b = w->b;
+    const fsi_real inv_h = 1.0 / w->prm->h;
+    fsi_real M[NQ * NQ] = {0}, C[NQ * D];
+    for (fsi_idx k = b->off[i]; k < b->off[i + 1]; k++) {
+        if (b->broken[k]) {
+            continue;
+        }
+        fsi_real m[NQ];
+        TL_FN(qbond)(w, i, k, inv_h, m);
+        const fsi_real wt = w->vol[b->j[k]] * b->w0[k];
+        for (int r = 0; r < NQ; r++) {
+            for (int c = 0; c < NQ; c++) {
+                M[r * NQ + c] += wt * m[r] * m[c];
+            }
+        }
+    }
+    const bool ok = TL_FN(qsolve)(M, C);
+    const fsi_real *L = w->L + (size_t)i * DD;
+    for (fsi_idx k = b->off[i]; k < b->off[i + 1]; k++) {
+        fsi_real *gam = b->gam + (size_t)k * D;
+        const fsi_real *g = b->g + (size_t)k * D;
+        if (!ok) { /* gamma = L g, as the first-order correction */
+            for (int r = 0; r < D; r++) {
+                fsi_real acc = 0;
+                for (int c = 0; c < D; c++) {
+                    acc += L[r * D + c] * g[c];
+                }
+                gam[r] = acc;
+            }
+            continue;
+        }
+        fsi_real m[NQ];
+        TL_FN(qbond)(w, i, k, inv_h, m);
+        /* d/dX = (1/h) d/du; M^-1 is symmetric, so [I 0] M^-1 m = C^T m */
+        for (int d = 0; d < D; d++) {
+            fsi_real acc = 0;
+            for (int q = 0; q < NQ; q++) {
+                acc += C[q * D + d] * m[q];
+            }
+            gam[d] = b->w0[k] * acc * inv_h;
+        }
+    }
+}
+
 void TL_FN(tlsph_correction)(struct tlsph_view *w, const uint8_t *which)
 {
     const struct tlsph_bonds *b = w->b;
@@ -48,6 +184,13 @@ void TL_FN(tlsph_correction)(struct tlsph_view *w, const uint8_t *which)
         fsi_real m = tr < 0 ? -tr / D : 1.0;
         for (int k = 0; k < DD; k++) {
             L[k] *= -1.0 / m;
+        }
+    }
+    if (b->gam) {
+        for (fsi_idx i = 0; i < w->n; i++) {
+            if (!which || which[i]) {
+                TL_FN(qweights)(w, i);
+            }
         }
     }
 }
@@ -91,7 +234,7 @@ void TL_FN(tlsph_defgrad)(struct tlsph_view *w, struct fsi_tlsph_stats *st)
                 }
                 max_stretch = s > max_stretch ? s : max_stretch;
             }
-            const fsi_real *g = b->g + (size_t)k * D;
+            const fsi_real *g = b->gam ? b->gam + (size_t)k * D : b->g + (size_t)k * D;
             const fsi_real vj = w->vol[j];
             for (int r = 0; r < D; r++) {
                 for (int c = 0; c < D; c++) {
@@ -99,7 +242,11 @@ void TL_FN(tlsph_defgrad)(struct tlsph_view *w, struct fsi_tlsph_stats *st)
                 }
             }
         }
-        fsi_mat_mult(D, A, w->L + (size_t)i * DD, w->F + (size_t)i * DD);
+        if (b->gam) {
+            memcpy(w->F + (size_t)i * DD, A, sizeof A); /* the weights carry the correction */
+        } else {
+            fsi_mat_mult(D, A, w->L + (size_t)i * DD, w->F + (size_t)i * DD);
+        }
     }
     st->n_broken_new = broken_new / 2; /* each pair seen from both sides */
     st->max_stretch = max_stretch;
@@ -166,6 +313,10 @@ void TL_FN(tlsph_stress)(struct tlsph_view *w, struct fsi_tlsph_stats *st)
             }
         }
         fsi_real *B = w->B + (size_t)i * DD;
+        if (w->b->gam) {
+            memcpy(B, P, sizeof(fsi_real) * DD); /* the force pass applies gamma */
+            continue;
+        }
         fsi_mat_mul(D, P, w->L + (size_t)i * DD, B);
         if (w->sp) {
             for (int k = 0; k < DD; k++) {
@@ -205,12 +356,23 @@ fsi_real TL_FN(tlsph_forces)(struct tlsph_view *w)
             const fsi_real *g = b->g + (size_t)k * D;
             const fsi_real *Bj = w->B + (size_t)j * DD;
             const fsi_real vj = w->vol[j];
-            for (int r = 0; r < D; r++) {
-                fsi_real acc = 0;
-                for (int c = 0; c < D; c++) {
-                    acc += (Bi[r * D + c] + Bj[r * D + c]) * g[c];
+            if (b->gam) { /* P_i gamma_ij - P_j gamma_ji */
+                const fsi_real *gi = b->gam + (size_t)k * D, *gj = b->gam + (size_t)b->rev[k] * D;
+                for (int r = 0; r < D; r++) {
+                    fsi_real acc = 0;
+                    for (int c = 0; c < D; c++) {
+                        acc += Bi[r * D + c] * gi[c] - Bj[r * D + c] * gj[c];
+                    }
+                    f[r] += vj * acc;
                 }
-                f[r] += vj * acc;
+            } else {
+                for (int r = 0; r < D; r++) {
+                    fsi_real acc = 0;
+                    for (int c = 0; c < D; c++) {
+                        acc += (Bi[r * D + c] + Bj[r * D + c]) * g[c];
+                    }
+                    f[r] += vj * acc;
+                }
             }
             if (hg <= 0 && !use_av) {
                 continue;
@@ -335,5 +497,6 @@ void TL_FN(tlsph_sp_forces)(struct tlsph_view *w)
     }
 }
 
+#undef NQ
 #undef D
 #undef DD

@@ -11,7 +11,7 @@ beyond its surface layer (a particle between the first and second layers is with
               its momentum over the window (a momentum probe named momentum);
               with --dry the deflection is compared instead with the same TLSPH plate run alone
               under the water's pressure (the check runs it, $FSI_SPHFSI), which separates the
-              coupling's error from the solid's bending error at that resolution
+              coupling's error from the solid's discretisation error at that resolution
 --case gate   dam break through an elastic gate: the free end's peak u_x within --band of the
               experiment's 0.0464 m (--ref numerical: within the published numerical curves'
               0.0390-0.0427 m widened by 10 %), and its time within 15 % of those curves' peak
@@ -75,7 +75,7 @@ if a.case == "plate":
     if a.dry:
         # the same plate alone under the water's pressure rho_f g H on its top row (ramped over
         # 10 ms, damped): the solid discretisation's own static answer, so that the ratio
-        # measures what the coupling adds (load transfer), not TLSPH's bending error
+        # measures what the coupling adds (load transfer), not the solid's own error
         import subprocess
 
         import yaml
@@ -110,7 +110,7 @@ if a.case == "plate":
                  "load)", ratio, abs(ratio - 1) <= a.band, f"1 within {a.band:g}")
         print(f"info: mean deflection coupled / dry {wm / wd:.4f}")
         print(f"info: dry TLSPH plate {wd:.5g} m = {wd / w:.4f} of the analytic (the solid's "
-              f"bending error at {round(t / dp)} particles through the thickness)")
+              f"discretisation error at {round(t / dp)} particles through the thickness)")
         print(f"info: coupled / analytic {wm / w:.4f} (reported; the band is met by the dry ratio)")
     else:
         cl.check("mean mid-span deflection / (q L^4 / 384 D) (second half)", wm / w,

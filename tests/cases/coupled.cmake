@@ -2,7 +2,7 @@
 # Hydrostatic water column on a clamped plate, reduced: fluid dp 0.04, plate 4 particles thick,
 # 0.3 s (1.7 acoustic periods of the column). The plate's compliance (mean deflection per mean
 # load) is compared with the same TLSPH plate run alone under the water's pressure (--dry: TLSPH
-# at 4 layers is too soft in bending, cases/README.md), the fluid force with the column's weight
+# at 4 layers deflects 1.22x the thin-plate value, cases/README.md), the fluid force with the column's weight
 # and momentum change; no fluid particle gets inside the plate.
 fsi_add_case_test(hydrostatic_plate_2d DECK cases/hydrostatic_plate/hydrostatic_plate.yml
   CHECK check_coupled.py LABELS coupled

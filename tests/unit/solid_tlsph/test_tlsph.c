@@ -258,6 +258,34 @@ static const int kernels[2] = {FSI_KERNEL_CUBIC, FSI_KERNEL_WENDLAND_C2};
  * surface and corners included; P is the SVK law at A; the hourglass force vanishes (the
  * accelerations with hourglass 1 and 0 agree); the strain energy is N V0 W(A), the kinetic
  * energy 1/2 N m |u|^2 for a uniform velocity u and the hourglass energy is zero. */
+/* The internal forces m a of body @p b (no external force) sum to zero (1e-12 of sum |f|) and
+ * so does their torque about the origin (1e-10 of sum |x| |f|). */
+static void assert_momentum_free(const struct body *b)
+{
+    const int dim = b->dim;
+    const fsi_real *a = fld(b, FSI_TLSPH_F_ACC), *x = pos(b);
+    const fsi_real *m = fsi_particles_real(b->ps, b->ps->f_m);
+    double mom[3] = {0, 0, 0}, tq[3] = {0, 0, 0}, smom = 0, stq = 0;
+    for (fsi_idx i = 0; i < b->n; i++) {
+        double f[3] = {0, 0, 0}, r[3] = {0, 0, 0};
+        for (int d = 0; d < dim; d++) {
+            f[d] = m[i] * a[(size_t)i * dim + d];
+            r[d] = x[(size_t)i * dim + d];
+            mom[d] += f[d];
+        }
+        tq[0] += r[1] * f[2] - r[2] * f[1];
+        tq[1] += r[2] * f[0] - r[0] * f[2];
+        tq[2] += r[0] * f[1] - r[1] * f[0];
+        smom += vnorm(3, f);
+        stq += vnorm(3, r) * vnorm(3, f);
+    }
+    assert_true(smom > 0);
+    for (int d = 0; d < 3; d++) {
+        assert_true(fabs(mom[d]) < 1e-12 * smom);
+        assert_true(fabs(tq[d]) < 1e-10 * stq);
+    }
+}
+
 static void test_affine(void **state)
 {
     (void)state;
@@ -322,6 +350,74 @@ static void test_affine(void **state)
             }
             body_free(&b[0]);
             body_free(&b[1]);
+        }
+    }
+}
+
+/* ---- 1b. quadratic gradients ------------------------------------------------------------------ */
+
+/* gradient: quadratic. For x = X + u(X) with u quadratic (a bending-like field), F_i equals the
+ * exact I + grad u(X_i) at every particle, surfaces and edges included (the first-order L g is
+ * off by O(h) there: checked too, so the test knows what it measures); the internal forces keep
+ * momentum and angular momentum exact. */
+static void test_quadratic_gradient(void **state)
+{
+    (void)state;
+    uint64_t seed = 77;
+    for (int dim = 2; dim <= 3; dim++) {
+        const int dd = dim * dim;
+        for (int kk = 0; kk < 2; kk++) {
+            fsi_real err[2] = {0, 0};
+            for (int quad = 0; quad < 2; quad++) {
+                struct fsi_tlsph_params p = params(kernels[kk], FSI_MAT_SVK);
+                p.quadratic = quad == 1;
+                struct body b;
+                body_make(&b, &p, dim, 9, 6, 5);
+                const fsi_real *X = fld(&b, FSI_TLSPH_F_REF);
+                fsi_real *x = pos(&b);
+                /* u_0 = -k X0 X1 + c X2^2, u_1 = k X0^2 / 2 + c X0 X2, u_2 = c X0 X1 (k, c in 1/m) */
+                const fsi_real k = 0.3, c = dim == 3 ? 0.2 : 0.0;
+                for (fsi_idx i = 0; i < b.n; i++) {
+                    const fsi_real *Xi = X + (size_t)i * dim;
+                    const fsi_real X2 = dim == 3 ? Xi[2] : 0;
+                    x[(size_t)i * dim + 0] = Xi[0] - k * Xi[0] * Xi[1] + c * X2 * X2;
+                    x[(size_t)i * dim + 1] = Xi[1] + 0.5 * k * Xi[0] * Xi[0] + c * Xi[0] * X2;
+                    if (dim == 3) {
+                        x[(size_t)i * dim + 2] = Xi[2] + c * Xi[0] * Xi[1];
+                    }
+                }
+                assert_int_equal(fsi_tlsph_compute_stress(b.t), FSI_OK);
+                const fsi_real *F = fld(&b, FSI_TLSPH_F_DEFGRAD);
+                for (fsi_idx i = 0; i < b.n; i++) {
+                    const fsi_real *Xi = X + (size_t)i * dim;
+                    const fsi_real X2 = dim == 3 ? Xi[2] : 0;
+                    fsi_real G[9] = {1 - k * Xi[1], -k * Xi[0], 2 * c * X2,
+                                     k * Xi[0] + c * X2, 1, c * Xi[0],
+                                     c * Xi[1], c * Xi[0], 1};
+                    for (int r = 0; r < dim; r++) {
+                        for (int q = 0; q < dim; q++) {
+                            err[quad] = fmax(err[quad], fabs(F[(size_t)i * dd + r * dim + q] -
+                                                             G[r * 3 + q]));
+                        }
+                    }
+                }
+                if (quad) {
+                    /* momentum and angular momentum of the internal forces, perturbed state */
+                    fsi_real *v = vel(&b);
+                    for (fsi_idx i = 0; i < b.n * dim; i++) {
+                        x[i] += 0.03 * DP * urand(&seed);
+                        v[i] = 0;
+                    }
+                    assert_int_equal(fsi_tlsph_compute_stress(b.t), FSI_OK);
+                    assert_int_equal(fsi_tlsph_compute_accel(b.t), FSI_OK);
+                    assert_momentum_free(&b);
+                }
+                body_free(&b);
+            }
+            printf("dim %d kernel %d: max |F - F_exact| linear %.3e, quadratic %.3e\n", dim, kk,
+                   err[0], err[1]);
+            assert_true(err[1] < 1e-10);
+            assert_true(err[0] > 1e-3); /* the first-order gradient misses at the surfaces */
         }
     }
 }
@@ -452,26 +548,7 @@ static void test_conservation(void **state)
                 assert_int_equal(fsi_tlsph_compute_stress(b.t), FSI_OK);
                 assert_int_equal(fsi_tlsph_compute_accel(b.t), FSI_OK);
                 const fsi_real *a = fld(&b, FSI_TLSPH_F_ACC);
-                const fsi_real *m = fsi_particles_real(b.ps, b.ps->f_m);
-                double mom[3] = {0, 0, 0}, tq[3] = {0, 0, 0}, smom = 0, stq = 0;
-                for (fsi_idx i = 0; i < b.n; i++) {
-                    double f[3] = {0, 0, 0}, r[3] = {0, 0, 0};
-                    for (int d = 0; d < dim; d++) {
-                        f[d] = m[i] * a[(size_t)i * dim + d];
-                        r[d] = x[(size_t)i * dim + d];
-                        mom[d] += f[d];
-                    }
-                    tq[0] += r[1] * f[2] - r[2] * f[1];
-                    tq[1] += r[2] * f[0] - r[0] * f[2];
-                    tq[2] += r[0] * f[1] - r[1] * f[0];
-                    smom += vnorm(3, f);
-                    stq += vnorm(3, r) * vnorm(3, f);
-                }
-                assert_true(smom > 0);
-                for (int d = 0; d < 3; d++) {
-                    assert_true(fabs(mom[d]) < 1e-12 * smom);
-                    assert_true(fabs(tq[d]) < 1e-10 * stq);
-                }
+                assert_momentum_free(&b);
                 struct fsi_tlsph_energy e;
                 fsi_tlsph_compute_energy(b.t, &e);
                 assert_true(e.hourglass > 0 && e.strain > 0 && e.kinetic > 0);
@@ -1414,6 +1491,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_affine),
+        cmocka_unit_test(test_quadratic_gradient),
         cmocka_unit_test(test_stress_points),
         cmocka_unit_test(test_interior_equilibrium),
         cmocka_unit_test(test_rigid_rotation),

@@ -1,0 +1,12 @@
+# expect: quadratic gradients cannot be combined with stress points
+dimension: 2
+solver: {end_time: 1.0e-3}
+output: {snapshot_interval: 0}
+bodies:
+  - name: b
+    spacing: 0.01
+    stress_points: true
+    gradient: quadratic
+    material: {model: linear_elastic, density: 1000, young: 1.0e6, poisson: 0.3}
+    geometry:
+      - box: {min: [0, 0], max: [0.1, 0.05]}
