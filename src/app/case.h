@@ -17,7 +17,7 @@
 #define FSI_NAME 64
 
 enum fsi_body_kind { FSI_BODY_TLSPH = 0, FSI_BODY_FLUID = 1, FSI_BODY_WALL = 2, FSI_BODY_UL = 3 };
-enum fsi_integrator { FSI_INT_LEAPFROG = 0, FSI_INT_ARKODE_ERK = 1 };
+enum fsi_integrator { FSI_INT_LEAPFROG = 0, FSI_INT_ARKODE_ERK = 1, FSI_INT_ARKODE_MRI = 2 };
 enum fsi_load_kind { FSI_LOAD_TRACTION = 0, FSI_LOAD_FORCE = 1, FSI_LOAD_BODY = 2 };
 enum fsi_probe_kind {
     FSI_PROBE_POINT = 0, /* particle nearest a point: position/displacement/velocity */

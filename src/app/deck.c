@@ -16,7 +16,7 @@
 #define FSI_NAME_CHARS "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-."
 
 static const char *const kernel_names[] = {"cubic", "wendland_c2"};
-static const char *const integrator_names[] = {"leapfrog", "arkode_erk"};
+static const char *const integrator_names[] = {"leapfrog", "arkode_erk", "arkode_mri"};
 static const char *const load_names[] = {"traction", "force", "body_force"};
 /* in the order of enum fsi_probe_kind */
 static const char *const probe_names[] = {"point",  "energy",   "reaction", "bonds",  "momentum",
@@ -924,8 +924,11 @@ static fsi_err read_coupling(struct fsi_case *c, fsi_params *p, int fluid,
     fsi_coupling_params_default(&cp);
     FSI_CALL(fsi_params_map(p, fsi_params_root(p), "coupling", &cn));
     FSI_CALL(fsi_params_require(p, fsi_params_root(p), "coupling",
-                                c->solver.integrator == FSI_INT_LEAPFROG,
-                                "fluid-structure coupling runs with the leapfrog integrator only"));
+                                c->solver.integrator != FSI_INT_ARKODE_ERK,
+                                "fluid-structure coupling runs with leapfrog or arkode_mri"));
+    if (c->solver.integrator == FSI_INT_ARKODE_MRI) {
+        c->bodies[fluid].wp.resort_every = 0; /* the MRIStep state keeps the particle order */
+    }
     FSI_CALL(fsi_params_enum_opt(p, cn, "method", methods, 1, FSI_COUPLING_WALL, &cp.method));
     FSI_CALL(fsi_params_int_opt(p, cn, "substeps", 0, &cp.substeps));
     FSI_CALL(fsi_params_require(p, cn, "substeps", cp.substeps >= 0 && cp.substeps <= 100000,
@@ -1007,6 +1010,9 @@ static fsi_err build_fluids(struct fsi_case *c, fsi_params *p)
     FSI_CALL(fsi_params_require(p, fsi_params_root(p), "coupling",
                                 !fsi_pnode_child(fsi_params_root(p), "coupling") || nf == 1,
                                 "fluid-structure coupling needs a fluid body"));
+    FSI_CALL(fsi_params_require(p, fsi_pnode_child(fsi_params_root(p), "solver"), "integrator",
+                                c->solver.integrator != FSI_INT_ARKODE_MRI || c->coupling,
+                                "arkode_mri (fluid slow, solids fast) needs a coupling block"));
     return FSI_OK;
 }
 
@@ -1040,7 +1046,7 @@ fsi_err fsi_case_create(const char *deck, int nsets, char *const *sets, struct f
     FSI_CALL_GOTO(fsi_params_require(p, sol, "end_time", c->solver.end_time > 0,
                                      "must be > 0, got %g", c->solver.end_time),
                   e, fail);
-    FSI_CALL_GOTO(fsi_params_enum_opt(p, sol, "integrator", integrator_names, 2, FSI_INT_LEAPFROG,
+    FSI_CALL_GOTO(fsi_params_enum_opt(p, sol, "integrator", integrator_names, 3, FSI_INT_LEAPFROG,
                                       &c->solver.integrator),
                   e, fail);
     FSI_CALL_GOTO(fsi_params_real_opt(p, sol, "cfl", 0.3, &c->solver.cfl), e, fail);

@@ -11,6 +11,7 @@
 #include "app/driver.h"
 
 #include <arkode/arkode_erkstep.h>
+#include <arkode/arkode_mristep.h>
 #include <math.h>
 #include <nvector/nvector_serial.h>
 #include <stdio.h>
@@ -36,7 +37,39 @@ struct run {
     long last_snap;   /* step of the last snapshot written (-1: none) */
     long solid_steps; /* solid (sub)steps taken */
     int substeps;     /* solid substeps in the last fluid step */
+    struct mri *mri;  /* ARKODE MRIStep: the slow forcing of the fast solids (NULL otherwise) */
 };
+
+/* MRIStep's forcing of the fast partition during one inner evolve: r(t) = sum_k F_k tau^k,
+ * tau = (t - tshift) / tscale, over the whole state vector (see run_mri). */
+struct mri {
+    struct run *r;
+    size_t ny;
+    sunrealtype tshift, tscale;
+    N_Vector *forcing;
+    int nforcing; /* 0 outside an inner evolve */
+};
+
+/* Offset of body k's block in the MRIStep state: fluids (x, v, rho), solids (x, v); walls none. */
+static size_t mri_block(const struct fsi_body *b)
+{
+    const size_t nd = (size_t)b->ps->n_owned * b->ps->dim;
+    return b->kind == FSI_BODY_FLUID ? 2 * nd + (size_t)b->ps->n_owned
+           : fsi_body_is_solid(b)    ? 2 * nd
+                                     : 0;
+}
+
+/* sum_k F_k[q] tau^k at time t (the forcing of component q). */
+static sunrealtype mri_force_at(const struct mri *m, size_t q, sunrealtype t)
+{
+    const sunrealtype tau = (t - m->tshift) / m->tscale;
+    sunrealtype s = 0, p = 1;
+    for (int k = 0; k < m->nforcing; k++) {
+        s += N_VGetArrayPointer(m->forcing[k])[q] * p;
+        p *= tau;
+    }
+    return s;
+}
 
 /* --- loads and constraints ------------------------------------------------------------------ */
 
@@ -46,8 +79,9 @@ static fsi_real ramp_at(const struct fsi_load *ld, fsi_real t)
 }
 
 /* fext = gravity + the fluid's coupling force + loads at time t. */
-static void apply_loads(const struct fsi_case *c, struct fsi_body *b, fsi_real t)
+static void apply_loads(const struct run *r, struct fsi_body *b, fsi_real t)
 {
+    const struct fsi_case *c = r->c;
     struct fsi_particles *ps = b->ps;
     const int dim = ps->dim;
     const fsi_idx n = ps->n_owned;
@@ -59,8 +93,18 @@ static void apply_loads(const struct fsi_case *c, struct fsi_body *b, fsi_real t
             f[(size_t)i * dim + d] = m[i] * c->gravity[d];
         }
     }
-    if (c->coupling && b->coupling_id >= 0) {
+    if (c->coupling && b->coupling_id >= 0 && !r->mri) {
         fsi_coupling_add_force(c->coupling, b->coupling_id, f); /* the fluid's, held */
+    }
+    if (r->mri && r->mri->nforcing > 0) { /* MRIStep: the slow partition's forcing, m r_v(t) */
+        size_t off = 0;
+        for (int k = 0; k < c->n_bodies && &c->bodies[k] != b; k++) {
+            off += mri_block(&c->bodies[k]);
+        }
+        const size_t nd = (size_t)n * dim;
+        for (size_t q = 0; q < nd; q++) {
+            f[q] += m[q / dim] * mri_force_at(r->mri, off + nd + q, t);
+        }
     }
     const fsi_real area = dim == 2 ? b->tp.dp : b->tp.dp * b->tp.dp;
     for (int k = 0; k < b->n_loads; k++) {
@@ -185,7 +229,7 @@ static fsi_err compute_forces(struct run *r, fsi_real t, fsi_real dt, int which)
         if (!fsi_body_is_solid(b) || which == FORCES_FLUIDS) {
             continue;
         }
-        apply_loads(c, b, t);
+        apply_loads(r, b, t);
         if (b->kind == FSI_BODY_UL) {
             /* the state (density, stress) advances by the step just taken; none at the start */
             fsi_timer_start(FSI_TIMER_DEFGRAD);
@@ -1017,6 +1061,289 @@ out:
     return e;
 }
 
+/* --- ARKODE MRIStep: the fluid slow, the solids fast ------------------------------------------ */
+
+/* The MRIStep state y: per fluid x, v, rho; per solid x, v (mri_block). The slow right-hand side
+ * is the fluid's rates with the solids as walls where they are (x, v; no wall acceleration), and
+ * for the solids' velocities the fluid's force / m; the fast one is the solids' own forces (and
+ * nothing for the fluid). The inner stepper integrates the fast partition plus MRIStep's
+ * polynomial forcing: the solids by leapfrog substeps of their stable step with m r_v(t) added to
+ * fext (apply_loads), the fluid's components by the exact integral of their forcing. */
+static void mri_state(struct fsi_case *c, sunrealtype *y, bool to_particles)
+{
+    size_t off = 0;
+    for (int k = 0; k < c->n_bodies; k++) {
+        struct fsi_body *b = &c->bodies[k];
+        if (!mri_block(b)) {
+            continue;
+        }
+        struct fsi_particles *ps = b->ps;
+        const size_t nd = (size_t)ps->n_owned * ps->dim, n = (size_t)ps->n_owned;
+        fsi_real *f[3] = {fsi_particles_real(ps, ps->f_x), fsi_particles_real(ps, ps->f_v),
+                          b->kind == FSI_BODY_FLUID
+                              ? fsi_particles_real(ps, fsi_particles_find(ps, FSI_WCSPH_F_RHO))
+                              : NULL};
+        const size_t len[3] = {nd, nd, b->kind == FSI_BODY_FLUID ? n : 0};
+        for (int q = 0; q < 3; q++) {
+            if (len[q] == 0) {
+                continue;
+            }
+            if (to_particles) {
+                memcpy(f[q], y + off, len[q] * sizeof(fsi_real));
+            } else {
+                memcpy(y + off, f[q], len[q] * sizeof(fsi_real));
+            }
+            off += len[q];
+        }
+    }
+}
+
+static int mri_slow(sunrealtype t, N_Vector y, N_Vector ydot, void *user)
+{
+    struct run *r = user;
+    struct fsi_case *c = r->c;
+    mri_state(c, N_VGetArrayPointer(y), true);
+    fsi_coupling_sync(c->coupling, 0, 1); /* the solids as they are, at rest in acceleration */
+    if (compute_forces(r, t, 0, FORCES_FLUIDS) != FSI_OK) {
+        return -1;
+    }
+    coupling_gather(c);
+    sunrealtype *yd = N_VGetArrayPointer(ydot);
+    size_t off = 0;
+    for (int k = 0; k < c->n_bodies; k++) {
+        struct fsi_body *b = &c->bodies[k];
+        if (!mri_block(b)) {
+            continue;
+        }
+        struct fsi_particles *ps = b->ps;
+        const int dim = ps->dim;
+        const size_t nd = (size_t)ps->n_owned * dim, n = (size_t)ps->n_owned;
+        if (b->kind == FSI_BODY_FLUID) {
+            memcpy(yd + off, fsi_particles_real(ps, ps->f_v), nd * sizeof(fsi_real));
+            memcpy(yd + off + nd, fsi_particles_real(ps, fsi_particles_find(ps, FSI_WCSPH_F_ACC)),
+                   nd * sizeof(fsi_real));
+            memcpy(yd + off + 2 * nd,
+                   fsi_particles_real(ps, fsi_particles_find(ps, FSI_WCSPH_F_DRHO)),
+                   n * sizeof(fsi_real));
+            off += 2 * nd + n;
+            continue;
+        }
+        memset(yd + off, 0, nd * sizeof(fsi_real)); /* x' belongs to the fast partition */
+        memset(yd + off + nd, 0, nd * sizeof(fsi_real));
+        if (b->coupling_id >= 0) { /* the fluid's force (no acoustic response: MRI is not lagged) */
+            const fsi_real *m = fsi_particles_real(ps, ps->f_m);
+            fsi_idx first, nm;
+            fsi_coupling_mirrors(c->coupling, b->coupling_id, &first, &nm);
+            struct fsi_particles *ws = c->bodies[c->fluid_body].wall >= 0
+                                           ? c->bodies[c->bodies[c->fluid_body].wall].ps
+                                           : c->coupling_walls;
+            const fsi_real *fw = fsi_particles_real(ws, fsi_particles_find(ws, FSI_WCSPH_F_WALL_FORCE));
+            for (size_t q = 0; q < nd; q++) {
+                yd[off + nd + q] = fw[(size_t)first * dim + q] / m[q / dim];
+            }
+        }
+        off += 2 * nd;
+    }
+    return 0;
+}
+
+static int mri_evolve(MRIStepInnerStepper stepper, sunrealtype t0, sunrealtype tout, N_Vector y)
+{
+    void *content = NULL;
+    if (MRIStepInnerStepper_GetContent(stepper, &content) != ARK_SUCCESS) {
+        return -1;
+    }
+    struct mri *m = content;
+    struct run *r = m->r;
+    struct fsi_case *c = r->c;
+    if (MRIStepInnerStepper_GetForcingData(stepper, &m->tshift, &m->tscale, &m->forcing,
+                                           &m->nforcing) != ARK_SUCCESS) {
+        return -1;
+    }
+    sunrealtype *yp = N_VGetArrayPointer(y);
+    /* the fluid's components: y += integral of the forcing over [t0, tout] */
+    size_t off = 0;
+    const sunrealtype u0 = (t0 - m->tshift) / m->tscale, u1 = (tout - m->tshift) / m->tscale;
+    for (int k = 0; k < c->n_bodies; k++) {
+        const struct fsi_body *b = &c->bodies[k];
+        const size_t len = mri_block(b);
+        if (b->kind == FSI_BODY_FLUID) {
+            sunrealtype p0 = u0, p1 = u1;
+            for (int j = 0; j < m->nforcing; j++) {
+                const sunrealtype w = m->tscale * (p1 - p0) / (j + 1);
+                const sunrealtype *F = N_VGetArrayPointer(m->forcing[j]);
+                for (size_t q = 0; q < len; q++) {
+                    yp[off + q] += w * F[off + q];
+                }
+                p0 *= u0;
+                p1 *= u1;
+            }
+        }
+        off += len;
+    }
+    /* the solids: leapfrog substeps with the forcing in fext */
+    mri_state(c, yp, true);
+    fsi_real ds, df;
+    fsi_case_stable_dt_parts(c, &ds, &df);
+    const sunrealtype span = tout - t0;
+    const long ns = span > 0 ? (long)ceil(span / ds * (1 - 1e-12)) : 0;
+    if (ns > 0) {
+        const fsi_real h = span / (fsi_real)ns;
+        if (compute_forces(r, t0, 0, FORCES_SOLIDS) != FSI_OK) {
+            m->nforcing = 0;
+            return -1;
+        }
+        for (long s = 0; s < ns; s++) {
+            if (solid_step(r, t0 + s * h, h) != FSI_OK) {
+                m->nforcing = 0;
+                return -1;
+            }
+        }
+        r->substeps = (int)ns;
+    }
+    m->nforcing = 0;
+    /* the solids' new state into y (the fluid's blocks are already there) */
+    off = 0;
+    for (int k = 0; k < c->n_bodies; k++) {
+        struct fsi_body *b = &c->bodies[k];
+        const size_t len = mri_block(b);
+        if (fsi_body_is_solid(b)) {
+            struct fsi_particles *ps = b->ps;
+            const size_t nd = (size_t)ps->n_owned * ps->dim;
+            memcpy(yp + off, fsi_particles_real(ps, ps->f_x), nd * sizeof(fsi_real));
+            memcpy(yp + off + nd, fsi_particles_real(ps, ps->f_v), nd * sizeof(fsi_real));
+        }
+        off += len;
+    }
+    return 0;
+}
+
+/* The fast partition's right-hand side (solids x' = v, v' = own forces / m; fluid 0). */
+static int mri_fast_rhs(MRIStepInnerStepper stepper, sunrealtype t, N_Vector y, N_Vector f,
+                        int mode)
+{
+    (void)mode;
+    void *content = NULL;
+    if (MRIStepInnerStepper_GetContent(stepper, &content) != ARK_SUCCESS) {
+        return -1;
+    }
+    struct mri *m = content;
+    struct run *r = m->r;
+    struct fsi_case *c = r->c;
+    mri_state(c, N_VGetArrayPointer(y), true);
+    if (compute_forces(r, t, 0, FORCES_SOLIDS) != FSI_OK) {
+        return -1;
+    }
+    sunrealtype *fp = N_VGetArrayPointer(f);
+    size_t off = 0;
+    for (int k = 0; k < c->n_bodies; k++) {
+        struct fsi_body *b = &c->bodies[k];
+        const size_t len = mri_block(b);
+        memset(fp + off, 0, len * sizeof(fsi_real));
+        if (fsi_body_is_solid(b)) {
+            struct fsi_particles *ps = b->ps;
+            const size_t nd = (size_t)ps->n_owned * ps->dim;
+            memcpy(fp + off, fsi_particles_real(ps, ps->f_v), nd * sizeof(fsi_real));
+            memcpy(fp + off + nd, fsi_particles_real(ps, fsi_particles_find(ps, FSI_TLSPH_F_ACC)),
+                   nd * sizeof(fsi_real));
+        }
+        off += len;
+    }
+    return 0;
+}
+
+static int mri_reset(MRIStepInnerStepper stepper, sunrealtype tR, N_Vector yR)
+{
+    (void)stepper;
+    (void)tR;
+    (void)yR;
+    return 0; /* the inner stepper keeps no state of its own */
+}
+
+/* Fixed slow steps of the fluid's stable step (MRI-GARK ERK33a, third order); the solids
+ * sub-stepped inside each slow stage by mri_evolve. */
+static fsi_err run_mri(struct run *r, long max_steps, struct progress *pg)
+{
+    struct fsi_case *c = r->c;
+    size_t ny = 0;
+    for (int k = 0; k < c->n_bodies; k++) {
+        ny += mri_block(&c->bodies[k]);
+    }
+    SUNContext ctx = NULL;
+    FSI_CHECK(SUNContext_Create(&(MPI_Comm){MPI_COMM_WORLD}, &ctx) == 0, FSI_ERR_SUNDIALS,
+              "SUNContext_Create failed");
+    fsi_err e = FSI_OK;
+    void *mem = NULL;
+    MRIStepInnerStepper inner = NULL;
+    struct mri m = {.r = r, .ny = ny};
+    N_Vector y = N_VNew_Serial((sunindextype)ny, ctx);
+    FSI_CHECK_GOTO(y, e, FSI_ERR_SUNDIALS, out, "cannot allocate the MRIStep state");
+    mri_state(c, N_VGetArrayPointer(y), false);
+    FSI_CHECK_GOTO(MRIStepInnerStepper_Create(ctx, &inner) == ARK_SUCCESS &&
+                       MRIStepInnerStepper_SetContent(inner, &m) == ARK_SUCCESS &&
+                       MRIStepInnerStepper_SetEvolveFn(inner, mri_evolve) == ARK_SUCCESS &&
+                       MRIStepInnerStepper_SetFullRhsFn(inner, mri_fast_rhs) == ARK_SUCCESS &&
+                       MRIStepInnerStepper_SetResetFn(inner, mri_reset) == ARK_SUCCESS,
+                   e, FSI_ERR_SUNDIALS, out, "cannot create the MRIStep inner stepper");
+    r->mri = &m;
+    mem = MRIStepCreate(mri_slow, NULL, 0.0, y, inner, ctx);
+    FSI_CHECK_GOTO(mem, e, FSI_ERR_SUNDIALS, out, "MRIStepCreate failed");
+    FSI_CHECK_GOTO(MRIStepSetUserData(mem, r) == ARK_SUCCESS &&
+                       MRIStepSetMaxNumSteps(mem, -1) == ARK_SUCCESS &&
+                       MRIStepSetStopTime(mem, c->solver.end_time) == ARK_SUCCESS,
+                   e, FSI_ERR_SUNDIALS, out, "MRIStep configuration failed");
+    fsi_real next_probe = c->output.probe_interval, next_snap = c->output.snapshot_interval;
+    sunrealtype tret = 0;
+    fsi_real dt = 0;
+    while (r->t < c->solver.end_time * (1 - 1e-12) && (max_steps <= 0 || r->step < max_steps)) {
+        fsi_real ds, df;
+        fsi_case_stable_dt_parts(c, &ds, &df);
+        dt = fmin(df, c->solver.end_time - r->t);
+        FSI_CHECK_GOTO(MRIStepSetFixedStep(mem, dt) == ARK_SUCCESS, e, FSI_ERR_SUNDIALS, out,
+                       "MRIStepSetFixedStep failed");
+        fsi_timer_start(FSI_TIMER_INTEGRATE);
+        int flag = MRIStepEvolve(mem, c->solver.end_time, y, &tret, ARK_ONE_STEP);
+        fsi_timer_stop(FSI_TIMER_INTEGRATE);
+        if (flag < 0) {
+            FSI_CALL_GOTO(guard_finite(r), e, out);
+            FSI_CHECK_GOTO(0, e, FSI_ERR_SUNDIALS, out,
+                           "MRIStepEvolve failed with flag %d at t = %.6e s", flag, tret);
+        }
+        r->t = tret;
+        r->step++;
+        mri_state(c, N_VGetArrayPointer(y), true); /* probes read the particles */
+        FSI_CALL_GOTO(guard_finite(r), e, out);
+        if (r->outdir &&
+            (r->t >= next_probe * (1 - 1e-9) || r->t >= c->solver.end_time * (1 - 1e-12))) {
+            FSI_CALL_GOTO(write_probes(r), e, out);
+            while (next_probe <= r->t * (1 + 1e-12)) {
+                next_probe += c->output.probe_interval > 0 ? c->output.probe_interval : dt;
+            }
+        }
+        if (r->outdir && r->snap && r->t >= next_snap * (1 - 1e-9)) {
+            FSI_CALL_GOTO(write_snapshot(r), e, out);
+            while (next_snap <= r->t * (1 + 1e-12)) {
+                next_snap += c->output.snapshot_interval;
+            }
+        }
+        progress_line(pg, r, dt, false);
+    }
+    progress_line(pg, r, dt, true);
+out:
+    r->mri = NULL;
+    if (mem) {
+        MRIStepFree(&mem);
+    }
+    if (inner) {
+        MRIStepInnerStepper_Free(&inner);
+    }
+    if (y) {
+        N_VDestroy(y);
+    }
+    SUNContext_Free(&ctx);
+    return e;
+}
+
 fsi_err fsi_run(struct fsi_case *c, const char *outdir, long max_steps, bool quiet,
                 struct fsi_run_stats *st)
 {
@@ -1045,6 +1372,8 @@ fsi_err fsi_run(struct fsi_case *c, const char *outdir, long max_steps, bool qui
     pg.t0 = pg.last = fsi_wtime();
     if (c->solver.integrator == FSI_INT_ARKODE_ERK) {
         FSI_CALL_GOTO(run_arkode(&r, max_steps, &pg), e, out);
+    } else if (c->solver.integrator == FSI_INT_ARKODE_MRI) {
+        FSI_CALL_GOTO(run_mri(&r, max_steps, &pg), e, out);
     } else {
         e = run_leapfrog(&r, max_steps, &pg);
         if (e == FSI_ERR_NUMERIC && outdir) {

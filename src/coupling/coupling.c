@@ -161,6 +161,9 @@ void fsi_coupling_begin(fsi_coupling *cp)
     for (int k = 0; k < cp->n_solids; k++) {
         struct solid *s = &cp->solids[k];
         const size_t nd = (size_t)s->n * s->ps->dim;
+        if (nd == 0) {
+            continue;
+        }
         memcpy(s->x0, fsi_particles_real(s->ps, s->ps->f_x), nd * sizeof(fsi_real));
         memcpy(s->v0, fsi_particles_real(s->ps, s->ps->f_v), nd * sizeof(fsi_real));
     }
@@ -177,6 +180,9 @@ void fsi_coupling_sync(fsi_coupling *cp, fsi_real dt, fsi_real frac)
         const size_t nd = (size_t)s->n * dim, o = (size_t)s->first * dim;
         const fsi_real *x = fsi_particles_real(s->ps, s->ps->f_x);
         const fsi_real *v = fsi_particles_real(s->ps, s->ps->f_v);
+        if (nd == 0) {
+            continue;
+        }
         if (!(dt > 0)) { /* no step yet: the current state, at rest */
             memcpy(xw + o, x, nd * sizeof(fsi_real));
             memcpy(vw + o, v, nd * sizeof(fsi_real));
@@ -209,6 +215,9 @@ void fsi_coupling_gather(fsi_coupling *cp, const fsi_real *xf, const struct fsi_
     for (int k = 0; k < cp->n_solids; k++) {
         struct solid *s = &cp->solids[k];
         const size_t nd = (size_t)s->n * dim, o = (size_t)s->first * dim;
+        if (nd == 0) {
+            continue;
+        }
         memcpy(s->force, fwall + o, nd * sizeof(fsi_real));
         memcpy(s->vbar, vw + o, nd * sizeof(fsi_real));
         const fsi_real amax = 2.0 * (dim == 2 ? s->dp : s->dp * s->dp), z = zfac;

@@ -21,7 +21,8 @@ beyond its surface layer (a particle between the first and second layers is with
               within 0.217-0.260 s widened by 15 %
 --case column3d  3D column onto a flexible plate (no reference): the invariants above, and the
               surge bends the plate's top downstream by more than half a spacing
-usage: check_coupled.py OUT --case plate|gate|obstacle|column3d [--band 0.05] [--min-gap 0.75] [--dry]
+--case invariants  only the checks common to every case (a short run)
+usage: check_coupled.py OUT --case plate|gate|obstacle|column3d|invariants [--band 0.05] [--min-gap 0.75] [--dry]
        [--ref experiment|numerical]"""
 import argparse
 import os
@@ -33,7 +34,8 @@ import caselib as cl
 
 ap = argparse.ArgumentParser()
 ap.add_argument("out")
-ap.add_argument("--case", choices=["plate", "gate", "obstacle", "column3d"], required=True)
+ap.add_argument("--case", choices=["plate", "gate", "obstacle", "column3d", "invariants"],
+                required=True)
 ap.add_argument("--band", type=float, default=0.05)
 ap.add_argument("--min-gap", type=float, default=0.75)
 ap.add_argument("--dry", action="store_true")
@@ -57,7 +59,9 @@ cl.check("fluid mass drift", (m.max() - m.min()) / m[0], (m.max() - m.min()) / m
 print(f"info: solid substeps per fluid step {int(cp['substeps'][1:].min())} .. "
       f"{int(cp['substeps'][1:].max())}")
 
-if a.case == "plate":
+if a.case == "invariants":
+    pass  # the gap and the mass above only
+elif a.case == "plate":
     mat = so["material"]
     E, nu, rho_s = mat["young"], mat["poisson"], mat["density"]
     box = so["geometry"][0]["box"]

@@ -3,14 +3,23 @@
 # 0.3 s (1.7 acoustic periods of the column). The plate's compliance (mean deflection per mean
 # load) is compared with the same TLSPH plate run alone under the water's pressure (--dry: TLSPH
 # at 4 layers deflects 1.22x the thin-plate value, cases/README.md), the fluid force with the column's weight
-# and momentum change; no fluid particle gets inside the plate.
+# and momentum change; no fluid particle gets inside the plate. Slow (27 s in Release, 260 s under
+# the sanitizers: 620 plate substeps per fluid step); its first 0.02 s run in every pass
+# (hydrostatic_plate_2d_short, invariants only).
 fsi_add_case_test(hydrostatic_plate_2d DECK cases/hydrostatic_plate/hydrostatic_plate.yml
-  CHECK check_coupled.py LABELS coupled
+  CHECK check_coupled.py LABELS "coupled;slow"
   SET bodies.0.spacing=0.04 bodies.1.spacing=0.04 "bodies.1.geometry.0.box.min=[-0.12,0]"
       "bodies.1.geometry.0.box.max=[1.12,2.2]" bodies.2.spacing=0.0125
       "bodies.2.geometry.0.box.min=[-0.05,-0.05]" "bodies.2.geometry.0.box.max=[1.05,0]"
       solver.end_time=0.3 output.snapshot_interval=0
   ARGS --case plate --dry)
+fsi_add_case_test(hydrostatic_plate_2d_short DECK cases/hydrostatic_plate/hydrostatic_plate.yml
+  CHECK check_coupled.py LABELS coupled
+  SET bodies.0.spacing=0.04 bodies.1.spacing=0.04 "bodies.1.geometry.0.box.min=[-0.12,0]"
+      "bodies.1.geometry.0.box.max=[1.12,2.2]" bodies.2.spacing=0.0125
+      "bodies.2.geometry.0.box.min=[-0.05,-0.05]" "bodies.2.geometry.0.box.max=[1.05,0]"
+      solver.end_time=0.02 output.snapshot_interval=0
+  ARGS --case invariants)
 # Dam break through an elastic gate, reduced: fluid dp 2.5 mm (the gate keeps 4 particles through
 # its thickness), to 0.2 s (past the peak): peak u_x and its time against the published numerical
 # curves (Khayyer 2018, Yang 2012, Ng 2020: 0.0390-0.0427 m at 0.115-0.120 s, each widened by
@@ -43,3 +52,18 @@ fsi_add_case_test(column_plate_3d DECK cases/column_plate_3d/column_plate_3d.yml
   CHECK check_coupled.py LABELS "coupled;slow"
   SET solver.end_time=0.35 output.snapshot_interval=0
   ARGS --case column3d)
+# The second multirate path, ARKODE MRIStep (fluid slow, gate fast; docs/coupling.md), on the
+# reduced gate: the same bands as elastic_gate_2d (slow: 3x the own substepping's cost), and a
+# short run of it in every pass (sanitizers included) for the invariants only.
+fsi_add_case_test(elastic_gate_2d_mri DECK cases/elastic_gate/elastic_gate.yml
+  CHECK check_coupled.py LABELS "coupled;slow"
+  SET bodies.0.spacing=0.0025 bodies.1.spacing=0.0025 "bodies.1.geometry.0.box.min=[-0.0075,-0.0075]"
+      "bodies.1.geometry.0.box.max=[0.5075,0.2]" solver.end_time=0.2 output.snapshot_interval=0
+      solver.integrator=arkode_mri
+  ARGS --case gate --ref numerical)
+fsi_add_case_test(elastic_gate_2d_mri_short DECK cases/elastic_gate/elastic_gate.yml
+  CHECK check_coupled.py LABELS coupled
+  SET bodies.0.spacing=0.0025 bodies.1.spacing=0.0025 "bodies.1.geometry.0.box.min=[-0.0075,-0.0075]"
+      "bodies.1.geometry.0.box.max=[0.5075,0.2]" solver.end_time=0.01 output.snapshot_interval=0
+      output.probe_interval=0.0005 solver.integrator=arkode_mri
+  ARGS --case invariants)
