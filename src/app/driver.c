@@ -737,6 +737,28 @@ static fsi_err dt_collapse(struct run *r, fsi_real dt, fsi_real dt0)
               dt, dt / dt0, sqrt(fmax(amax, 0)));
 }
 
+/* Probes and snapshots due at r->t (the last step dt long), and the next times they are due. */
+static fsi_err step_output(struct run *r, fsi_real *next_probe, fsi_real *next_snap, fsi_real dt)
+{
+    const struct fsi_case *c = r->c;
+    fsi_timer_start(FSI_TIMER_OUTPUT);
+    if (r->outdir &&
+        (r->t >= *next_probe * (1 - 1e-9) || r->t >= c->solver.end_time * (1 - 1e-12))) {
+        FSI_CALL(write_probes(r));
+        while (*next_probe <= r->t * (1 + 1e-12)) {
+            *next_probe += c->output.probe_interval > 0 ? c->output.probe_interval : dt;
+        }
+    }
+    if (r->outdir && r->snap && r->t >= *next_snap * (1 - 1e-9)) {
+        FSI_CALL(write_snapshot(r));
+        while (*next_snap <= r->t * (1 + 1e-12)) {
+            *next_snap += c->output.snapshot_interval;
+        }
+    }
+    fsi_timer_stop(FSI_TIMER_OUTPUT);
+    return FSI_OK;
+}
+
 /* --- leapfrog --------------------------------------------------------------------------------- */
 
 /* Half kick of every solid, v += h/2 a, then the constrained velocities at time @p t_after;
@@ -887,20 +909,7 @@ static fsi_err run_leapfrog(struct run *r, long max_steps, struct progress *pg)
             (void)e2;
             return e;
         }
-        fsi_timer_start(FSI_TIMER_OUTPUT);
-        if (r->outdir && (r->t >= next_probe * (1 - 1e-9) || r->t >= T * (1 - 1e-12))) {
-            FSI_CALL(write_probes(r));
-            while (next_probe <= r->t * (1 + 1e-12)) {
-                next_probe += c->output.probe_interval > 0 ? c->output.probe_interval : dt;
-            }
-        }
-        if (r->outdir && r->snap && r->t >= next_snap * (1 - 1e-9)) {
-            FSI_CALL(write_snapshot(r));
-            while (next_snap <= r->t * (1 + 1e-12)) {
-                next_snap += c->output.snapshot_interval;
-            }
-        }
-        fsi_timer_stop(FSI_TIMER_OUTPUT);
+        FSI_CALL(step_output(r, &next_probe, &next_snap, dt));
         progress_line(pg, r, dt, false);
     }
     progress_line(pg, r, dt, true);
@@ -1031,19 +1040,7 @@ static fsi_err run_arkode(struct run *r, long max_steps, struct progress *pg)
             c->bodies[k].ext_work += hlast * ext_power(&c->bodies[k]);
         }
         FSI_CALL_GOTO(guard_finite(r), e, out);
-        if (r->outdir &&
-            (r->t >= next_probe * (1 - 1e-9) || r->t >= c->solver.end_time * (1 - 1e-12))) {
-            FSI_CALL_GOTO(write_probes(r), e, out);
-            while (next_probe <= r->t * (1 + 1e-12)) {
-                next_probe += c->output.probe_interval > 0 ? c->output.probe_interval : hlast;
-            }
-        }
-        if (r->outdir && r->snap && r->t >= next_snap * (1 - 1e-9)) {
-            FSI_CALL_GOTO(write_snapshot(r), e, out);
-            while (next_snap <= r->t * (1 + 1e-12)) {
-                next_snap += c->output.snapshot_interval;
-            }
-        }
+        FSI_CALL_GOTO(step_output(r, &next_probe, &next_snap, hlast), e, out);
         progress_line(pg, r, hlast, false);
     }
     progress_line(pg, r, 0, true);
@@ -1313,19 +1310,7 @@ static fsi_err run_mri(struct run *r, long max_steps, struct progress *pg)
         r->step++;
         mri_state(c, N_VGetArrayPointer(y), true); /* probes read the particles */
         FSI_CALL_GOTO(guard_finite(r), e, out);
-        if (r->outdir &&
-            (r->t >= next_probe * (1 - 1e-9) || r->t >= c->solver.end_time * (1 - 1e-12))) {
-            FSI_CALL_GOTO(write_probes(r), e, out);
-            while (next_probe <= r->t * (1 + 1e-12)) {
-                next_probe += c->output.probe_interval > 0 ? c->output.probe_interval : dt;
-            }
-        }
-        if (r->outdir && r->snap && r->t >= next_snap * (1 - 1e-9)) {
-            FSI_CALL_GOTO(write_snapshot(r), e, out);
-            while (next_snap <= r->t * (1 + 1e-12)) {
-                next_snap += c->output.snapshot_interval;
-            }
-        }
+        FSI_CALL_GOTO(step_output(r, &next_probe, &next_snap, dt), e, out);
         progress_line(pg, r, dt, false);
     }
     progress_line(pg, r, dt, true);
