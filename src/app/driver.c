@@ -423,8 +423,9 @@ static int probe_values(const struct run *r, const struct fsi_probe *pr, fsi_rea
             val[n++] = cs->force[d];
         }
         val[n++] = (fsi_real)cs->n_loaded;
-        val[n++] = isfinite(cs->min_gap) ? cs->min_gap : -1;
-        val[n++] = isfinite(cs->min_gap_interior) ? cs->min_gap_interior : -1;
+        /* every step since the previous row (write_probes restarts the window) */
+        val[n++] = isfinite(cs->window_gap) ? cs->window_gap : -1;
+        val[n++] = isfinite(cs->window_gap_interior) ? cs->window_gap_interior : -1;
         val[n++] = r->substeps;
         return n;
     }
@@ -612,6 +613,9 @@ static fsi_err write_probes(struct run *r)
         fsi_real val[16];
         probe_values(r, &r->c->probes[k], val);
         FSI_CALL(fsi_probe_file_row(r->probes[k], r->t, val));
+    }
+    if (r->c->coupling) {
+        fsi_coupling_reset_window(r->c->coupling);
     }
     return FSI_OK;
 }

@@ -72,6 +72,7 @@ fsi_err fsi_coupling_create(const struct fsi_coupling_params *prm, struct fsi_pa
     cp->rho0_f = rho0_fluid;
     cp->c0_f = c0_fluid;
     cp->stats.min_gap = cp->stats.min_gap_interior = INFINITY;
+    fsi_coupling_reset_window(cp);
     *out = cp;
     return FSI_OK;
 }
@@ -108,7 +109,7 @@ fsi_err fsi_coupling_add_solid(fsi_coupling *cp, struct fsi_particles *solid, fs
               "the solid set has no '%s' field", SOLID_ACC);
     const int dim = solid->dim;
     const fsi_idx n = solid->n_owned;
-    struct solid *s = &cp->solids[cp->n_solids];
+    struct solid *s = &cp->solids[cp->n_solids++]; /* counted at once: destroy frees it */
     memset(s, 0, sizeof(*s));
     s->ps = solid;
     s->n = n;
@@ -120,9 +121,7 @@ fsi_err fsi_coupling_add_solid(fsi_coupling *cp, struct fsi_particles *solid, fs
     s->vbar = fsi_malloc("coupling force", (size_t)n * dim, sizeof(fsi_real));
     FSI_CHECK(n == 0 || (s->x0 && s->v0 && s->force && s->zn && s->vbar), FSI_ERR_MEM,
               "cannot allocate the coupling state of %lld particles", (long long)n);
-    if (n > 0) { /* fsi_malloc zero-fills: no force and no response before the first gather */
-        memset(s->force, 0, (size_t)n * dim * sizeof(fsi_real));
-    }
+    /* fsi_malloc zero-fills: no force and no acoustic response before the first gather */
     struct fsi_particles *w = cp->walls;
     FSI_CALL(fsi_particles_add(w, n, &s->first));
     const fsi_real *ms = fsi_particles_real(solid, solid->f_m);
@@ -139,7 +138,7 @@ fsi_err fsi_coupling_add_solid(fsi_coupling *cp, struct fsi_particles *solid, fs
         gw[s->first + i] = g0 + gs[i];
     }
     /* interior flags of the mirrors, over every solid's range */
-    const fsi_idx lo = cp->n_solids ? cp->solids[0].first : s->first;
+    const fsi_idx lo = cp->solids[0].first;
     const fsi_idx len = s->first + n - lo;
     uint8_t *fl = fsi_realloc("coupling", cp->interior, (size_t)len + 1, 1);
     FSI_CHECK(fl, FSI_ERR_MEM, "cannot allocate the coupling flags");
@@ -150,7 +149,7 @@ fsi_err fsi_coupling_add_solid(fsi_coupling *cp, struct fsi_particles *solid, fs
     for (fsi_idx i = 0; i < n; i++) {
         fl[s->first - lo + i] = !(bnd && bnd[i]);
     }
-    *id = cp->n_solids++;
+    *id = cp->n_solids - 1;
     fsi_coupling_begin(cp);
     fsi_coupling_sync(cp, 0, 1);
     return FSI_OK;
@@ -267,6 +266,13 @@ void fsi_coupling_gather(fsi_coupling *cp, const fsi_real *xf, const struct fsi_
     }
     st->min_gap = sqrt(d2min) / dpmin;
     st->min_gap_interior = sqrt(d2int) / dpmin;
+    st->window_gap = fmin(st->window_gap, st->min_gap);
+    st->window_gap_interior = fmin(st->window_gap_interior, st->min_gap_interior);
+}
+
+void fsi_coupling_reset_window(fsi_coupling *cp)
+{
+    cp->stats.window_gap = cp->stats.window_gap_interior = INFINITY;
 }
 
 void fsi_coupling_add_force(const fsi_coupling *cp, int id, fsi_real *fext)

@@ -49,6 +49,9 @@ struct fsi_coupling_stats {
                                 * is not flagged "boundary"): below about 1, a fluid particle
                                 * is inside the body beyond its surface layer */
     fsi_idx n_loaded;      /* solid particles with a non-zero fluid force */
+    /* the smallest min_gap and min_gap_interior over every gather since the last
+     * fsi_coupling_reset_window (so that a probe row covers every step since the previous row) */
+    fsi_real window_gap, window_gap_interior;
 };
 
 typedef struct fsi_coupling fsi_coupling; /* opaque */
@@ -84,6 +87,8 @@ void fsi_coupling_sync(fsi_coupling *cp, fsi_real dt, fsi_real frac);
  *  next gather) and fill the statistics; the gap is measured over the fluid-wall list @p fw (the
  *  fluid model's, fsi_wcsph_get_nlist) with the fluid positions @p xf (NULL @p fw: no gap). */
 void fsi_coupling_gather(fsi_coupling *cp, const fsi_real *xf, const struct fsi_nlist *fw);
+/** Restart the window of window_gap and window_gap_interior. */
+void fsi_coupling_reset_window(fsi_coupling *cp);
 /** Add the coupling force of solid @p id at its current velocities to its external force array
  *  @p fext (dim per particle): the force of the last gather, plus the fluid's acoustic response
  *  to the solid's velocity change since then,
