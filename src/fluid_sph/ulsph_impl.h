@@ -26,7 +26,6 @@ struct ulsph_view {
     fsi_real p0;    /* initial pressure -tr(S0)/3 [Pa] */
     fsi_real w_dp;  /* W(dp), artificial stress normalisation */
     const fsi_real *q; /* [n] particle quadrature fraction (NULL: 1) */
-    fsi_real vmax2; /* out: largest |v|^2 */
 };
 
 /* R = sum_k r_k q_k q_k^T over the principal stresses sigma_k > 0 of the symmetric in-plane

@@ -97,17 +97,11 @@ void UL_FN(ulsph_stress)(struct ulsph_view *w, fsi_real dt, struct fsi_ulsph_sta
     const struct fsi_ulsph_params *prm = w->prm;
     const fsi_real G = prm->mat.mu, K = prm->mat.bulk, rho0 = prm->mat.prm.rho0;
     const bool corrected = prm->stab == FSI_UL_CORRECTED_GRADIENT;
-    fsi_real vmax2 = 0;
     for (fsi_idx i = 0; i < w->n; i++) {
         const fsi_real *B = w->B + (size_t)i * DD;
         fsi_real *L = w->L + (size_t)i * DD, drho = 0;
         memset(L, 0, DD * sizeof(fsi_real));
         const fsi_real *vi = w->v + (size_t)i * D;
-        fsi_real v2 = 0;
-        for (int d = 0; d < D; d++) {
-            v2 += vi[d] * vi[d];
-        }
-        vmax2 = fmax(vmax2, v2);
         for (fsi_idx k = nl->offset[i]; k < nl->offset[i + 1]; k++) {
             const fsi_idx j = nl->nbr[k];
             fsi_real xij[D], g[D], gt[D];
@@ -132,7 +126,6 @@ void UL_FN(ulsph_stress)(struct ulsph_view *w, fsi_real dt, struct fsi_ulsph_sta
         }
         w->drho[i] = corrected ? -w->rho[i] * fsi_mat_trace(D, L) : drho;
     }
-    w->vmax2 = vmax2;
     for (fsi_idx i = 0; i < w->n; i++) {
         const fsi_real *B = w->B + (size_t)i * DD, *L = w->L + (size_t)i * DD;
         fsi_real *S = w->S + (size_t)i * 9;
