@@ -44,7 +44,6 @@ struct run {
  * tau = (t - tshift) / tscale, over the whole state vector (see run_mri). */
 struct mri {
     struct run *r;
-    size_t ny;
     sunrealtype tshift, tscale;
     N_Vector *forcing;
     int nforcing; /* 0 outside an inner evolve */
@@ -59,16 +58,20 @@ static size_t mri_block(const struct fsi_body *b)
                                      : 0;
 }
 
-/* sum_k F_k[q] tau^k at time t (the forcing of component q). */
-static sunrealtype mri_force_at(const struct mri *m, size_t q, sunrealtype t)
+/* Add m_i r(t) over the components [off, off + nd) of the forcing to the force array f (dim per
+ * particle, masses m): r(t) = sum_k F_k tau^k, the powers of tau taken once. */
+static void mri_add_forcing(const struct mri *mf, size_t off, sunrealtype t, size_t nd, int dim,
+                            const fsi_real *m, fsi_real *f)
 {
-    const sunrealtype tau = (t - m->tshift) / m->tscale;
-    sunrealtype s = 0, p = 1;
-    for (int k = 0; k < m->nforcing; k++) {
-        s += N_VGetArrayPointer(m->forcing[k])[q] * p;
+    const sunrealtype tau = (t - mf->tshift) / mf->tscale;
+    sunrealtype p = 1;
+    for (int k = 0; k < mf->nforcing; k++) {
+        const sunrealtype *F = N_VGetArrayPointer(mf->forcing[k]) + off;
+        for (size_t q = 0; q < nd; q++) {
+            f[q] += m[q / dim] * p * F[q];
+        }
         p *= tau;
     }
-    return s;
 }
 
 /* --- loads and constraints ------------------------------------------------------------------ */
@@ -102,9 +105,7 @@ static void apply_loads(const struct run *r, struct fsi_body *b, fsi_real t)
             off += mri_block(&c->bodies[k]);
         }
         const size_t nd = (size_t)n * dim;
-        for (size_t q = 0; q < nd; q++) {
-            f[q] += m[q / dim] * mri_force_at(r->mri, off + nd + q, t);
-        }
+        mri_add_forcing(r->mri, off + nd, t, nd, dim, m, f); /* the velocity block */
     }
     const fsi_real area = dim == 2 ? b->tp.dp : b->tp.dp * b->tp.dp;
     for (int k = 0; k < b->n_loads; k++) {
@@ -1133,14 +1134,9 @@ static int mri_slow(sunrealtype t, N_Vector y, N_Vector ydot, void *user)
         memset(yd + off + nd, 0, nd * sizeof(fsi_real));
         if (b->coupling_id >= 0) { /* the fluid's force (no acoustic response: MRI is not lagged) */
             const fsi_real *m = fsi_particles_real(ps, ps->f_m);
-            fsi_idx first, nm;
-            fsi_coupling_mirrors(c->coupling, b->coupling_id, &first, &nm);
-            struct fsi_particles *ws = c->bodies[c->fluid_body].wall >= 0
-                                           ? c->bodies[c->bodies[c->fluid_body].wall].ps
-                                           : c->coupling_walls;
-            const fsi_real *fw = fsi_particles_real(ws, fsi_particles_find(ws, FSI_WCSPH_F_WALL_FORCE));
+            const fsi_real *fc = fsi_coupling_force(c->coupling, b->coupling_id);
             for (size_t q = 0; q < nd; q++) {
-                yd[off + nd + q] = fw[(size_t)first * dim + q] / m[q / dim];
+                yd[off + nd + q] = fc[q] / m[q / dim];
             }
         }
         off += 2 * nd;
@@ -1276,7 +1272,7 @@ static fsi_err run_mri(struct run *r, long max_steps, struct progress *pg)
     fsi_err e = FSI_OK;
     void *mem = NULL;
     MRIStepInnerStepper inner = NULL;
-    struct mri m = {.r = r, .ny = ny};
+    struct mri m = {.r = r};
     N_Vector y = N_VNew_Serial((sunindextype)ny, ctx);
     FSI_CHECK_GOTO(y, e, FSI_ERR_SUNDIALS, out, "cannot allocate the MRIStep state");
     mri_state(c, N_VGetArrayPointer(y), false);

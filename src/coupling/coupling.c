@@ -270,6 +270,11 @@ void fsi_coupling_gather(fsi_coupling *cp, const fsi_real *xf, const struct fsi_
     st->window_gap_interior = fmin(st->window_gap_interior, st->min_gap_interior);
 }
 
+const fsi_real *fsi_coupling_force(const fsi_coupling *cp, int id)
+{
+    return cp->solids[id].force;
+}
+
 void fsi_coupling_reset_window(fsi_coupling *cp)
 {
     cp->stats.window_gap = cp->stats.window_gap_interior = INFINITY;

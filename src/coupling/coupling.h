@@ -87,6 +87,8 @@ void fsi_coupling_sync(fsi_coupling *cp, fsi_real dt, fsi_real frac);
  *  next gather) and fill the statistics; the gap is measured over the fluid-wall list @p fw (the
  *  fluid model's, fsi_wcsph_get_nlist) with the fluid positions @p xf (NULL @p fw: no gap). */
 void fsi_coupling_gather(fsi_coupling *cp, const fsi_real *xf, const struct fsi_nlist *fw);
+/** The force of the last gather on solid @p id's particles [N], dim per particle (borrowed). */
+const fsi_real *fsi_coupling_force(const fsi_coupling *cp, int id);
 /** Restart the window of window_gap and window_gap_interior. */
 void fsi_coupling_reset_window(fsi_coupling *cp);
 /** Add the coupling force of solid @p id at its current velocities to its external force array
