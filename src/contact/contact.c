@@ -2,6 +2,7 @@
  * contact/contact.c - pinballs, their search every step, and the Lagrange-multiplier (projected
  * Gauss-Seidel) or penalty enforcement (see contact.h). */
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 
 #include "contact/contact_impl.h"
@@ -400,5 +401,25 @@ fsi_err fsi_contact_enforce(fsi_contact *c, fsi_real dt)
     for (int d = 0; d < 3; d++) {
         c->st.force[d] = F[d];
     }
+    return FSI_OK;
+}
+
+fsi_err fsi_contact_state(fsi_contact *c, const char *prefix, struct fsi_state *s)
+{
+    FSI_CHECK(c && prefix && s, FSI_ERR_ARG, "NULL argument");
+    for (int k = 0; k < c->nb; k++) {
+        char name[32];
+        snprintf(name, sizeof name, "body%d_npin", k);
+        FSI_CALL(fsi_state_add(s, prefix, name, FSI_S_I32, &c->bodies[k].npin, 1));
+        snprintf(name, sizeof name, "body%d_pin", k);
+        FSI_CALL(fsi_state_add(s, prefix, name, FSI_S_I32, c->bodies[k].pin,
+                               (size_t)c->bodies[k].ps->n_owned));
+    }
+    for (int k = 0; k < c->np; k++) {
+        char name[32];
+        snprintf(name, sizeof name, "plane%d_point", k);
+        FSI_CALL(fsi_state_add(s, prefix, name, FSI_S_REAL, c->planes[k].p, 3));
+    }
+    FSI_CALL(fsi_state_add(s, prefix, "work", FSI_S_REAL, &c->st.work, 1));
     return FSI_OK;
 }

@@ -31,6 +31,7 @@
 #define FSI_CONTACT_H
 #include "core/err.h"
 #include "core/types.h"
+#include "core/state.h"
 
 struct fsi_particles;
 
@@ -86,6 +87,9 @@ void fsi_contact_advance(fsi_contact *c, fsi_real dt);
 const struct fsi_contact_stats *fsi_contact_get_stats(const fsi_contact *c);
 /** Number of pinballs of body @p k (in the order added). */
 fsi_idx fsi_contact_body_pinballs(const fsi_contact *c, int k);
+/** List the state a checkpoint must hold: each body's pinball list (it changes as bonds break),
+ *  the planes' positions and the contact work so far. Names start with @p prefix. */
+fsi_err fsi_contact_state(fsi_contact *c, const char *prefix, struct fsi_state *s);
 
 #define FSI_CONTACT_F_FORCE "contact_force"
 

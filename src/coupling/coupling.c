@@ -5,6 +5,7 @@
 
 #include <math.h>
 #include <stdint.h>
+#include <stdio.h>
 #include <string.h>
 
 #include "core/mem.h"
@@ -335,4 +336,24 @@ void fsi_coupling_mirrors(const fsi_coupling *cp, int id, fsi_idx *first, fsi_id
 {
     *first = cp->solids[id].first;
     *n = cp->solids[id].n;
+}
+
+fsi_err fsi_coupling_state(fsi_coupling *cp, const char *prefix, struct fsi_state *s)
+{
+    FSI_CHECK(cp && prefix && s, FSI_ERR_ARG, "NULL argument");
+    for (int k = 0; k < cp->n_solids; k++) {
+        struct solid *so = &cp->solids[k];
+        const size_t nd = (size_t)so->n * so->ps->dim;
+        fsi_real *arr[5] = {so->x0, so->v0, so->force, so->zn, so->vbar};
+        static const char *const names[5] = {"x0", "v0", "force", "zn", "vbar"};
+        for (int q = 0; q < 5; q++) {
+            char name[32];
+            snprintf(name, sizeof name, "solid%d_%s", k, names[q]);
+            FSI_CALL(fsi_state_add(s, prefix, name, FSI_S_REAL, arr[q], nd));
+        }
+    }
+    FSI_CALL(fsi_state_add(s, prefix, "window_gap", FSI_S_REAL, &cp->stats.window_gap, 1));
+    FSI_CALL(fsi_state_add(s, prefix, "window_gap_interior", FSI_S_REAL,
+                           &cp->stats.window_gap_interior, 1));
+    return FSI_OK;
 }

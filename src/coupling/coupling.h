@@ -20,6 +20,7 @@
 #define FSI_COUPLING_H
 #include "core/err.h"
 #include "core/types.h"
+#include "core/state.h"
 
 #include <stdbool.h>
 
@@ -91,6 +92,10 @@ void fsi_coupling_gather(fsi_coupling *cp, const fsi_real *xf, const struct fsi_
 const fsi_real *fsi_coupling_force(const fsi_coupling *cp, int id);
 /** Restart the window of window_gap and window_gap_interior. */
 void fsi_coupling_reset_window(fsi_coupling *cp);
+/** List the state a checkpoint must hold: each solid's held force, impedance terms, the
+ *  velocity the fluid saw, the step-start state, and the window minima. Names start with
+ *  @p prefix. */
+fsi_err fsi_coupling_state(fsi_coupling *cp, const char *prefix, struct fsi_state *s);
 /** Add the coupling force of solid @p id at its current velocities to its external force array
  *  @p fext (dim per particle): the force of the last gather, plus the fluid's acoustic response
  *  to the solid's velocity change since then,

@@ -345,3 +345,14 @@ size_t fsi_ulsph_bytes(const fsi_ulsph *u)
            sizeof(fsi_idx) * ((size_t)u->nl.cap_n + 1 + u->nl.cap_nbr) +
            sizeof(fsi_idx) * ((size_t)u->grid.cap_cells + 1 + u->grid.cap_pts);
 }
+
+fsi_err fsi_ulsph_state(fsi_ulsph *u, const char *prefix, struct fsi_state *s)
+{
+    FSI_CHECK(u && prefix && s, FSI_ERR_ARG, "NULL argument");
+    const size_t n = (size_t)u->sp.n, dim = (size_t)u->ps->dim;
+    FSI_CALL(fsi_state_add(s, prefix, "sp_x", FSI_S_REAL, u->sp.x, n * dim));
+    FSI_CALL(fsi_state_add(s, prefix, "sp_rho", FSI_S_REAL, u->sp.rho, n));
+    FSI_CALL(fsi_state_add(s, prefix, "sp_S", FSI_S_REAL, u->sp.S, n * 9));
+    FSI_CALL(fsi_state_add(s, prefix, "sp_sig", FSI_S_REAL, u->sp.sig, n * dim * dim));
+    return FSI_OK;
+}

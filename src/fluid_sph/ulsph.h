@@ -33,6 +33,7 @@
 #define FSI_ULSPH_H
 #include "core/err.h"
 #include "core/types.h"
+#include "core/state.h"
 #include "materials/material.h"
 
 struct fsi_particles;
@@ -99,6 +100,9 @@ const struct fsi_ulsph_stats *fsi_ulsph_get_stats(const fsi_ulsph *u);
 void fsi_ulsph_compute_energy(const fsi_ulsph *u, struct fsi_ulsph_energy *e);
 void fsi_ulsph_set_track_stretch(fsi_ulsph *u, bool on);
 size_t fsi_ulsph_bytes(const fsi_ulsph *u);
+/** List the state a checkpoint must hold beyond the particle fields: the stress points'
+ *  positions, densities and stresses. Names start with @p prefix. */
+fsi_err fsi_ulsph_state(fsi_ulsph *u, const char *prefix, struct fsi_state *s);
 /** Deck name of a stabilisation ("none", "conservative_smoothing", "artificial_stress",
  *  "corrected_gradient", "stress_points"). */
 /** Number of stress points (0 without). */

@@ -214,7 +214,7 @@ static fsi_err save_positions(fsi_real **xb, fsi_idx *cap, const fsi_real *x, fs
         *xb = q;
         *cap = n;
     }
-    if (n > 0) {
+    if (n > 0 && *xb != x) {
         memcpy(*xb, x, sizeof(fsi_real) * (size_t)n * dim);
     }
     return FSI_OK;
@@ -257,6 +257,38 @@ static fsi_err build_half(struct fsi_nlist *hf, const struct fsi_nlist *ff)
     return FSI_OK;
 }
 
+/* Build the lists (and the cell grids) from fluid positions @p x and wall positions @p xw
+ * (owned + ghost), and keep those positions as the build positions. */
+static fsi_err build_lists(fsi_wcsph *w, const fsi_real *x, const fsi_real *xw)
+{
+    struct fsi_particles *fl = w->fl, *wl = w->wl;
+    const int dim = fl->dim;
+    const fsi_idx nf = fl->n_owned, nft = fl->n_owned + fl->n_ghost;
+    const fsi_idx nw = wl ? wl->n_owned : 0, nwt = wl ? wl->n_owned + wl->n_ghost : 0;
+    const fsi_real rl = fsi_kernel_support(&w->ker) + w->prm.skin * w->prm.h;
+    struct fsi_wcsph_stats *st = &w->stats;
+    w->built = false;
+    FSI_CALL(fsi_cellgrid_build(&w->grid_f, dim, x, nft, rl));
+    FSI_CALL(fsi_nlist_build(&w->ff, &w->grid_f, x, nf, x, rl, true));
+    FSI_CALL(build_half(&w->hf, &w->ff));
+    FSI_CALL(save_positions(&w->xb_f, &w->cap_xb_f, x, nft, dim));
+    if (wl) {
+        FSI_CALL(fsi_cellgrid_build(&w->grid_w, dim, xw, nwt, rl));
+        FSI_CALL(fsi_nlist_build(&w->fw, &w->grid_w, x, nf, xw, rl, false));
+        FSI_CALL(fsi_nlist_build(&w->wf, &w->grid_f, xw, nw, x, rl, false));
+        FSI_CALL(save_positions(&w->xb_w, &w->cap_xb_w, xw, nwt, dim));
+        st->n_fw = w->fw.offset[nf];
+    }
+    st->n_ff = w->ff.offset[nf];
+    st->n_builds++;
+    w->built = true;
+    w->built_nf = nf;
+    w->built_nft = nft;
+    w->built_nw = nw;
+    w->built_nwt = nwt;
+    return FSI_OK;
+}
+
 /* Verlet lists: the fluid-fluid, fluid-wall and wall-fluid lists hold the pairs within
  * rl = 2h + s (s = skin h) at the build positions. While every particle (fluid and wall, owned
  * and ghost) stays within s/2 of its build position, a pair closer than 2h now was closer than
@@ -286,34 +318,14 @@ static fsi_err refresh_lists(fsi_wcsph *w)
     if (!build) {
         return FSI_OK;
     }
-    const fsi_real rl = fsi_kernel_support(&w->ker) + s;
-    struct fsi_wcsph_stats *st = &w->stats;
-    w->built = false;
+    const struct fsi_wcsph_stats *st = &w->stats;
     /* re-sort only here, where the lists are rebuilt anyway: between rebuilds no particle has
      * moved more than s/2, so the order is still as good as at the last sort */
     if (w->prm.resort_every > 0 && st->n_calls - w->sort_call >= w->prm.resort_every && nf > 1) {
         FSI_CALL(resort(w));
         w->sort_call = st->n_calls;
     }
-    FSI_CALL(fsi_cellgrid_build(&w->grid_f, dim, x, nft, rl));
-    FSI_CALL(fsi_nlist_build(&w->ff, &w->grid_f, x, nf, x, rl, true));
-    FSI_CALL(build_half(&w->hf, &w->ff));
-    FSI_CALL(save_positions(&w->xb_f, &w->cap_xb_f, x, nft, dim));
-    if (wl) {
-        FSI_CALL(fsi_cellgrid_build(&w->grid_w, dim, xw, nwt, rl));
-        FSI_CALL(fsi_nlist_build(&w->fw, &w->grid_w, x, nf, xw, rl, false));
-        FSI_CALL(fsi_nlist_build(&w->wf, &w->grid_f, xw, nw, x, rl, false));
-        FSI_CALL(save_positions(&w->xb_w, &w->cap_xb_w, xw, nwt, dim));
-        st->n_fw = w->fw.offset[nf];
-    }
-    st->n_ff = w->ff.offset[nf];
-    st->n_builds++;
-    w->built = true;
-    w->built_nf = nf;
-    w->built_nft = nft;
-    w->built_nw = nw;
-    w->built_nwt = nwt;
-    return FSI_OK;
+    return build_lists(w, x, xw);
 }
 
 /* Grow the per-call scratch to the current set and list sizes (outside the kernels). */
@@ -599,4 +611,29 @@ size_t fsi_wcsph_bytes(const fsi_wcsph *w)
          sizeof(fsi_real);
     b += ((size_t)w->cap_coff + (size_t)w->cap_cnbr) * sizeof(fsi_idx);
     return b;
+}
+
+fsi_err fsi_wcsph_state(fsi_wcsph *w, const char *prefix, struct fsi_state *s)
+{
+    FSI_CHECK(w && prefix && s, FSI_ERR_ARG, "NULL argument");
+    FSI_CHECK(w->built, FSI_ERR_ARG, "the fluid's state is listed after its first rate call");
+    const size_t dim = (size_t)w->fl->dim;
+    FSI_CALL(fsi_state_add(s, prefix, "n_calls", FSI_S_I64, &w->stats.n_calls, 1));
+    FSI_CALL(fsi_state_add(s, prefix, "sort_call", FSI_S_I64, &w->sort_call, 1));
+    FSI_CALL(fsi_state_add(s, prefix, "n_sorts", FSI_S_I64, &w->stats.n_sorts, 1));
+    FSI_CALL(fsi_state_add(s, prefix, "n_builds", FSI_S_I64, &w->stats.n_builds, 1));
+    FSI_CALL(fsi_state_add(s, prefix, "verlet_fluid", FSI_S_REAL, w->xb_f,
+                           (size_t)w->built_nft * dim));
+    FSI_CALL(fsi_state_add(s, prefix, "verlet_wall", FSI_S_REAL, w->xb_w,
+                           (size_t)w->built_nwt * dim));
+    return FSI_OK;
+}
+
+fsi_err fsi_wcsph_restore_lists(fsi_wcsph *w)
+{
+    FSI_CHECK(w && w->built, FSI_ERR_ARG, "no lists to restore");
+    const int64_t builds = w->stats.n_builds;
+    FSI_CALL(build_lists(w, w->xb_f, w->xb_w));
+    w->stats.n_builds = builds; /* the same build, redone */
+    return FSI_OK;
 }

@@ -19,6 +19,7 @@
 #define FSI_WCSPH_H
 #include "core/err.h"
 #include "core/types.h"
+#include "core/state.h"
 
 struct fsi_particles; /* core/particles.h */
 struct fsi_nlist;     /* core/nlist.h */
@@ -123,6 +124,14 @@ const struct fsi_wcsph_params *fsi_wcsph_get_params(const fsi_wcsph *w);
 const struct fsi_nlist *fsi_wcsph_get_nlist(const fsi_wcsph *w, int which);
 /** Bytes held by the model (lists, grids), excluding the particle fields. */
 size_t fsi_wcsph_bytes(const fsi_wcsph *w);
+/** List the state a checkpoint must hold beyond the particle fields: the call and re-sort
+ *  counters, and the Verlet lists' build positions (the lists' contents depend on where they were
+ *  built, so a restart rebuilds them from there). Call after the first rate call. Names start
+ *  with @p prefix. */
+fsi_err fsi_wcsph_state(fsi_wcsph *w, const char *prefix, struct fsi_state *s);
+/** After the state listed by fsi_wcsph_state was read back: rebuild the neighbour lists from the
+ *  restored build positions, so the next call sums every pair as the checkpointed run did. */
+fsi_err fsi_wcsph_restore_lists(fsi_wcsph *w);
 
 /* Fields registered on the fluid set by fsi_wcsph_create (besides gid, x, v, m). */
 #define FSI_WCSPH_F_RHO "density"              /* rho [kg/m^3], state */

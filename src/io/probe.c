@@ -1,11 +1,13 @@
 /* SPDX-License-Identifier: MIT
  * io/probe.c - CSV probe files. */
+#define _POSIX_C_SOURCE 200809L /* truncate */
 #include "io/probe.h"
 
 #include <errno.h>
 #include <stdio.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include "core/mem.h"
 
@@ -51,6 +53,39 @@ fsi_err fsi_probe_file_row(fsi_probe_file *f, fsi_real t, const fsi_real *vals)
     FSI_CHECK(fprintf(f->fp, "\n") > 0 && fflush(f->fp) == 0, FSI_ERR_IO, "cannot write '%s': %s",
               f->path, strerror(errno));
     return FSI_OK;
+}
+
+long fsi_probe_file_bytes(const fsi_probe_file *f)
+{
+    return f && f->fp ? ftell(f->fp) : -1;
+}
+
+fsi_err fsi_probe_file_resume(const char *outdir, const char *name, int ncol, long bytes,
+                              fsi_probe_file **out)
+{
+    FSI_CHECK(outdir && name && out && ncol >= 0 && bytes >= 0, FSI_ERR_ARG, "bad arguments");
+    fsi_probe_file *f = fsi_malloc("probe", 1, sizeof(*f));
+    FSI_CHECK(f, FSI_ERR_MEM, "cannot allocate probe");
+    snprintf(f->path, sizeof f->path, "%s/probes/%s.csv", outdir, name);
+    f->ncol = ncol;
+    struct stat st;
+    fsi_err e = FSI_OK;
+    FSI_CHECK_GOTO(stat(f->path, &st) == 0, e, FSI_ERR_IO, fail,
+                   "cannot resume probe file '%s': %s", f->path, strerror(errno));
+    FSI_CHECK_GOTO(st.st_size >= bytes, e, FSI_ERR_IO, fail,
+                   "cannot resume probe file '%s': it holds %lld bytes, the checkpoint had "
+                   "written %ld",
+                   f->path, (long long)st.st_size, bytes);
+    FSI_CHECK_GOTO(truncate(f->path, (off_t)bytes) == 0, e, FSI_ERR_IO, fail,
+                   "cannot cut probe file '%s' to %ld bytes: %s", f->path, bytes, strerror(errno));
+    f->fp = fopen(f->path, "a");
+    FSI_CHECK_GOTO(f->fp && fseek(f->fp, 0, SEEK_END) == 0, e, FSI_ERR_IO, fail,
+                   "cannot open '%s': %s", f->path, strerror(errno));
+    *out = f;
+    return FSI_OK;
+fail:
+    fsi_free(f);
+    return e;
 }
 
 void fsi_probe_file_close(fsi_probe_file **f)

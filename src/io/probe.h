@@ -13,6 +13,13 @@ fsi_err fsi_probe_file_open(const char *outdir, const char *name, int ncol, cons
                             fsi_probe_file **out);
 /** Append one row: t then ncol values (printed with 17 significant digits). */
 fsi_err fsi_probe_file_row(fsi_probe_file *f, fsi_real t, const fsi_real *vals);
+/** Bytes written so far (header included): what a checkpoint records to resume the file. */
+long fsi_probe_file_bytes(const fsi_probe_file *f);
+/** Reopen OUT/probes/<name>.csv to continue a run from a checkpoint: cut it to its first @p bytes
+ *  (rows written after the checkpoint go) and append from there. Fails when the file is missing
+ *  or shorter than that. */
+fsi_err fsi_probe_file_resume(const char *outdir, const char *name, int ncol, long bytes,
+                              fsi_probe_file **out);
 /** Close; NULL-safe; sets *f = NULL. */
 void fsi_probe_file_close(fsi_probe_file **f);
 

@@ -33,8 +33,9 @@
 
 #include "core/mem.h"
 #include "core/particles.h"
+#include "io/h5util.h"
 
-#define PATH_LEN 4096
+#define PATH_LEN FSI_PATH_LEN
 #define CONN_NAME "connectivity" /* reserved dataset name in every set group */
 
 /* One dataset as stored in a snapshot file: what the XDMF index needs to describe it. */
@@ -91,36 +92,6 @@ static bool name_ok(const char *s, size_t max)
 }
 
 /* snprintf into a path buffer; false if it did not fit. */
-static bool path_fmt(char *dst, size_t n, const char *fmt, ...)
-    __attribute__((format(printf, 3, 4)));
-static bool path_fmt(char *dst, size_t n, const char *fmt, ...)
-{
-    va_list ap;
-    va_start(ap, fmt);
-    int k = vsnprintf(dst, n, fmt, ap);
-    va_end(ap);
-    return k >= 0 && (size_t)k < n;
-}
-
-static size_t type_size(int type)
-{
-    return type == FSI_T_INT   ? sizeof(int32_t)
-           : type == FSI_T_GID ? sizeof(int64_t)
-                               : sizeof(double);
-}
-
-static hid_t file_type(int type)
-{
-    return type == FSI_T_INT ? H5T_STD_I32LE : type == FSI_T_GID ? H5T_STD_I64LE : H5T_IEEE_F64LE;
-}
-
-static hid_t mem_type(int type)
-{
-    return type == FSI_T_INT   ? H5T_NATIVE_INT32
-           : type == FSI_T_GID ? H5T_NATIVE_INT64
-                               : H5T_NATIVE_DOUBLE;
-}
-
 /* Components stored in the file: 2D vectors become 3D, 2D 2x2 tensors become 3x3. */
 static int file_ncomp(int dim, int ncomp)
 {
@@ -131,81 +102,6 @@ static int file_ncomp(int dim, int ncomp)
         return 9;
     }
     return ncomp;
-}
-
-/* fsync a directory so a rename in it is durable; best effort (not every file system allows
- * it, and the data itself is already synced). */
-static void fsync_dir(const char *dir)
-{
-    int fd = open(dir, O_RDONLY | O_DIRECTORY);
-    if (fd >= 0) {
-        (void)fsync(fd);
-        close(fd);
-    }
-}
-
-/* Innermost message of the HDF5 error stack (the one naming the actual cause). */
-static herr_t h5_walk(unsigned n, const H5E_error2_t *err, void *data)
-{
-    char *why = data;
-    if (n == 0 && err && err->desc) {
-        snprintf(why, 512, "%s", err->desc);
-    }
-    return 0;
-}
-
-/* Record an HDF5 failure: the caller's message followed by HDF5's own reason; clears the HDF5
- * error stack. Returns FSI_ERR_HDF5. */
-static fsi_err h5_fail(const char *file, int line, const char *func, const char *fmt, ...)
-    __attribute__((format(printf, 4, 5)));
-static fsi_err h5_fail(const char *file, int line, const char *func, const char *fmt, ...)
-{
-    char what[768];
-    char why[512] = "";
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(what, sizeof what, fmt, ap);
-    va_end(ap);
-    H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, h5_walk, why);
-    H5Eclear2(H5E_DEFAULT);
-    fsi_err_set(FSI_ERR_HDF5, file, line, func, "%s%s%s", what, why[0] ? ": " : "", why);
-    return FSI_ERR_HDF5;
-}
-
-/* Jump to @p label with FSI_ERR_HDF5 in @p var when @p ok is false (HDF5 reason appended). */
-#define H5_CHECK_GOTO(ok, var, label, ...)                                                         \
-    do {                                                                                           \
-        if (!(ok)) {                                                                               \
-            (var) = h5_fail(__FILE__, __LINE__, __func__, __VA_ARGS__);                            \
-            goto label;                                                                            \
-        }                                                                                          \
-    } while (0)
-
-/* Collective: the worst error code over all ranks. A rank that did not fail itself records why
- * it gives up, so every rank returns the same code with a message. */
-static fsi_err agree(const fsi_snapshot *w, fsi_err e)
-{
-    int mine = (int)e;
-    int all = 0;
-    FSI_CHECK(MPI_Allreduce(&mine, &all, 1, MPI_INT, MPI_MAX, w->comm) == MPI_SUCCESS, FSI_ERR_MPI,
-              "MPI_Allreduce failed in the snapshot writer");
-    if (all != FSI_OK && mine == FSI_OK) {
-        fsi_err_set((fsi_err)all, __FILE__, __LINE__, __func__,
-                    "snapshot write failed on another rank");
-    }
-    return (fsi_err)all;
-}
-
-/* Collective: agree on a code only rank 0 knows. */
-static fsi_err bcast_rank0(const fsi_snapshot *w, fsi_err e)
-{
-    int code = (int)e;
-    FSI_CHECK(MPI_Bcast(&code, 1, MPI_INT, 0, w->comm) == MPI_SUCCESS, FSI_ERR_MPI,
-              "MPI_Bcast failed in the snapshot writer");
-    if (code != FSI_OK && w->rank != 0) {
-        fsi_err_set((fsi_err)code, __FILE__, __LINE__, __func__, "snapshot write failed on rank 0");
-    }
-    return (fsi_err)code;
 }
 
 static void free_rec(struct rec_snap *r)
@@ -222,6 +118,30 @@ static void free_rec(struct rec_snap *r)
 static bool field_written(const struct fsi_particles *ps, int k)
 {
     return (ps->fields[k].flags & FSI_F_OUTPUT) || k == ps->f_x;
+}
+
+static int file_ncomp(int dim, int ncomp);
+
+/* What the index needs of set @p ps with @p n_global particles: its written fields as stored.
+ * rs->fields holds room for every registered field. */
+static void layout_set(struct rec_set *rs, const struct fsi_particles *ps, int64_t n_global)
+{
+    rs->n = n_global;
+    rs->conn_type = n_global <= INT32_MAX ? FSI_T_INT : FSI_T_GID;
+    rs->n_fields = 0;
+    for (int k = 0; k < ps->n_fields; k++) {
+        if (!field_written(ps, k)) {
+            continue;
+        }
+        struct rec_field *rf = &rs->fields[rs->n_fields];
+        snprintf(rf->name, sizeof rf->name, "%s", ps->fields[k].name);
+        rf->type = ps->fields[k].type;
+        rf->ncomp = file_ncomp(ps->dim, ps->fields[k].ncomp);
+        if (k == ps->f_x) {
+            rs->f_position = rs->n_fields;
+        }
+        rs->n_fields++;
+    }
 }
 
 /* ------------------------------------------------------------------------------------------ */
@@ -248,8 +168,8 @@ fsi_err fsi_snapshot_create(const char *outdir, const char *base, MPI_Comm comm,
     MPI_Comm_rank(w->comm, &w->rank);
     snprintf(w->base, sizeof w->base, "%s", base);
     char dir[PATH_LEN];
-    FSI_CHECK_GOTO(path_fmt(w->outdir, sizeof w->outdir, "%s", outdir) &&
-                       path_fmt(dir, sizeof dir, "%s/snapshots", outdir),
+    FSI_CHECK_GOTO(fsi_h5_path_fmt(w->outdir, sizeof w->outdir, "%s", outdir) &&
+                       fsi_h5_path_fmt(dir, sizeof dir, "%s/snapshots", outdir),
                    e, FSI_ERR_ARG, check, "output directory path too long: '%s'", outdir);
     if (w->rank == 0) {
         struct stat st;
@@ -264,7 +184,7 @@ fsi_err fsi_snapshot_create(const char *outdir, const char *base, MPI_Comm comm,
                        strerror(errno));
     }
 check:
-    e = bcast_rank0(w, e);
+    e = fsi_h5_bcast0(w->comm, "snapshot writer", e);
     if (e != FSI_OK) {
         fsi_snapshot_destroy(&w);
         return e;
@@ -377,111 +297,6 @@ static fsi_err check_same_layout(const fsi_snapshot *w, double t, long step, int
 /* ------------------------------------------------------------------------------------------ */
 /* HDF5 writing */
 
-static fsi_err write_attr(hid_t obj, const char *name, hid_t ftype, hid_t mtype, const void *v,
-                          const char *path, const char *where)
-{
-    fsi_err e = FSI_OK;
-    hid_t space = H5Screate(H5S_SCALAR);
-    hid_t attr = H5I_INVALID_HID;
-    H5_CHECK_GOTO(space >= 0, e, out, "%s: %s: cannot create attribute '%s'", path, where, name);
-    attr = H5Acreate2(obj, name, ftype, space, H5P_DEFAULT, H5P_DEFAULT);
-    H5_CHECK_GOTO(attr >= 0, e, out, "%s: %s: cannot create attribute '%s'", path, where, name);
-    H5_CHECK_GOTO(H5Awrite(attr, mtype, v) >= 0, e, out, "%s: %s: cannot write attribute '%s'",
-                  path, where, name);
-out:
-    if (attr >= 0) {
-        H5Aclose(attr);
-    }
-    if (space >= 0) {
-        H5Sclose(space);
-    }
-    return e;
-}
-
-static fsi_err write_str_attr(hid_t obj, const char *name, const char *s, const char *path,
-                              const char *where)
-{
-    fsi_err e = FSI_OK;
-    hid_t t = H5Tcopy(H5T_C_S1);
-    H5_CHECK_GOTO(
-        t >= 0 && H5Tset_size(t, strlen(s) + 1) >= 0 && H5Tset_strpad(t, H5T_STR_NULLTERM) >= 0, e,
-        out, "%s: %s: cannot make the string type of attribute '%s'", path, where, name);
-    e = write_attr(obj, name, t, t, s, path, where);
-out:
-    if (t >= 0) {
-        H5Tclose(t);
-    }
-    return e;
-}
-
-/* What one collective dataset write needs. */
-struct dset_job {
-    const char *path; /* file, for messages */
-    const char *set;  /* set name, for messages */
-    const char *name; /* dataset name in the set group */
-    const char *unit; /* "unit" attribute */
-    int type;         /* enum fsi_field_type */
-    int ncomp;        /* components in the file */
-    const void *data; /* n_local * ncomp values of this rank, file layout */
-    int64_t n_local;  /* rows of this rank */
-    int64_t n_global; /* rows of all ranks */
-    int64_t offset;   /* first row of this rank */
-};
-
-/* Create /<set>/<name> and write every rank's rows collectively. Not collective-safe on its
- * own: the caller agrees on the result. */
-static fsi_err write_dataset(hid_t group, hid_t dxpl, const struct dset_job *j)
-{
-    static const double dummy = 0; /* buffer for ranks that write nothing */
-    fsi_err e = FSI_OK;
-    int rank = j->ncomp == 1 ? 1 : 2;
-    hsize_t dims[2] = {(hsize_t)j->n_global, (hsize_t)j->ncomp};
-    hsize_t start[2] = {(hsize_t)j->offset, 0};
-    hsize_t count[2] = {(hsize_t)j->n_local, (hsize_t)j->ncomp};
-    hid_t fspace = H5I_INVALID_HID, mspace = H5I_INVALID_HID, dcpl = H5I_INVALID_HID;
-    hid_t dset = H5I_INVALID_HID;
-    char where[FSI_SNAPSHOT_NAME + FSI_FIELD_NAME + 4];
-    snprintf(where, sizeof where, "/%s/%s", j->set, j->name);
-
-    fspace = H5Screate_simple(rank, dims, NULL);
-    H5_CHECK_GOTO(fspace >= 0, e, out, "%s: dataset %s: cannot create dataspace", j->path, where);
-    dcpl = H5Pcreate(H5P_DATASET_CREATE);
-    H5_CHECK_GOTO(dcpl >= 0 && H5Pset_fill_time(dcpl, H5D_FILL_TIME_NEVER) >= 0, e, out,
-                  "%s: dataset %s: cannot set creation properties", j->path, where);
-    dset = H5Dcreate2(group, j->name, file_type(j->type), fspace, H5P_DEFAULT, dcpl, H5P_DEFAULT);
-    H5_CHECK_GOTO(dset >= 0, e, out, "%s: cannot create dataset %s", j->path, where);
-    if (j->n_global > 0) {
-        mspace = H5Screate_simple(rank, count, NULL);
-        H5_CHECK_GOTO(mspace >= 0, e, out, "%s: dataset %s: cannot create memory dataspace",
-                      j->path, where);
-        herr_t sel;
-        if (j->n_local > 0) {
-            sel = H5Sselect_hyperslab(fspace, H5S_SELECT_SET, start, NULL, count, NULL);
-        } else {
-            sel = H5Sselect_none(fspace) >= 0 ? H5Sselect_none(mspace) : -1;
-        }
-        H5_CHECK_GOTO(sel >= 0, e, out, "%s: dataset %s: cannot select rows", j->path, where);
-        const void *buf = j->n_local > 0 ? j->data : (const void *)&dummy;
-        H5_CHECK_GOTO(H5Dwrite(dset, mem_type(j->type), mspace, fspace, dxpl, buf) >= 0, e, out,
-                      "%s: cannot write dataset %s", j->path, where);
-    }
-    e = write_str_attr(dset, "unit", j->unit, j->path, where);
-out:
-    if (dset >= 0) {
-        H5Dclose(dset);
-    }
-    if (dcpl >= 0) {
-        H5Pclose(dcpl);
-    }
-    if (mspace >= 0) {
-        H5Sclose(mspace);
-    }
-    if (fspace >= 0) {
-        H5Sclose(fspace);
-    }
-    return e;
-}
-
 /* Grow the packing buffer to @p bytes (kept between calls). */
 static fsi_err reserve_buf(fsi_snapshot *w, size_t bytes)
 {
@@ -499,7 +314,7 @@ static fsi_err reserve_buf(fsi_snapshot *w, size_t bytes)
  * 3, a row-major 2x2 tensor into the top-left of a row-major 3x3; the rest is zero. */
 static void pack(const struct fsi_field *f, fsi_idx n, int nfile, void *dst)
 {
-    const size_t sz = type_size(f->type);
+    const size_t sz = fsi_h5_type_size(f->type);
     const int nc = f->ncomp;
     const int rows = nc == 4 ? 2 : 1, cols = nc == 4 ? 2 : nc, ld = nfile == 9 ? 3 : nfile;
     const char *src = f->data;
@@ -517,22 +332,21 @@ static void pack(const struct fsi_field *f, fsi_idx n, int nfile, void *dst)
  * after each dataset. Fills @p rs. */
 static fsi_err write_set(fsi_snapshot *w, hid_t file, hid_t dxpl, const char *path,
                          const char *name, const struct fsi_particles *ps, int64_t n_global,
-                         int64_t offset, struct rec_set *rs)
+                         int64_t offset, const struct rec_set *rs)
 {
     fsi_err e = FSI_OK;
     hid_t group = H5Gcreate2(file, name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
     if (group < 0) {
-        e = h5_fail(__FILE__, __LINE__, __func__, "%s: cannot create group /%s", path, name);
+        e = fsi_h5_fail(__FILE__, __LINE__, __func__, "%s: cannot create group /%s", path, name);
     }
     if (e == FSI_OK) {
-        e = write_attr(group, "dim", H5T_STD_I32LE, H5T_NATIVE_INT, &ps->dim, path, name);
+        e = fsi_h5_write_attr(group, "dim", H5T_STD_I32LE, H5T_NATIVE_INT, &ps->dim, path, name);
     }
-    FSI_CALL_GOTO(agree(w, e), e, out);
+    FSI_CALL_GOTO(fsi_h5_agree(w->comm, "snapshot writer", e), e, out);
 
     /* connectivity 0..N-1 in file order, so XDMF readers make one vertex cell per particle */
     const fsi_idx n = ps->n_owned;
-    rs->conn_type = n_global <= INT32_MAX ? FSI_T_INT : FSI_T_GID;
-    e = reserve_buf(w, (size_t)n * type_size(rs->conn_type));
+    e = reserve_buf(w, (size_t)n * fsi_h5_type_size(rs->conn_type));
     if (e == FSI_OK) {
         for (fsi_idx i = 0; i < n; i++) {
             if (rs->conn_type == FSI_T_INT) {
@@ -541,11 +355,11 @@ static fsi_err write_set(fsi_snapshot *w, hid_t file, hid_t dxpl, const char *pa
                 ((int64_t *)w->buf)[i] = offset + i;
             }
         }
-        struct dset_job j = {path, name,   CONN_NAME, "1",      rs->conn_type,
+        struct fsi_h5_dset j = {path, name,   CONN_NAME, "1",      rs->conn_type,
                              1,    w->buf, n,         n_global, offset};
-        e = write_dataset(group, dxpl, &j);
+        e = fsi_h5_write_dataset(group, dxpl, &j);
     }
-    FSI_CALL_GOTO(agree(w, e), e, out);
+    FSI_CALL_GOTO(fsi_h5_agree(w->comm, "snapshot writer", e), e, out);
 
     for (int k = 0; k < ps->n_fields; k++) {
         if (!field_written(ps, k)) {
@@ -555,30 +369,22 @@ static fsi_err write_set(fsi_snapshot *w, hid_t file, hid_t dxpl, const char *pa
         const int nfile = file_ncomp(ps->dim, f->ncomp);
         const void *data = f->data;
         if (nfile != f->ncomp && n > 0) {
-            e = reserve_buf(w, (size_t)n * (size_t)nfile * type_size(f->type));
+            e = reserve_buf(w, (size_t)n * (size_t)nfile * fsi_h5_type_size(f->type));
             if (e == FSI_OK) {
                 pack(f, n, nfile, w->buf);
                 data = w->buf;
             }
         }
         if (e == FSI_OK) {
-            struct dset_job j = {path,  name, f->name, f->unit,  f->type,
+            struct fsi_h5_dset j = {path,  name, f->name, f->unit,  f->type,
                                  nfile, data, n,       n_global, offset};
-            e = write_dataset(group, dxpl, &j);
+            e = fsi_h5_write_dataset(group, dxpl, &j);
         }
-        FSI_CALL_GOTO(agree(w, e), e, out);
-        struct rec_field *rf = &rs->fields[rs->n_fields];
-        snprintf(rf->name, sizeof rf->name, "%s", f->name);
-        rf->type = f->type;
-        rf->ncomp = nfile;
-        if (k == ps->f_x) {
-            rs->f_position = rs->n_fields;
-        }
-        rs->n_fields++;
+        FSI_CALL_GOTO(fsi_h5_agree(w->comm, "snapshot writer", e), e, out);
     }
 out:
     if (group >= 0 && H5Gclose(group) < 0 && e == FSI_OK) {
-        e = h5_fail(__FILE__, __LINE__, __func__, "%s: cannot close group /%s", path, name);
+        e = fsi_h5_fail(__FILE__, __LINE__, __func__, "%s: cannot close group /%s", path, name);
     }
     return e;
 }
@@ -595,21 +401,21 @@ static fsi_err write_file(fsi_snapshot *w, const char *path, double t, long step
     if (fapl < 0 || dxpl < 0 || H5Pset_fapl_mpio(fapl, w->comm, MPI_INFO_NULL) < 0 ||
         H5Pset_coll_metadata_write(fapl, true) < 0 ||
         H5Pset_dxpl_mpio(dxpl, H5FD_MPIO_COLLECTIVE) < 0) {
-        e = h5_fail(__FILE__, __LINE__, __func__, "%s: cannot set up MPI-IO properties", path);
+        e = fsi_h5_fail(__FILE__, __LINE__, __func__, "%s: cannot set up MPI-IO properties", path);
     } else {
         file = H5Fcreate(path, H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
         if (file < 0) {
-            e = h5_fail(__FILE__, __LINE__, __func__, "cannot create snapshot file '%s'", path);
+            e = fsi_h5_fail(__FILE__, __LINE__, __func__, "cannot create snapshot file '%s'", path);
         }
     }
     if (e == FSI_OK) {
         int64_t step64 = step;
-        e = write_attr(file, "time", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &t, path, "/");
+        e = fsi_h5_write_attr(file, "time", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &t, path, "/");
         if (e == FSI_OK) {
-            e = write_attr(file, "step", H5T_STD_I64LE, H5T_NATIVE_INT64, &step64, path, "/");
+            e = fsi_h5_write_attr(file, "step", H5T_STD_I64LE, H5T_NATIVE_INT64, &step64, path, "/");
         }
     }
-    FSI_CALL_GOTO(agree(w, e), e, out);
+    FSI_CALL_GOTO(fsi_h5_agree(w->comm, "snapshot writer", e), e, out);
     for (int s = 0; s < nsets; s++) {
         struct rec_set *rs = &rec->sets[s];
         FSI_CALL_GOTO(write_set(w, file, dxpl, path, names[s], sets[s], n_global[s], offset[s], rs),
@@ -617,7 +423,7 @@ static fsi_err write_file(fsi_snapshot *w, const char *path, double t, long step
     }
 out:
     if (file >= 0 && H5Fclose(file) < 0 && e == FSI_OK) {
-        e = h5_fail(__FILE__, __LINE__, __func__, "cannot close snapshot file '%s'", path);
+        e = fsi_h5_fail(__FILE__, __LINE__, __func__, "cannot close snapshot file '%s'", path);
     }
     if (dxpl >= 0) {
         H5Pclose(dxpl);
@@ -625,7 +431,7 @@ out:
     if (fapl >= 0) {
         H5Pclose(fapl);
     }
-    return agree(w, e);
+    return fsi_h5_agree(w->comm, "snapshot writer", e);
 }
 
 /* ------------------------------------------------------------------------------------------ */
@@ -633,7 +439,7 @@ out:
 
 static const char *number_type(int type, int *precision)
 {
-    *precision = (int)type_size(type);
+    *precision = (int)fsi_h5_type_size(type);
     return type == FSI_T_REAL ? "Float" : "Int";
 }
 
@@ -712,8 +518,8 @@ static void xdmf_set(FILE *fp, const char *file, double t, const struct rec_set 
 static fsi_err write_xdmf(const fsi_snapshot *w)
 {
     char path[PATH_LEN], tmp[PATH_LEN];
-    FSI_CHECK(path_fmt(path, sizeof path, "%s/%s.xdmf", w->outdir, w->base) &&
-                  path_fmt(tmp, sizeof tmp, "%s.tmp", path),
+    FSI_CHECK(fsi_h5_path_fmt(path, sizeof path, "%s/%s.xdmf", w->outdir, w->base) &&
+                  fsi_h5_path_fmt(tmp, sizeof tmp, "%s.tmp", path),
               FSI_ERR_ARG, "XDMF path too long in '%s'", w->outdir);
     FILE *fp = fopen(tmp, "w");
     FSI_CHECK(fp, FSI_ERR_IO, "cannot open '%s': %s", tmp, strerror(errno));
@@ -753,22 +559,7 @@ static fsi_err write_xdmf(const fsi_snapshot *w)
         unlink(tmp);
         FSI_CHECK(0, FSI_ERR_IO, "cannot rename '%s' to '%s': %s", tmp, path, strerror(err));
     }
-    fsync_dir(w->outdir);
-    return FSI_OK;
-}
-
-/* Move the closed temporary file into place: fsync it, rename it, fsync the folder. Rank 0. */
-static fsi_err commit_file(const char *tmp, const char *path, const char *dir)
-{
-    int fd = open(tmp, O_RDONLY);
-    FSI_CHECK(fd >= 0, FSI_ERR_IO, "cannot reopen '%s': %s", tmp, strerror(errno));
-    int rc = fsync(fd);
-    int err = errno;
-    close(fd);
-    FSI_CHECK(rc == 0, FSI_ERR_IO, "cannot sync '%s': %s", tmp, strerror(err));
-    FSI_CHECK(rename(tmp, path) == 0, FSI_ERR_IO, "cannot rename '%s' to '%s': %s", tmp, path,
-              strerror(errno));
-    fsync_dir(dir);
+    fsi_h5_fsync_dir(w->outdir);
     return FSI_OK;
 }
 
@@ -803,13 +594,13 @@ fsi_err fsi_snapshot_write(fsi_snapshot *w, double t, long step, int nsets,
 {
     FSI_CHECK(w, FSI_ERR_ARG, "snapshot writer is NULL");
     fsi_err e = check_args(t, step, nsets, sets, names);
-    FSI_CALL(agree(w, e));
+    FSI_CALL(fsi_h5_agree(w->comm, "snapshot writer", e));
     FSI_CALL(check_same_layout(w, t, step, nsets, sets, names));
 
     char dir[PATH_LEN], path[PATH_LEN], tmp[PATH_LEN];
-    FSI_CHECK(path_fmt(dir, sizeof dir, "%s/snapshots", w->outdir) &&
-                  path_fmt(path, sizeof path, "%s/%s_%06ld.h5", dir, w->base, step) &&
-                  path_fmt(tmp, sizeof tmp, "%s.tmp", path),
+    FSI_CHECK(fsi_h5_path_fmt(dir, sizeof dir, "%s/snapshots", w->outdir) &&
+                  fsi_h5_path_fmt(path, sizeof path, "%s/%s_%06ld.h5", dir, w->base, step) &&
+                  fsi_h5_path_fmt(tmp, sizeof tmp, "%s.tmp", path),
               FSI_ERR_ARG, "snapshot path too long in '%s'", w->outdir);
 
     /* record of what goes into the file, and the global row layout of every set */
@@ -826,7 +617,7 @@ fsi_err fsi_snapshot_write(fsi_snapshot *w, double t, long step, int nsets,
     if (e != FSI_OK) {
         fsi_err_set(e, __FILE__, __LINE__, __func__, "cannot allocate the snapshot record");
     }
-    FSI_CALL_GOTO(agree(w, e), e, out);
+    FSI_CALL_GOTO(fsi_h5_agree(w->comm, "snapshot writer", e), e, out);
     int64_t *n_local = counts, *n_global = counts + nsets, *offset = counts + 2 * nsets;
     for (int s = 0; s < nsets; s++) {
         n_local[s] = sets[s]->n_owned;
@@ -844,7 +635,7 @@ fsi_err fsi_snapshot_write(fsi_snapshot *w, double t, long step, int nsets,
         }
     }
     for (int s = 0; s < nsets; s++) {
-        rec.sets[s].n = n_global[s];
+        layout_set(&rec.sets[s], sets[s], n_global[s]);
     }
 
     e = write_file(w, tmp, t, step, nsets, sets, names, n_global, offset, &rec);
@@ -856,20 +647,20 @@ fsi_err fsi_snapshot_write(fsi_snapshot *w, double t, long step, int nsets,
         goto out;
     }
     if (w->rank == 0) {
-        e = commit_file(tmp, path, dir);
+        e = fsi_h5_commit_file(tmp, path, dir);
         if (e != FSI_OK) {
             unlink(tmp);
         }
     }
-    FSI_CALL_GOTO(bcast_rank0(w, e), e, out);
+    FSI_CALL_GOTO(fsi_h5_bcast0(w->comm, "snapshot writer", e), e, out);
 
     /* the file is in place: list it, then rewrite the index */
     e = add_record(w, &rec);
-    FSI_CALL_GOTO(agree(w, e), e, out); /* every rank keeps the same list */
+    FSI_CALL_GOTO(fsi_h5_agree(w->comm, "snapshot writer", e), e, out); /* every rank keeps the same list */
     if (w->rank == 0) {
         e = write_xdmf(w);
     }
-    FSI_CALL_GOTO(bcast_rank0(w, e), e, out);
+    FSI_CALL_GOTO(fsi_h5_bcast0(w->comm, "snapshot writer", e), e, out);
 out:
     free_rec(&rec);
     fsi_free(counts);
@@ -890,7 +681,7 @@ fsi_err fsi_snapshot_read_real(const char *file, const char *set, const char *fi
     hid_t f = H5I_INVALID_HID, dset = H5I_INVALID_HID, space = H5I_INVALID_HID;
     double *buf = NULL;
     char where[2 * PATH_LEN];
-    FSI_CHECK(path_fmt(where, sizeof where, "/%s/%s", set, field), FSI_ERR_ARG,
+    FSI_CHECK(fsi_h5_path_fmt(where, sizeof where, "/%s/%s", set, field), FSI_ERR_ARG,
               "dataset path too long");
 
     f = H5Fopen(file, H5F_ACC_RDONLY, H5P_DEFAULT);
@@ -927,4 +718,50 @@ out:
         H5Fclose(f);
     }
     return e;
+}
+
+fsi_err fsi_snapshot_relist(fsi_snapshot *w, int n, const long *steps, const double *times,
+                            int nsets, struct fsi_particles *const *sets,
+                            const char *const *names)
+{
+    FSI_CHECK(w && n >= 0 && (n == 0 || (steps && times)), FSI_ERR_ARG, "bad arguments");
+    fsi_err e = check_args(0, 0, nsets, sets, names);
+    FSI_CALL(fsi_h5_agree(w->comm, "snapshot writer", e));
+    int64_t *n_local = fsi_malloc("snapshot", 2 * (size_t)(nsets > 0 ? nsets : 1), sizeof(int64_t));
+    FSI_CHECK(n_local, FSI_ERR_MEM, "cannot allocate the snapshot record");
+    int64_t *n_global = n_local + nsets;
+    for (int s = 0; s < nsets; s++) {
+        n_local[s] = sets[s]->n_owned;
+    }
+    if (nsets > 0 &&
+        MPI_Allreduce(n_local, n_global, nsets, MPI_INT64_T, MPI_SUM, w->comm) != MPI_SUCCESS) {
+        fsi_free(n_local);
+        FSI_CHECK(0, FSI_ERR_MPI, "MPI reduction of particle counts failed");
+    }
+    for (int k = 0; k < n && e == FSI_OK; k++) {
+        struct rec_snap rec = {.t = times[k], .step = steps[k], .nsets = nsets};
+        rec.sets = fsi_malloc("snapshot index", (size_t)(nsets > 0 ? nsets : 1), sizeof(*rec.sets));
+        e = rec.sets ? FSI_OK : FSI_ERR_MEM;
+        for (int s = 0; e == FSI_OK && s < nsets; s++) {
+            rec.sets[s].fields =
+                fsi_malloc("snapshot index", (size_t)sets[s]->n_fields, sizeof(struct rec_field));
+            e = rec.sets[s].fields ? FSI_OK : FSI_ERR_MEM;
+            snprintf(rec.sets[s].name, sizeof rec.sets[s].name, "%s", names[s]);
+            if (e == FSI_OK) {
+                layout_set(&rec.sets[s], sets[s], n_global[s]);
+            }
+        }
+        if (e == FSI_OK) {
+            e = add_record(w, &rec);
+        } else {
+            fsi_err_set(e, __FILE__, __LINE__, __func__, "cannot allocate the snapshot record");
+        }
+        free_rec(&rec);
+    }
+    fsi_free(n_local);
+    FSI_CALL(fsi_h5_agree(w->comm, "snapshot writer", e));
+    if (w->rank == 0) {
+        e = write_xdmf(w);
+    }
+    return fsi_h5_bcast0(w->comm, "snapshot writer", e);
 }

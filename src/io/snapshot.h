@@ -38,6 +38,13 @@ fsi_err fsi_snapshot_create(const char *outdir, const char *base, MPI_Comm comm,
  *  already written replaces it. On failure earlier snapshots and the previous index are kept. */
 fsi_err fsi_snapshot_write(fsi_snapshot *w, double t, long step, int nsets,
                            struct fsi_particles *const *sets, const char *const *names);
+/** List the snapshots of an earlier run this one continues (from a checkpoint): steps[k],
+ *  times[k], k < @p n, all with the layout of @p sets (particle counts and fields do not change
+ *  within a run), then rewrite the index, which drops any snapshot written after them.
+ *  Collective. */
+fsi_err fsi_snapshot_relist(fsi_snapshot *w, int n, const long *steps, const double *times,
+                            int nsets, struct fsi_particles *const *sets,
+                            const char *const *names);
 /** Close the writer; NULL-safe; sets *w = NULL. Collective (frees the duplicated communicator). */
 void fsi_snapshot_destroy(fsi_snapshot **w);
 

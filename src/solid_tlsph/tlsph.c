@@ -669,3 +669,23 @@ size_t fsi_tlsph_bytes(const fsi_tlsph *t)
     }
     return b;
 }
+
+fsi_err fsi_tlsph_state(fsi_tlsph *t, const char *prefix, struct fsi_state *s)
+{
+    FSI_CHECK(t && prefix && s, FSI_ERR_ARG, "NULL argument");
+    const fsi_idx n = t->ps->n_owned;
+    const size_t nb = n > 0 ? (size_t)t->bonds.off[n] : 0, dd = (size_t)t->ps->dim * t->ps->dim;
+    const struct tlsph_spoints *sp = &t->spoints;
+    FSI_CALL(fsi_state_add(s, prefix, "broken", FSI_S_U8, t->bonds.broken, nb));
+    FSI_CALL(fsi_state_add(s, prefix, "n_intact", FSI_S_I32, t->bonds.n_intact, (size_t)n));
+    FSI_CALL(fsi_state_add(s, prefix, "failed", FSI_S_U8, t->failed, (size_t)n));
+    FSI_CALL(fsi_state_add(s, prefix, "correction", FSI_S_REAL, t->L, (size_t)n * dd));
+    FSI_CALL(fsi_state_add(s, prefix, "sp_F", FSI_S_REAL, sp->F, (size_t)sp->n * dd));
+    FSI_CALL(fsi_state_add(s, prefix, "sp_P", FSI_S_REAL, sp->P, (size_t)sp->n * dd));
+    FSI_CALL(fsi_state_add(s, prefix, "sp_hist", FSI_S_REAL, sp->hist,
+                           (size_t)sp->n * FSI_MAT_NHIST));
+    FSI_CALL(fsi_state_add(s, prefix, "n_broken_total", FSI_S_I64, &t->stats.n_broken_total, 1));
+    FSI_CALL(fsi_state_add(s, prefix, "max_stretch", FSI_S_REAL, &t->stats.max_stretch, 1));
+    FSI_CALL(fsi_state_add(s, prefix, "hg_energy", FSI_S_REAL, &t->hg_energy, 1));
+    return FSI_OK;
+}

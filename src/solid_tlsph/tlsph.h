@@ -12,6 +12,7 @@
 #define FSI_TLSPH_H
 #include "core/err.h"
 #include "core/types.h"
+#include "core/state.h"
 #include "materials/material.h"
 
 struct fsi_particles;
@@ -78,6 +79,10 @@ fsi_idx fsi_tlsph_intact_within(const fsi_tlsph *t, fsi_idx i, fsi_real r);
 fsi_idx fsi_tlsph_stress_point_count(const fsi_tlsph *t);
 /** Bytes held by the model (bonds and scratch), excluding the particle fields. */
 size_t fsi_tlsph_bytes(const fsi_tlsph *t);
+/** List the state a checkpoint must hold beyond the particle fields (core/state.h): broken
+ *  bonds, intact counts, failed flags, the corrections (renormalised after breaks), the stress
+ *  points' F, P and history, the fracture counters. Names start with @p prefix. */
+fsi_err fsi_tlsph_state(fsi_tlsph *t, const char *prefix, struct fsi_state *s);
 
 /* Field names registered by fsi_tlsph_create (besides the core ones). */
 #define FSI_TLSPH_F_REF "reference"        /* X, dim */

@@ -1,0 +1,441 @@
+/* SPDX-License-Identifier: MIT
+ * io/checkpoint.c - exact-restart files (layout in checkpoint.h).
+ *
+ * Every array is one collective dataset: each rank's rows at the offset MPI_Exscan gives, the
+ * same scheme as the snapshots. Each array also has a row count per rank in /counts, which the
+ * reader compares with the sizes its own deck built before it reads anything. */
+#define _POSIX_C_SOURCE 200809L
+#include "io/checkpoint.h"
+
+#include <stdio.h>
+#include <string.h>
+#include <unistd.h>
+
+#include <hdf5.h>
+
+#include "core/mem.h"
+#include "core/particles.h"
+#include "io/h5util.h"
+
+#define FORMAT "sphfsi-checkpoint"
+#define VERSION 1
+#define WHO "checkpoint"
+
+struct fsi_checkpoint {
+    MPI_Comm comm; /* duplicated */
+    int rank, size;
+    bool writing;
+    char path[FSI_PATH_LEN], tmp[FSI_PATH_LEN];
+    hid_t file, dxpl;
+    hid_t g_sets, g_state, g_counts;
+};
+
+static int state_h5_type(int t)
+{
+    return t == FSI_S_REAL ? FSI_T_REAL : t == FSI_S_I32 ? FSI_T_INT : t == FSI_S_I64 ? FSI_T_GID
+                                                                                      : FSI_H5_U8;
+}
+
+/* '/' in a name becomes ':' (one flat group per kind). */
+static void flat_name(char *dst, size_t n, const char *prefix, const char *name)
+{
+    snprintf(dst, n, "%s%s", prefix, name);
+    for (char *c = dst; *c; c++) {
+        if (*c == '/') {
+            *c = ':';
+        }
+    }
+}
+
+static fsi_err alloc_handle(const char *path, MPI_Comm comm, bool writing, fsi_checkpoint **out)
+{
+    FSI_CHECK(path && path[0] && out, FSI_ERR_ARG, "NULL or empty checkpoint path");
+    *out = NULL;
+    H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+    fsi_checkpoint *ck = fsi_malloc("checkpoint", 1, sizeof(*ck));
+    FSI_CHECK(ck, FSI_ERR_MEM, "cannot allocate the checkpoint handle");
+    ck->file = ck->dxpl = ck->g_sets = ck->g_state = ck->g_counts = H5I_INVALID_HID;
+    ck->writing = writing;
+    if (MPI_Comm_dup(comm, &ck->comm) != MPI_SUCCESS) {
+        fsi_free(ck);
+        FSI_CHECK(0, FSI_ERR_MPI, "MPI_Comm_dup failed");
+    }
+    MPI_Comm_rank(ck->comm, &ck->rank);
+    MPI_Comm_size(ck->comm, &ck->size);
+    if (!fsi_h5_path_fmt(ck->path, sizeof ck->path, "%s", path) ||
+        !fsi_h5_path_fmt(ck->tmp, sizeof ck->tmp, "%s.tmp", path)) {
+        fsi_checkpoint_close(&ck);
+        FSI_CHECK(0, FSI_ERR_ARG, "checkpoint path too long: '%s'", path);
+    }
+    *out = ck;
+    return FSI_OK;
+}
+
+/* File access and transfer properties for MPI-IO. */
+static hid_t mpio_fapl(MPI_Comm comm)
+{
+    hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
+    if (fapl >= 0 && (H5Pset_fapl_mpio(fapl, comm, MPI_INFO_NULL) < 0 ||
+                      H5Pset_coll_metadata_write(fapl, true) < 0)) {
+        H5Pclose(fapl);
+        return H5I_INVALID_HID;
+    }
+    return fapl;
+}
+
+fsi_err fsi_checkpoint_create(const char *path, MPI_Comm comm, double t, long step,
+                              fsi_checkpoint **out)
+{
+    fsi_checkpoint *ck;
+    FSI_CALL(alloc_handle(path, comm, true, &ck));
+    fsi_err e = FSI_OK;
+    hid_t fapl = mpio_fapl(ck->comm);
+    ck->dxpl = H5Pcreate(H5P_DATASET_XFER);
+    H5_CHECK_GOTO(fapl >= 0 && ck->dxpl >= 0 && H5Pset_dxpl_mpio(ck->dxpl, H5FD_MPIO_COLLECTIVE) >= 0,
+                  e, out, "%s: cannot set up MPI-IO properties", ck->tmp);
+    ck->file = H5Fcreate(ck->tmp, H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
+    H5_CHECK_GOTO(ck->file >= 0, e, out, "cannot create checkpoint file '%s'", ck->tmp);
+    const int64_t step64 = step, ranks = ck->size, version = VERSION;
+    FSI_CALL_GOTO(fsi_h5_write_str_attr(ck->file, "format", FORMAT, ck->tmp, "/"), e, out);
+    FSI_CALL_GOTO(fsi_h5_write_attr(ck->file, "version", H5T_STD_I64LE, H5T_NATIVE_INT64, &version,
+                                    ck->tmp, "/"),
+                  e, out);
+    FSI_CALL_GOTO(fsi_h5_write_attr(ck->file, "time", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &t,
+                                    ck->tmp, "/"),
+                  e, out);
+    FSI_CALL_GOTO(fsi_h5_write_attr(ck->file, "step", H5T_STD_I64LE, H5T_NATIVE_INT64, &step64,
+                                    ck->tmp, "/"),
+                  e, out);
+    FSI_CALL_GOTO(fsi_h5_write_attr(ck->file, "ranks", H5T_STD_I64LE, H5T_NATIVE_INT64, &ranks,
+                                    ck->tmp, "/"),
+                  e, out);
+    ck->g_sets = H5Gcreate2(ck->file, "sets", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    ck->g_state = H5Gcreate2(ck->file, "state", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    ck->g_counts = H5Gcreate2(ck->file, "counts", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    H5_CHECK_GOTO(ck->g_sets >= 0 && ck->g_state >= 0 && ck->g_counts >= 0, e, out,
+                  "%s: cannot create the checkpoint groups", ck->tmp);
+out:
+    if (fapl >= 0) {
+        H5Pclose(fapl);
+    }
+    e = fsi_h5_agree(ck->comm, WHO, e);
+    if (e != FSI_OK) {
+        fsi_checkpoint_close(&ck);
+        return e;
+    }
+    *out = ck;
+    return FSI_OK;
+}
+
+/* Write @p n_local rows of @p ncomp values as <group>/<name>, and this rank's row count as
+ * /counts/<cname>. Collective; agreed. */
+static fsi_err put_rows(fsi_checkpoint *ck, hid_t group, const char *gname, const char *name,
+                        const char *cname, int type, int ncomp, const void *data, int64_t n_local)
+{
+    int64_t n_global = 0, offset = 0;
+    FSI_CHECK(MPI_Allreduce(&n_local, &n_global, 1, MPI_INT64_T, MPI_SUM, ck->comm) ==
+                      MPI_SUCCESS &&
+                  MPI_Exscan(&n_local, &offset, 1, MPI_INT64_T, MPI_SUM, ck->comm) == MPI_SUCCESS,
+              FSI_ERR_MPI, "MPI reduction of checkpoint row counts failed");
+    if (ck->rank == 0) {
+        offset = 0;
+    }
+    struct fsi_h5_dset j = {ck->tmp, gname, name, NULL, type, ncomp, data,
+                            n_local, n_global, offset};
+    fsi_err e = fsi_h5_write_dataset(group, ck->dxpl, &j);
+    FSI_CALL(fsi_h5_agree(ck->comm, WHO, e));
+    struct fsi_h5_dset jc = {ck->tmp, "counts", cname, NULL, FSI_T_GID, 1, &n_local,
+                             1, ck->size, ck->rank};
+    e = fsi_h5_write_dataset(ck->g_counts, ck->dxpl, &jc);
+    return fsi_h5_agree(ck->comm, WHO, e);
+}
+
+fsi_err fsi_checkpoint_put_set(fsi_checkpoint *ck, const char *name,
+                               const struct fsi_particles *ps)
+{
+    FSI_CHECK(ck && ck->writing && name && ps, FSI_ERR_ARG, "bad arguments");
+    char gname[FSI_PATH_LEN], cname[FSI_PATH_LEN];
+    flat_name(gname, sizeof gname, "", name);
+    flat_name(cname, sizeof cname, "sets:", name);
+    fsi_err e = FSI_OK;
+    hid_t g = H5Gcreate2(ck->g_sets, gname, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    if (g < 0) {
+        e = fsi_h5_fail(__FILE__, __LINE__, __func__, "%s: cannot create group /sets/%s", ck->tmp,
+                        gname);
+    }
+    FSI_CALL(fsi_h5_agree(ck->comm, WHO, e));
+    const int dim = ps->dim;
+    e = fsi_h5_write_attr(g, "dim", H5T_STD_I32LE, H5T_NATIVE_INT, &dim, ck->tmp, gname);
+    FSI_CALL_GOTO(fsi_h5_agree(ck->comm, WHO, e), e, out);
+    for (int k = 0; k < ps->n_fields; k++) {
+        const struct fsi_field *f = &ps->fields[k];
+        char cn[2 * FSI_PATH_LEN];
+        snprintf(cn, sizeof cn, "%s:%s", cname, f->name);
+        FSI_CALL_GOTO(put_rows(ck, g, gname, f->name, cn, f->type, f->ncomp, f->data, ps->n_owned),
+                      e, out);
+    }
+out:
+    H5Gclose(g);
+    return e;
+}
+
+fsi_err fsi_checkpoint_put_state(fsi_checkpoint *ck, const struct fsi_state *s)
+{
+    FSI_CHECK(ck && ck->writing && s, FSI_ERR_ARG, "bad arguments");
+    for (int k = 0; k < s->n; k++) {
+        const struct fsi_state_item *it = &s->items[k];
+        char dn[FSI_PATH_LEN];
+        flat_name(dn, sizeof dn, "", it->name);
+        FSI_CALL(put_rows(ck, ck->g_state, "state", dn, dn, state_h5_type(it->type), 1, it->data,
+                          (int64_t)it->count));
+    }
+    return FSI_OK;
+}
+
+static void close_ids(fsi_checkpoint *ck, fsi_err *e)
+{
+    hid_t *g[] = {&ck->g_sets, &ck->g_state, &ck->g_counts, &ck->dxpl};
+    for (int k = 0; k < 4; k++) {
+        if (*g[k] >= 0) {
+            if (k < 3) {
+                H5Gclose(*g[k]);
+            } else {
+                H5Pclose(*g[k]);
+            }
+            *g[k] = H5I_INVALID_HID;
+        }
+    }
+    if (ck->file >= 0) {
+        if (H5Fclose(ck->file) < 0 && e && *e == FSI_OK) {
+            *e = fsi_h5_fail(__FILE__, __LINE__, __func__, "cannot close checkpoint file '%s'",
+                             ck->writing ? ck->tmp : ck->path);
+        }
+        ck->file = H5I_INVALID_HID;
+    }
+}
+
+fsi_err fsi_checkpoint_commit(fsi_checkpoint **pck)
+{
+    FSI_CHECK(pck && *pck && (*pck)->writing, FSI_ERR_ARG, "no checkpoint being written");
+    fsi_checkpoint *ck = *pck;
+    fsi_err e = FSI_OK;
+    close_ids(ck, &e);
+    e = fsi_h5_agree(ck->comm, WHO, e);
+    if (e == FSI_OK && ck->rank == 0) {
+        char dir[FSI_PATH_LEN];
+        snprintf(dir, sizeof dir, "%s", ck->path);
+        char *slash = strrchr(dir, '/');
+        if (slash) {
+            *slash = '\0';
+        } else {
+            snprintf(dir, sizeof dir, ".");
+        }
+        e = fsi_h5_commit_file(ck->tmp, ck->path, dir);
+    }
+    e = fsi_h5_bcast0(ck->comm, WHO, e);
+    if (e == FSI_OK) {
+        ck->writing = false; /* nothing left to remove */
+    }
+    fsi_checkpoint_close(pck);
+    return e;
+}
+
+/* --- reading ---------------------------------------------------------------------------------- */
+
+fsi_err fsi_checkpoint_open(const char *path, MPI_Comm comm, fsi_checkpoint **out, double *t,
+                            long *step)
+{
+    fsi_checkpoint *ck;
+    FSI_CALL(alloc_handle(path, comm, false, &ck));
+    fsi_err e = FSI_OK;
+    hid_t fapl = H5I_INVALID_HID, tstr = H5I_INVALID_HID, attr = H5I_INVALID_HID;
+    if (access(path, R_OK) != 0) {
+        fsi_err_set(FSI_ERR_IO, __FILE__, __LINE__, __func__, "cannot read checkpoint '%s'",
+                    path);
+        e = FSI_ERR_IO;
+        goto out;
+    }
+    fapl = mpio_fapl(ck->comm);
+    ck->dxpl = H5Pcreate(H5P_DATASET_XFER);
+    H5_CHECK_GOTO(fapl >= 0 && ck->dxpl >= 0 && H5Pset_dxpl_mpio(ck->dxpl, H5FD_MPIO_COLLECTIVE) >= 0,
+                  e, out, "%s: cannot set up MPI-IO properties", path);
+    ck->file = H5Fopen(path, H5F_ACC_RDONLY, fapl);
+    if (ck->file < 0) {
+        e = fsi_h5_fail(__FILE__, __LINE__, __func__, "'%s' is not an HDF5 file", path);
+        e = FSI_ERR_IO;
+        goto out;
+    }
+    char fmt[64] = "";
+    attr = H5Aexists(ck->file, "format") > 0 ? H5Aopen(ck->file, "format", H5P_DEFAULT) : -1;
+    tstr = H5Tcopy(H5T_C_S1);
+    if (attr < 0 || tstr < 0 || H5Tset_size(tstr, sizeof fmt) < 0 ||
+        H5Tset_strpad(tstr, H5T_STR_NULLTERM) < 0 || H5Aread(attr, tstr, fmt) < 0 ||
+        strcmp(fmt, FORMAT) != 0) {
+        H5Eclear2(H5E_DEFAULT);
+        fsi_err_set(FSI_ERR_IO, __FILE__, __LINE__, __func__,
+                    "'%s' is not an sphfsi checkpoint (no format = \"" FORMAT "\" attribute)",
+                    path);
+        e = FSI_ERR_IO;
+        goto out;
+    }
+    int64_t version = 0, ranks = 0, step64 = 0;
+    double tt = 0;
+    FSI_CALL_GOTO(fsi_h5_read_attr(ck->file, "version", H5T_NATIVE_INT64, &version, path, "/"), e,
+                  out);
+    FSI_CHECK_GOTO(version == VERSION, e, FSI_ERR_IO, out,
+                   "%s: checkpoint format version %lld, this sphfsi reads version %d", path,
+                   (long long)version, VERSION);
+    FSI_CALL_GOTO(fsi_h5_read_attr(ck->file, "ranks", H5T_NATIVE_INT64, &ranks, path, "/"), e,
+                  out);
+    FSI_CHECK_GOTO(ranks == ck->size, e, FSI_ERR_IO, out,
+                   "%s was written on %lld ranks and this run has %d: restart on the rank count "
+                   "that wrote it",
+                   path, (long long)ranks, ck->size);
+    FSI_CALL_GOTO(fsi_h5_read_attr(ck->file, "time", H5T_NATIVE_DOUBLE, &tt, path, "/"), e, out);
+    FSI_CALL_GOTO(fsi_h5_read_attr(ck->file, "step", H5T_NATIVE_INT64, &step64, path, "/"), e,
+                  out);
+    ck->g_sets = H5Gopen2(ck->file, "sets", H5P_DEFAULT);
+    ck->g_state = H5Gopen2(ck->file, "state", H5P_DEFAULT);
+    ck->g_counts = H5Gopen2(ck->file, "counts", H5P_DEFAULT);
+    H5_CHECK_GOTO(ck->g_sets >= 0 && ck->g_state >= 0 && ck->g_counts >= 0, e, out,
+                  "%s: the checkpoint groups are missing", path);
+    if (t) {
+        *t = tt;
+    }
+    if (step) {
+        *step = (long)step64;
+    }
+out:
+    if (attr >= 0) {
+        H5Aclose(attr);
+    }
+    if (tstr >= 0) {
+        H5Tclose(tstr);
+    }
+    if (fapl >= 0) {
+        H5Pclose(fapl);
+    }
+    e = fsi_h5_agree(ck->comm, WHO, e);
+    if (e != FSI_OK) {
+        fsi_checkpoint_close(&ck);
+        return e;
+    }
+    *out = ck;
+    return FSI_OK;
+}
+
+/* Read this rank's @p n_local rows of <group>/<name> after checking /counts/<cname> says the
+ * writer had as many on this rank. Collective; agreed. @p what names the array in messages. */
+static fsi_err get_rows(fsi_checkpoint *ck, hid_t group, const char *gname, const char *name,
+                        const char *cname, int type, int ncomp, void *data, int64_t n_local,
+                        const char *what)
+{
+    fsi_err e = FSI_OK;
+    int64_t had = -1;
+    if (H5Lexists(ck->g_counts, cname, H5P_DEFAULT) <= 0) {
+        fsi_err_set(FSI_ERR_IO, __FILE__, __LINE__, __func__,
+                    "%s: the checkpoint has no %s: it was not written by this deck", ck->path,
+                    what);
+        e = FSI_ERR_IO;
+    } else {
+        struct fsi_h5_dset jc = {ck->path, "counts", cname, NULL, FSI_T_GID, 1, NULL,
+                                 1, ck->size, ck->rank};
+        e = fsi_h5_read_dataset(ck->g_counts, ck->dxpl, &jc, &had);
+        if (e == FSI_OK && had != n_local) {
+            fsi_err_set(FSI_ERR_IO, __FILE__, __LINE__, __func__,
+                        "%s: %s holds %lld values on rank %d, the deck builds %lld: it was not "
+                        "written by this deck",
+                        ck->path, what, (long long)had, ck->rank, (long long)n_local);
+            e = FSI_ERR_IO;
+        }
+    }
+    FSI_CALL(fsi_h5_agree(ck->comm, WHO, e));
+    int64_t n_global = 0, offset = 0;
+    FSI_CHECK(MPI_Allreduce(&n_local, &n_global, 1, MPI_INT64_T, MPI_SUM, ck->comm) ==
+                      MPI_SUCCESS &&
+                  MPI_Exscan(&n_local, &offset, 1, MPI_INT64_T, MPI_SUM, ck->comm) == MPI_SUCCESS,
+              FSI_ERR_MPI, "MPI reduction of checkpoint row counts failed");
+    if (ck->rank == 0) {
+        offset = 0;
+    }
+    struct fsi_h5_dset j = {ck->path, gname, name, NULL, type, ncomp, NULL,
+                            n_local, n_global, offset};
+    e = fsi_h5_read_dataset(group, ck->dxpl, &j, data);
+    if (e != FSI_OK) {
+        e = FSI_ERR_IO;
+    }
+    return fsi_h5_agree(ck->comm, WHO, e);
+}
+
+fsi_err fsi_checkpoint_get_set(fsi_checkpoint *ck, const char *name, struct fsi_particles *ps)
+{
+    FSI_CHECK(ck && !ck->writing && name && ps, FSI_ERR_ARG, "bad arguments");
+    char gname[FSI_PATH_LEN], cname[FSI_PATH_LEN];
+    flat_name(gname, sizeof gname, "", name);
+    flat_name(cname, sizeof cname, "sets:", name);
+    fsi_err e = FSI_OK;
+    hid_t g = H5I_INVALID_HID;
+    H5G_info_t info = {0};
+    if (H5Lexists(ck->g_sets, gname, H5P_DEFAULT) <= 0 ||
+        (g = H5Gopen2(ck->g_sets, gname, H5P_DEFAULT)) < 0 || H5Gget_info(g, &info) < 0) {
+        H5Eclear2(H5E_DEFAULT);
+        fsi_err_set(FSI_ERR_IO, __FILE__, __LINE__, __func__,
+                    "%s: no particle set '%s': the checkpoint was not written by this deck",
+                    ck->path, name);
+        e = FSI_ERR_IO;
+    } else if (info.nlinks != (hsize_t)ps->n_fields) {
+        fsi_err_set(FSI_ERR_IO, __FILE__, __LINE__, __func__,
+                    "%s: set '%s' holds %llu fields, the deck's set registers %d: the checkpoint "
+                    "was not written by this deck",
+                    ck->path, name, (unsigned long long)info.nlinks, ps->n_fields);
+        e = FSI_ERR_IO;
+    }
+    FSI_CALL_GOTO(fsi_h5_agree(ck->comm, WHO, e), e, out);
+    for (int k = 0; k < ps->n_fields; k++) {
+        const struct fsi_field *f = &ps->fields[k];
+        char cn[2 * FSI_PATH_LEN], what[2 * FSI_PATH_LEN];
+        snprintf(cn, sizeof cn, "%s:%s", cname, f->name);
+        snprintf(what, sizeof what, "field '%s' of set '%s'", f->name, name);
+        FSI_CALL_GOTO(get_rows(ck, g, gname, f->name, cn, f->type, f->ncomp, f->data,
+                               ps->n_owned, what),
+                      e, out);
+    }
+out:
+    if (g >= 0) {
+        H5Gclose(g);
+    }
+    return e;
+}
+
+fsi_err fsi_checkpoint_get_state(fsi_checkpoint *ck, const struct fsi_state *s)
+{
+    FSI_CHECK(ck && !ck->writing && s, FSI_ERR_ARG, "bad arguments");
+    for (int k = 0; k < s->n; k++) {
+        const struct fsi_state_item *it = &s->items[k];
+        char dn[FSI_PATH_LEN], what[FSI_PATH_LEN];
+        flat_name(dn, sizeof dn, "", it->name);
+        snprintf(what, sizeof what, "state '%s'", it->name);
+        FSI_CALL(get_rows(ck, ck->g_state, "state", dn, dn, state_h5_type(it->type), 1, it->data,
+                          (int64_t)it->count, what));
+    }
+    return FSI_OK;
+}
+
+void fsi_checkpoint_close(fsi_checkpoint **pck)
+{
+    if (!pck || !*pck) {
+        return;
+    }
+    fsi_checkpoint *ck = *pck;
+    close_ids(ck, NULL);
+    if (ck->writing && ck->rank == 0) {
+        unlink(ck->tmp);
+    }
+    int finalized = 0;
+    MPI_Finalized(&finalized);
+    if (!finalized && ck->comm != MPI_COMM_NULL) {
+        MPI_Comm_free(&ck->comm);
+    }
+    fsi_free(ck);
+    *pck = NULL;
+}
