@@ -21,6 +21,7 @@ endforeach()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cases/CMakeLists.txt)
   add_subdirectory(cases)
 endif()
+add_subdirectory(restart)
 
 # Malformed decks: exit status 2, a file:line:col message naming the key, no output written.
 # 56 sphfsi start-ups (check and run per deck): ~5 minutes under the sanitizers.

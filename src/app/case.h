@@ -113,6 +113,9 @@ struct fsi_case {
         fsi_real snapshot_interval, probe_interval;
         char base[FSI_NAME];
         int snapshots;
+        int checkpoint_steps;      /* a checkpoint every this many steps (0: none) */
+        fsi_real checkpoint_wall;  /* and every this many wall-clock seconds (0: none) */
+        int checkpoint_keep;       /* checkpoints kept on disk (older ones removed) */
     } output;
     int n_probes;
     struct fsi_probe *probes;

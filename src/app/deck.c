@@ -1094,6 +1094,33 @@ fsi_err fsi_case_create(const char *deck, int nsets, char *const *sets, struct f
     FSI_CALL_GOTO(fsi_params_string_opt(p, outn, "base", "snapshot", &base), e, fail);
     snprintf(c->output.base, sizeof c->output.base, "%s", base);
     c->output.snapshots = c->output.snapshot_interval > 0;
+    FSI_CALL_GOTO(fsi_params_int_opt(p, outn, "checkpoint_steps", 0, &c->output.checkpoint_steps),
+                  e, fail);
+    FSI_CALL_GOTO(fsi_params_require(p, outn, "checkpoint_steps", c->output.checkpoint_steps >= 0,
+                                     "must be >= 0 (0 = no periodic checkpoints)"),
+                  e, fail);
+    FSI_CALL_GOTO(fsi_params_real_opt(p, outn, "checkpoint_wall", 0, &c->output.checkpoint_wall),
+                  e, fail);
+    FSI_CALL_GOTO(fsi_params_require(p, outn, "checkpoint_wall", c->output.checkpoint_wall >= 0,
+                                     "must be >= 0 seconds (0 = none by wall time)"),
+                  e, fail);
+    FSI_CALL_GOTO(fsi_params_int_opt(p, outn, "checkpoint_keep", 2, &c->output.checkpoint_keep),
+                  e, fail);
+    FSI_CALL_GOTO(fsi_params_require(p, outn, "checkpoint_keep", c->output.checkpoint_keep >= 1,
+                                     "must be >= 1"),
+                  e, fail);
+    if (c->solver.integrator != FSI_INT_LEAPFROG) {
+        FSI_CALL_GOTO(fsi_params_require(p, outn, "checkpoint_steps",
+                                         c->output.checkpoint_steps == 0,
+                                         "checkpoints need solver.integrator: leapfrog (the "
+                                         "ARKODE integrators keep step history a restart cannot "
+                                         "restore)"),
+                      e, fail);
+        FSI_CALL_GOTO(fsi_params_require(p, outn, "checkpoint_wall",
+                                         c->output.checkpoint_wall == 0,
+                                         "checkpoints need solver.integrator: leapfrog"),
+                      e, fail);
+    }
 
     const fsi_pnode *bodies;
     FSI_CALL_GOTO(fsi_params_seq(p, root, "bodies", &bodies), e, fail);

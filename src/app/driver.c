@@ -14,13 +14,17 @@
 #include <arkode/arkode_mristep.h>
 #include <math.h>
 #include <nvector/nvector_serial.h>
+#include <errno.h>
 #include <stdio.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "core/log.h"
 #include "core/mem.h"
 #include "core/timer.h"
+#include "core/state.h"
+#include "io/checkpoint.h"
 #include "io/probe.h"
 #include "io/snapshot.h"
 
@@ -38,6 +42,18 @@ struct run {
     long solid_steps; /* solid (sub)steps taken */
     int substeps;     /* solid substeps in the last fluid step */
     struct mri *mri;  /* ARKODE MRIStep: the slow forcing of the fast solids (NULL otherwise) */
+    const struct fsi_run_opts *o;
+    fsi_real next_probe, next_snap; /* when the next probe row and snapshot are due */
+    fsi_real dt0;                   /* the first step (the collapse test's reference) */
+    /* snapshots written so far (a restart lists them again in the XDMF index) */
+    int n_snaps, cap_snaps;
+    long *snap_steps;
+    double *snap_times;
+    /* checkpoints */
+    double ck_wall;             /* wall clock of the last checkpoint (or of the start) */
+    char ck_kept[16][FSI_RUN_PATH];     /* written by this run, oldest first (ring of checkpoint_keep) */
+    int n_kept;
+    char ck_last[FSI_RUN_PATH];
 };
 
 /* MRIStep's forcing of the fast partition during one inner evolve: r(t) = sum_k F_k tau^k,
@@ -567,7 +583,9 @@ static int probe_values(const struct run *r, const struct fsi_probe *pr, fsi_rea
     return n;
 }
 
-static fsi_err open_output(struct run *r)
+/* Open the probe files and the snapshot writer: fresh, or (@p probe_bytes non-NULL) continuing
+ * a checkpointed run: probe files cut back to their length then, the snapshots then listed. */
+static fsi_err open_output(struct run *r, const int64_t *probe_bytes)
 {
     struct fsi_case *c = r->c;
     r->probes = fsi_malloc("probes", (size_t)c->n_probes + 1, sizeof(*r->probes));
@@ -579,10 +597,26 @@ static fsi_err open_output(struct run *r)
         for (int q = 0; q < n; q++) {
             cp[q] = cols[q];
         }
-        FSI_CALL(fsi_probe_file_open(r->outdir, c->probes[k].name, n, cp, &r->probes[k]));
+        if (probe_bytes) {
+            FSI_CALL(fsi_probe_file_resume(r->outdir, c->probes[k].name, n, (long)probe_bytes[k],
+                                           &r->probes[k]));
+        } else {
+            FSI_CALL(fsi_probe_file_open(r->outdir, c->probes[k].name, n, cp, &r->probes[k]));
+        }
     }
     if (c->output.snapshots) {
         FSI_CALL(fsi_snapshot_create(r->outdir, c->output.base, MPI_COMM_WORLD, &r->snap));
+        if (probe_bytes) {
+            struct fsi_particles *sets[64];
+            const char *names[64];
+            FSI_CHECK(c->n_bodies <= 64, FSI_ERR_ARG, "at most 64 bodies can be written");
+            for (int k = 0; k < c->n_bodies; k++) {
+                sets[k] = c->bodies[k].ps;
+                names[k] = c->bodies[k].name;
+            }
+            FSI_CALL(fsi_snapshot_relist(r->snap, r->n_snaps, r->snap_steps, r->snap_times,
+                                         c->n_bodies, sets, names));
+        }
     }
     return FSI_OK;
 }
@@ -637,6 +671,18 @@ static fsi_err write_snapshot(struct run *r)
         names[k] = c->bodies[k].name;
     }
     FSI_CALL(fsi_snapshot_write(r->snap, r->t, r->step, c->n_bodies, sets, names));
+    if (r->n_snaps == r->cap_snaps) {
+        const int cap = r->cap_snaps ? 2 * r->cap_snaps : 64;
+        long *ps = fsi_realloc("snapshot list", r->snap_steps, (size_t)cap, sizeof(long));
+        FSI_CHECK(ps, FSI_ERR_MEM, "cannot grow the snapshot list");
+        r->snap_steps = ps;
+        double *pt = fsi_realloc("snapshot list", r->snap_times, (size_t)cap, sizeof(double));
+        FSI_CHECK(pt, FSI_ERR_MEM, "cannot grow the snapshot list");
+        r->snap_times = pt;
+        r->cap_snaps = cap;
+    }
+    r->snap_steps[r->n_snaps] = r->step;
+    r->snap_times[r->n_snaps++] = r->t;
     return FSI_OK;
 }
 
@@ -675,6 +721,7 @@ struct progress {
     bool tty, quiet;
     double t0, last;
     fsi_idx np;
+    long step0; /* the step the timing started from */
 };
 
 static void progress_line(struct progress *pg, const struct run *r, fsi_real dt, bool final)
@@ -690,7 +737,7 @@ static void progress_line(struct progress *pg, const struct run *r, fsi_real dt,
     pg->last = now;
     const fsi_real T = r->c->solver.end_time;
     const double frac = T > 0 ? r->t / T : 1;
-    const double rate = wall > 0 ? (double)r->step * pg->np / wall : 0;
+    const double rate = wall > 0 ? (double)(r->step - pg->step0) * pg->np / wall : 0;
     const double eta = frac > 0 ? wall * (1 - frac) / frac : 0;
     char line[256];
     snprintf(line, sizeof line,
@@ -761,6 +808,201 @@ static fsi_err step_output(struct run *r, fsi_real *next_probe, fsi_real *next_s
         }
     }
     fsi_timer_stop(FSI_TIMER_OUTPUT);
+    return FSI_OK;
+}
+
+/* --- checkpoints ------------------------------------------------------------------------------ */
+
+_Static_assert(sizeof(long) == sizeof(int64_t), "long must be 64 bits (checkpoint counters)");
+
+#define CK_WALLS "_coupling_walls" /* the checkpoint's set name of c->coupling_walls */
+
+/* Everything a leapfrog step reads beyond the particle fields: the run's counters and output
+ * schedule, the snapshot list, the probe files' lengths (@p probe_bytes, one per probe), each
+ * body's work and constraint reactions, and the models' own state. */
+static fsi_err run_state(struct run *r, struct fsi_state *s, int64_t *probe_bytes)
+{
+    struct fsi_case *c = r->c;
+    FSI_CALL(fsi_state_add(s, "run", "t", FSI_S_REAL, &r->t, 1));
+    FSI_CALL(fsi_state_add(s, "run", "step", FSI_S_I64, &r->step, 1));
+    FSI_CALL(fsi_state_add(s, "run", "solid_steps", FSI_S_I64, &r->solid_steps, 1));
+    FSI_CALL(fsi_state_add(s, "run", "rhs_evals", FSI_S_I64, &r->rhs_evals, 1));
+    FSI_CALL(fsi_state_add(s, "run", "last_snap", FSI_S_I64, &r->last_snap, 1));
+    FSI_CALL(fsi_state_add(s, "run", "substeps", FSI_S_I32, &r->substeps, 1));
+    FSI_CALL(fsi_state_add(s, "run", "next_probe", FSI_S_REAL, &r->next_probe, 1));
+    FSI_CALL(fsi_state_add(s, "run", "next_snap", FSI_S_REAL, &r->next_snap, 1));
+    FSI_CALL(fsi_state_add(s, "run", "dt0", FSI_S_REAL, &r->dt0, 1));
+    FSI_CALL(fsi_state_add(s, "run", "snap_steps", FSI_S_I64, r->snap_steps, (size_t)r->n_snaps));
+    FSI_CALL(fsi_state_add(s, "run", "snap_times", FSI_S_REAL, r->snap_times, (size_t)r->n_snaps));
+    FSI_CALL(fsi_state_add(s, "run", "probe_bytes", FSI_S_I64, probe_bytes, (size_t)c->n_probes));
+    for (int k = 0; k < c->n_bodies; k++) {
+        struct fsi_body *b = &c->bodies[k];
+        char pre[FSI_NAME + 16];
+        FSI_CALL(fsi_state_add(s, b->name, "ext_work", FSI_S_REAL, &b->ext_work, 1));
+        if (b->reaction) {
+            FSI_CALL(fsi_state_add(s, b->name, "reaction", FSI_S_REAL, b->reaction,
+                                   (size_t)b->ps->n_owned * b->ps->dim));
+        }
+        if (b->tl) {
+            snprintf(pre, sizeof pre, "%s.tlsph", b->name);
+            FSI_CALL(fsi_tlsph_state(b->tl, pre, s));
+        }
+        if (b->ul) {
+            snprintf(pre, sizeof pre, "%s.ulsph", b->name);
+            FSI_CALL(fsi_ulsph_state(b->ul, pre, s));
+        }
+        if (b->wc) {
+            snprintf(pre, sizeof pre, "%s.wcsph", b->name);
+            FSI_CALL(fsi_wcsph_state(b->wc, pre, s));
+        }
+    }
+    if (c->contact) {
+        FSI_CALL(fsi_contact_state(c->contact, "contact", s));
+    }
+    if (c->coupling) {
+        FSI_CALL(fsi_coupling_state(c->coupling, "coupling", s));
+    }
+    return FSI_OK;
+}
+
+static fsi_err ck_dir(const struct run *r, char *dir, size_t n)
+{
+    FSI_CHECK(snprintf(dir, n, "%s/checkpoints", r->outdir) < (int)n, FSI_ERR_ARG,
+              "output path too long: '%s'", r->outdir);
+    FSI_CHECK(mkdir(dir, 0777) == 0 || errno == EEXIST, FSI_ERR_IO, "cannot create '%s': %s", dir,
+              strerror(errno));
+    return FSI_OK;
+}
+
+/* Write OUT/checkpoints/<base>_<step>.h5, point latest.h5 at it, drop the oldest beyond
+ * checkpoint_keep. */
+static fsi_err write_checkpoint(struct run *r)
+{
+    struct fsi_case *c = r->c;
+    char dir[4096], path[FSI_RUN_PATH];
+    FSI_CALL(ck_dir(r, dir, sizeof dir));
+    FSI_CHECK(snprintf(path, sizeof path, "%s/%.*s_%08ld.h5", dir, FSI_NAME, c->output.base,
+                       r->step) < (int)sizeof path,
+              FSI_ERR_ARG, "checkpoint path too long in '%s'", dir);
+    fsi_timer_start(FSI_TIMER_OUTPUT);
+    int64_t *pb = fsi_malloc("checkpoint", (size_t)c->n_probes + 1, sizeof(int64_t));
+    FSI_CHECK(pb, FSI_ERR_MEM, "cannot allocate");
+    for (int k = 0; k < c->n_probes; k++) {
+        pb[k] = fsi_probe_file_bytes(r->probes[k]);
+    }
+    struct fsi_state head = {0}, s = {0};
+    fsi_checkpoint *ck = NULL;
+    fsi_err e = FSI_OK;
+    FSI_CALL_GOTO(fsi_state_add(&head, "run", "n_snaps", FSI_S_I32, &r->n_snaps, 1), e, out);
+    FSI_CALL_GOTO(run_state(r, &s, pb), e, out);
+    FSI_CALL_GOTO(fsi_checkpoint_create(path, MPI_COMM_WORLD, r->t, r->step, &ck), e, out);
+    FSI_CALL_GOTO(fsi_checkpoint_put_state(ck, &head), e, out);
+    for (int k = 0; k < c->n_bodies; k++) {
+        FSI_CALL_GOTO(fsi_checkpoint_put_set(ck, c->bodies[k].name, c->bodies[k].ps), e, out);
+    }
+    if (c->coupling_walls) {
+        FSI_CALL_GOTO(fsi_checkpoint_put_set(ck, CK_WALLS, c->coupling_walls), e, out);
+    }
+    FSI_CALL_GOTO(fsi_checkpoint_put_state(ck, &s), e, out);
+    FSI_CALL_GOTO(fsi_checkpoint_commit(&ck), e, out);
+    /* latest.h5 -> this file, replaced atomically */
+    char link[4096 + 32], tmp[4096 + 32];
+    snprintf(link, sizeof link, "%s/latest.h5", dir);
+    snprintf(tmp, sizeof tmp, "%s/latest.h5.tmp", dir);
+    unlink(tmp);
+    const char *leaf = strrchr(path, '/') + 1;
+    FSI_CHECK_GOTO(symlink(leaf, tmp) == 0 && rename(tmp, link) == 0, e, FSI_ERR_IO, out,
+                   "cannot point '%s' at '%s': %s", link, leaf, strerror(errno));
+    const int keep = c->output.checkpoint_keep < 16 ? c->output.checkpoint_keep : 16;
+    if (r->n_kept == 0 || strcmp(r->ck_kept[r->n_kept - 1], path) != 0) {
+        if (r->n_kept == keep) {
+            unlink(r->ck_kept[0]);
+            memmove(r->ck_kept[0], r->ck_kept[1], (size_t)(keep - 1) * sizeof r->ck_kept[0]);
+            r->n_kept--;
+        }
+        snprintf(r->ck_kept[r->n_kept++], sizeof r->ck_kept[0], "%s", path);
+    }
+    snprintf(r->ck_last, sizeof r->ck_last, "%s", path);
+    r->ck_wall = fsi_wtime();
+out:
+    fsi_checkpoint_close(&ck);
+    fsi_state_free(&head);
+    fsi_state_free(&s);
+    fsi_free(pb);
+    fsi_timer_stop(FSI_TIMER_OUTPUT);
+    return e;
+}
+
+/* Read the checkpoint @p path into the case built from the same deck (after its initial force
+ * evaluation, so every model has its lists and sizes). @p probe_bytes receives the probe files'
+ * lengths to resume them (fsi_malloc'ed). */
+static fsi_err read_checkpoint(struct run *r, const char *path, int64_t **probe_bytes)
+{
+    struct fsi_case *c = r->c;
+    fsi_checkpoint *ck = NULL;
+    struct fsi_state head = {0}, s = {0};
+    int n_snaps = 0;
+    fsi_err e = FSI_OK;
+    int64_t *pb = fsi_malloc("checkpoint", (size_t)c->n_probes + 1, sizeof(int64_t));
+    FSI_CHECK(pb, FSI_ERR_MEM, "cannot allocate");
+    FSI_CALL_GOTO(fsi_checkpoint_open(path, MPI_COMM_WORLD, &ck, NULL, NULL), e, out);
+    FSI_CALL_GOTO(fsi_state_add(&head, "run", "n_snaps", FSI_S_I32, &n_snaps, 1), e, out);
+    FSI_CALL_GOTO(fsi_checkpoint_get_state(ck, &head), e, out);
+    FSI_CHECK_GOTO(n_snaps >= 0, e, FSI_ERR_IO, out, "%s: %d snapshots listed", path, n_snaps);
+    if (n_snaps > 0) {
+        r->snap_steps = fsi_malloc("snapshot list", (size_t)n_snaps, sizeof(long));
+        r->snap_times = fsi_malloc("snapshot list", (size_t)n_snaps, sizeof(double));
+        FSI_CHECK_GOTO(r->snap_steps && r->snap_times, e, FSI_ERR_MEM, out, "cannot allocate");
+        r->cap_snaps = n_snaps;
+    }
+    r->n_snaps = n_snaps;
+    for (int k = 0; k < c->n_bodies; k++) {
+        FSI_CALL_GOTO(fsi_checkpoint_get_set(ck, c->bodies[k].name, c->bodies[k].ps), e, out);
+    }
+    if (c->coupling_walls) {
+        FSI_CALL_GOTO(fsi_checkpoint_get_set(ck, CK_WALLS, c->coupling_walls), e, out);
+    }
+    FSI_CALL_GOTO(run_state(r, &s, pb), e, out);
+    FSI_CALL_GOTO(fsi_checkpoint_get_state(ck, &s), e, out);
+    for (int k = 0; k < c->n_bodies; k++) {
+        if (c->bodies[k].wc) {
+            FSI_CALL_GOTO(fsi_wcsph_restore_lists(c->bodies[k].wc), e, out);
+        }
+    }
+    *probe_bytes = pb;
+    pb = NULL;
+out:
+    fsi_checkpoint_close(&ck);
+    fsi_state_free(&head);
+    fsi_state_free(&s);
+    fsi_free(pb);
+    return e;
+}
+
+/* End of a step: a checkpoint when one is due (every checkpoint_steps steps, every
+ * checkpoint_wall seconds, or a signal arrived; ranks agree), then stop after a signal.
+ * @p can_write: false for the ARKODE integrators, which stop without one. */
+static fsi_err step_checkpoint(struct run *r, bool can_write)
+{
+    const struct fsi_case *c = r->c;
+    const struct fsi_run_opts *o = r->o;
+    int v[2] = {o && o->stop ? (int)*o->stop : 0, 0}, all[2];
+    if (c->output.checkpoint_steps > 0 && r->step % c->output.checkpoint_steps == 0) {
+        v[1] = 1;
+    }
+    if (c->output.checkpoint_wall > 0 && fsi_wtime() - r->ck_wall >= c->output.checkpoint_wall) {
+        v[1] = 1;
+    }
+    FSI_CHECK(MPI_Allreduce(v, all, 2, MPI_INT, MPI_MAX, MPI_COMM_WORLD) == MPI_SUCCESS,
+              FSI_ERR_MPI, "MPI_Allreduce failed");
+    if ((all[0] || all[1]) && can_write && r->outdir) {
+        FSI_CALL(write_checkpoint(r));
+    }
+    FSI_CHECK(!all[0], FSI_ERR_INTERRUPTED, "stopped by signal %d at step %ld (t = %.6e s)%s%s",
+              all[0], r->step, r->t,
+              can_write && r->outdir ? "; checkpoint " : "",
+              can_write && r->outdir ? r->ck_last
+                                     : " without a checkpoint (ARKODE integrators write none)");
     return FSI_OK;
 }
 
@@ -846,8 +1088,7 @@ static fsi_err run_leapfrog(struct run *r, long max_steps, struct progress *pg)
 {
     struct fsi_case *c = r->c;
     const fsi_real T = c->solver.end_time;
-    fsi_real next_probe = c->output.probe_interval, next_snap = c->output.snapshot_interval;
-    fsi_real dt = 0, dt0 = 0;
+    fsi_real dt = 0;
     bool fluids = false, solids = false;
     for (int k = 0; k < c->n_bodies; k++) {
         fluids = fluids || c->bodies[k].kind == FSI_BODY_FLUID;
@@ -863,10 +1104,10 @@ static fsi_err run_leapfrog(struct run *r, long max_steps, struct progress *pg)
             k_sub = fsi_coupling_substeps(c->coupling, dt_f, dt_s, &dt);
         }
         if (r->step == 0) {
-            dt0 = dt;
+            r->dt0 = dt;
         }
-        if (!(dt > 1e-9 * dt0)) {
-            return dt_collapse(r, dt, dt0);
+        if (!(dt > 1e-9 * r->dt0)) {
+            return dt_collapse(r, dt, r->dt0);
         }
         if (r->t + dt > T) {
             dt = T - r->t;
@@ -914,8 +1155,9 @@ static fsi_err run_leapfrog(struct run *r, long max_steps, struct progress *pg)
             (void)e2;
             return e;
         }
-        FSI_CALL(step_output(r, &next_probe, &next_snap, dt));
+        FSI_CALL(step_output(r, &r->next_probe, &r->next_snap, dt));
         progress_line(pg, r, dt, false);
+        FSI_CALL(step_checkpoint(r, true));
     }
     progress_line(pg, r, dt, true);
     return FSI_OK;
@@ -1047,6 +1289,7 @@ static fsi_err run_arkode(struct run *r, long max_steps, struct progress *pg)
         FSI_CALL_GOTO(guard_finite(r), e, out);
         FSI_CALL_GOTO(step_output(r, &next_probe, &next_snap, hlast), e, out);
         progress_line(pg, r, hlast, false);
+        FSI_CALL_GOTO(step_checkpoint(r, false), e, out);
     }
     progress_line(pg, r, 0, true);
 out:
@@ -1311,6 +1554,7 @@ static fsi_err run_mri(struct run *r, long max_steps, struct progress *pg)
         mri_state(c, N_VGetArrayPointer(y), true); /* probes read the particles */
         FSI_CALL_GOTO(guard_finite(r), e, out);
         FSI_CALL_GOTO(step_output(r, &next_probe, &next_snap, dt), e, out);
+        FSI_CALL_GOTO(step_checkpoint(r, false), e, out);
         progress_line(pg, r, dt, false);
     }
     progress_line(pg, r, dt, true);
@@ -1329,16 +1573,25 @@ out:
     return e;
 }
 
-fsi_err fsi_run(struct fsi_case *c, const char *outdir, long max_steps, bool quiet,
-                struct fsi_run_stats *st)
+fsi_err fsi_run(struct fsi_case *c, const struct fsi_run_opts *o, struct fsi_run_stats *st)
 {
-    FSI_CHECK(c, FSI_ERR_ARG, "NULL case");
-    struct run r = {.c = c, .outdir = outdir, .last_snap = -1};
+    FSI_CHECK(c && o, FSI_ERR_ARG, "NULL case or options");
+    const char *outdir = o->outdir;
+    const long max_steps = o->max_steps;
+    struct run r = {.c = c,
+                    .outdir = outdir,
+                    .last_snap = -1,
+                    .o = o,
+                    .next_probe = c->output.probe_interval,
+                    .next_snap = c->output.snapshot_interval,
+                    .ck_wall = fsi_wtime()};
     struct progress pg = {
-        .tty = isatty(STDOUT_FILENO), .quiet = quiet, .np = fsi_case_particles(c)};
+        .tty = isatty(STDOUT_FILENO), .quiet = o->quiet, .np = fsi_case_particles(c)};
     fsi_err e = FSI_OK;
-    if (outdir) {
-        FSI_CALL_GOTO(open_output(&r), e, out);
+    int64_t *probe_bytes = NULL;
+    if (o->restart) {
+        FSI_CHECK(c->solver.integrator == FSI_INT_LEAPFROG, FSI_ERR_CONFIG,
+                  "--restart %s: restarts need solver.integrator: leapfrog", o->restart);
     }
     for (int k = 0; k < c->n_bodies; k++) {
         if (fsi_body_is_solid(&c->bodies[k])) {
@@ -1350,10 +1603,29 @@ fsi_err fsi_run(struct fsi_case *c, const char *outdir, long max_steps, bool qui
         coupling_gather(c);
     }
     FSI_CALL_GOTO(compute_forces(&r, 0, fsi_case_stable_dt(c), FORCES_ALL), e, out);
-    if (outdir) {
-        FSI_CALL_GOTO(write_probes(&r), e, out);
-        FSI_CALL_GOTO(write_snapshot(&r), e, out);
+    if (o->restart) {
+        /* everything the initial evaluation computed is replaced by the checkpoint's state */
+        e = read_checkpoint(&r, o->restart, &probe_bytes);
+        if (e != FSI_OK) {
+            char msg[2048];
+            snprintf(msg, sizeof msg, "%s", fsi_err_first());
+            fsi_err_clear();
+            FSI_CHECK(0, FSI_ERR_CONFIG, "--restart %s: %s", o->restart, msg);
+        }
+        if (!o->quiet) {
+            printf("sphfsi: restarted from %s at step %ld, t = %.6e s\n", o->restart, r.step,
+                   r.t);
+        }
     }
+    if (outdir) {
+        FSI_CALL_GOTO(open_output(&r, probe_bytes), e, out);
+        if (!o->restart) {
+            FSI_CALL_GOTO(write_probes(&r), e, out);
+            FSI_CALL_GOTO(write_snapshot(&r), e, out);
+        }
+    }
+    const long step0 = r.step;
+    pg.step0 = step0;
     pg.t0 = pg.last = fsi_wtime();
     if (c->solver.integrator == FSI_INT_ARKODE_ERK) {
         FSI_CALL_GOTO(run_arkode(&r, max_steps, &pg), e, out);
@@ -1384,13 +1656,24 @@ fsi_err fsi_run(struct fsi_case *c, const char *outdir, long max_steps, bool qui
         st->t_end = r.t;
         st->wall = wall;
         st->rhs_evals = r.rhs_evals;
-        st->particle_steps_per_s = wall > 0 ? (double)r.step * pg.np / wall : 0;
+        st->t0_step = step0;
+        st->particle_steps_per_s = wall > 0 ? (double)(r.step - step0) * pg.np / wall : 0;
     }
 out:
+    if (st) {
+        snprintf(st->checkpoint, sizeof st->checkpoint, "%s", r.ck_last);
+        if (e != FSI_OK) {
+            st->steps = r.step;
+            st->t_end = r.t;
+        }
+    }
     for (int k = 0; r.probes && k < c->n_probes; k++) {
         fsi_probe_file_close(&r.probes[k]);
     }
     fsi_free(r.probes);
+    fsi_free(probe_bytes);
+    fsi_free(r.snap_steps);
+    fsi_free(r.snap_times);
     fsi_snapshot_destroy(&r.snap);
     return e;
 }

@@ -6,6 +6,7 @@
 #include <errno.h>
 #include <math.h>
 #include <mpi.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -16,13 +17,38 @@
 #include "core/log.h"
 #include "core/mem.h"
 #include "core/timer.h"
+#include "io/checkpoint.h"
 #include "materials/material.h"
 
 #define EXIT_INPUT 2
 
+/* The signal that asked the run to stop (0: none). A handler may only set such a flag; the run
+ * polls it once per step (app/driver.h). This and the handler are the program's only global
+ * state, as the C signal model requires. */
+static volatile sig_atomic_t g_stop = 0;
+
+static void on_stop_signal(int sig)
+{
+    g_stop = sig;
+}
+
+/* SIGTERM and SIGINT: checkpoint and stop at the end of the step; a second one acts at once
+ * (SA_RESETHAND restores the default action). */
+static void install_stop_handlers(void)
+{
+    struct sigaction sa;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_stop_signal;
+    sa.sa_flags = SA_RESETHAND;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGTERM, &sa, NULL);
+    sigaction(SIGINT, &sa, NULL);
+}
+
 static void usage(FILE *f)
 {
-    fprintf(f, "usage: sphfsi run DECK [--out DIR] [--set key.path=value ...] [--quiet]\n"
+    fprintf(f, "usage: sphfsi run DECK [--out DIR] [--set key.path=value ...] [--restart FILE]\n"
+               "                  [--quiet]\n"
                "       sphfsi check DECK [--set key.path=value ...]\n"
                "       sphfsi --version | --help\n"
                "\n"
@@ -30,7 +56,12 @@ static void usage(FILE *f)
                "          probes (CSV) and the resolved deck into DIR (default out/<deck name>)\n"
                "  check   validate DECK and print bodies, particle counts, the stable time step,\n"
                "          a memory and a run-time estimate; writes nothing\n"
-               "  --set   override a deck value, e.g. --set bodies.0.material.young=2e11\n");
+               "  --set   override a deck value, e.g. --set bodies.0.material.young=2e11\n"
+               "  --restart FILE\n"
+               "          continue the run of DECK from checkpoint FILE (e.g.\n"
+               "          DIR/checkpoints/latest.h5) into the same DIR, exactly as if never\n"
+               "          stopped; SIGTERM or SIGINT make a run write a checkpoint and stop\n"
+               "          (exit status 128 + the signal's number)\n");
 }
 
 /* mkdir -p */
@@ -133,8 +164,8 @@ static int cmd_check(struct fsi_case *c)
            (double)bytes / fmax(1, fsi_case_particles(c)));
     /* time a few real steps (no output) for the run-time estimate */
     struct fsi_run_stats st = {0};
-    long probe_steps = 20;
-    fsi_err e = fsi_run(c, NULL, probe_steps, true, &st);
+    const struct fsi_run_opts ro = {.max_steps = 20, .quiet = true};
+    fsi_err e = fsi_run(c, &ro, &st);
     if (e != FSI_OK) {
         return report(e);
     }
@@ -171,13 +202,13 @@ int main(int argc, char **argv)
         status = EXIT_INPUT;
         goto done;
     }
-    const char *deck = NULL, *outdir = NULL;
+    const char *deck = NULL, *outdir = NULL, *restart = NULL;
     bool quiet = false;
     char **sets = calloc((size_t)argc, sizeof(char *));
     int nsets = 0;
     for (int k = 2; k < argc; k++) {
         const char *a = argv[k];
-        if (!strcmp(a, "--out") || !strcmp(a, "--set")) {
+        if (!strcmp(a, "--out") || !strcmp(a, "--set") || !strcmp(a, "--restart")) {
             if (k + 1 >= argc) {
                 fprintf(stderr, "sphfsi: error: %s needs a value\n", a);
                 status = EXIT_INPUT;
@@ -185,6 +216,8 @@ int main(int argc, char **argv)
             }
             if (!strcmp(a, "--out")) {
                 outdir = argv[++k];
+            } else if (!strcmp(a, "--restart")) {
+                restart = argv[++k];
             } else {
                 sets[nsets++] = argv[++k];
             }
@@ -192,6 +225,8 @@ int main(int argc, char **argv)
             sets[nsets++] = argv[k] + 6;
         } else if (!strncmp(a, "--out=", 6)) {
             outdir = a + 6;
+        } else if (!strncmp(a, "--restart=", 10)) {
+            restart = a + 10;
         } else if (!strcmp(a, "--quiet") || !strcmp(a, "-q")) {
             quiet = true;
         } else if (a[0] == '-') {
@@ -211,8 +246,9 @@ int main(int argc, char **argv)
         status = EXIT_INPUT;
         goto free_sets;
     }
-    if (!strcmp(cmd, "check") && outdir) {
-        fprintf(stderr, "sphfsi: error: check writes nothing; --out is not accepted\n");
+    if (!strcmp(cmd, "check") && (outdir || restart)) {
+        fprintf(stderr, "sphfsi: error: check writes nothing; --%s is not accepted\n",
+                outdir ? "out" : "restart");
         status = EXIT_INPUT;
         goto free_sets;
     }
@@ -235,6 +271,26 @@ int main(int argc, char **argv)
         default_outdir(deck, outbuf, sizeof outbuf);
         outdir = outbuf;
     }
+    if (restart) {
+        /* a restart continues a run in its folder; refuse before writing anything there */
+        struct stat sb;
+        if (stat(outdir, &sb) != 0 || !S_ISDIR(sb.st_mode)) {
+            fprintf(stderr,
+                    "sphfsi: error: --restart %s: output folder '%s' does not exist; a restart "
+                    "continues the run in the folder that holds its probes and snapshots (--out)\n",
+                    restart, outdir);
+            status = EXIT_INPUT;
+            goto free_case;
+        }
+        fsi_checkpoint *ck = NULL;
+        e = fsi_checkpoint_open(restart, MPI_COMM_WORLD, &ck, NULL, NULL);
+        fsi_checkpoint_close(&ck);
+        if (e != FSI_OK) {
+            fprintf(stderr, "sphfsi: error: --restart %s: %s\n", restart, fsi_err_first());
+            status = EXIT_INPUT;
+            goto free_case;
+        }
+    }
     if (make_dirs(outdir) != 0) {
         fprintf(stderr, "sphfsi: error: cannot create output folder '%s': %s\n", outdir,
                 strerror(errno));
@@ -253,7 +309,19 @@ int main(int argc, char **argv)
                c->n_bodies, (int)fsi_case_particles(c), c->dim, outdir);
     }
     struct fsi_run_stats st = {0};
-    e = fsi_run(c, outdir, 0, quiet, &st);
+    install_stop_handlers();
+    const struct fsi_run_opts ro = {
+        .outdir = outdir, .quiet = quiet, .restart = restart, .stop = &g_stop};
+    e = fsi_run(c, &ro, &st);
+    if (e == FSI_ERR_INTERRUPTED) {
+        fprintf(stderr, "sphfsi: %s\n", fsi_err_first());
+        if (st.checkpoint[0]) {
+            fprintf(stderr, "sphfsi: continue with: sphfsi run %s --out %s --restart %s\n", deck,
+                    outdir, st.checkpoint);
+        }
+        status = 128 + (int)g_stop;
+        goto free_case;
+    }
     if (e != FSI_OK) {
         status = report(e);
         goto free_case;

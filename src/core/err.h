@@ -18,7 +18,8 @@
     X(FSI_ERR_IO, "input/output failure")                                                          \
     X(FSI_ERR_CONFIG, "invalid input deck")                                                        \
     X(FSI_ERR_NUMERIC, "numerical failure")                                                        \
-    X(FSI_ERR_INTERNAL, "internal error")
+    X(FSI_ERR_INTERNAL, "internal error")                                                          \
+    X(FSI_ERR_INTERRUPTED, "stopped by a signal")
 
 typedef enum {
 #define FSI_ERR_ENUM(code, msg) code,

@@ -1,0 +1,45 @@
+# Exact restart (label `restart`, names restart_*): check_restart.py runs a case uninterrupted,
+# runs it again and stops it midway -- SIGKILL (nothing written at the kill: the restart starts
+# from the last checkpoint in place) or SIGTERM (the run checkpoints at the end of its step and
+# exits 143) -- continues it with --restart, and requires every probe file, snapshot dataset and
+# later checkpoint (all fields, all model state) to equal the uninterrupted run's bit for bit.
+# One case per kind of state: coupled fluid + TLSPH, a re-sorting fluid, TLSPH fracture, pinball
+# contact, a classic UL solid with stress points.
+#
+# fsi_add_restart_test(NAME DECK cases/x/x.yml MODE kill|term EVERY K [STOP_AT N] [SET k=v ...]
+#                      [LABELS ...])
+function(fsi_add_restart_test name)
+  cmake_parse_arguments(R "" "DECK;MODE;EVERY;STOP_AT" "SET;LABELS" ${ARGN})
+  set(args --mode ${R_MODE} --every ${R_EVERY})
+  if(R_STOP_AT)
+    list(APPEND args --stop-at ${R_STOP_AT})
+  endif()
+  foreach(s ${R_SET})
+    list(APPEND args --set ${s})
+  endforeach()
+  add_test(NAME ${name}
+           COMMAND ${FSI_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_restart.py $<TARGET_FILE:sphfsi>
+                   ${CMAKE_BINARY_DIR}/tests/restart/${name} ${PROJECT_SOURCE_DIR}/${R_DECK} ${args})
+  set_tests_properties(${name} PROPERTIES LABELS "restart;${R_LABELS}" TIMEOUT 600
+                       ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+endfunction()
+
+set(_gate bodies.0.spacing=0.0025 bodies.1.spacing=0.0025
+    "bodies.1.geometry.0.box.min=[-0.0075,-0.0075]" "bodies.1.geometry.0.box.max=[0.5075,0.2]"
+    solver.end_time=0.03 output.snapshot_interval=0.005 output.probe_interval=0.0005)
+fsi_add_restart_test(restart_gate_kill DECK cases/elastic_gate/elastic_gate.yml MODE kill
+  EVERY 100 SET ${_gate})
+fsi_add_restart_test(restart_gate_term DECK cases/elastic_gate/elastic_gate.yml MODE term
+  EVERY 100 SET ${_gate})
+fsi_add_restart_test(restart_dam_break_kill DECK cases/dam_break_2d/dam_break_2d.yml MODE kill
+  EVERY 200 SET bodies.0.spacing=0.05 bodies.1.spacing=0.05 bodies.0.material.sound_speed=44.3
+  "bodies.1.geometry.0.box.min=[-0.15,-0.15]" "bodies.1.geometry.0.box.max=[4.15,3.0]"
+  output.snapshot_interval=0.25 solver.end_time=1.0)
+# killed after most bonds broke (453 by step ~800)
+fsi_add_restart_test(restart_notched_strip_kill DECK cases/notched_strip/notched_strip.yml
+  MODE kill EVERY 300 STOP_AT 900 SET output.snapshot_interval=0.0005 LABELS slow)
+fsi_add_restart_test(restart_rings_kill DECK cases/contact/rings.yml MODE kill EVERY 400
+  STOP_AT 1600 LABELS slow)
+fsi_add_restart_test(restart_plate_ul_kill DECK cases/seed_study/plate_ul.yml MODE kill EVERY 100
+  SET solver.end_time=0.02 bodies.0.stabilisation.type=stress_points
+  output.snapshot_interval=0.004)

@@ -1,0 +1,159 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
+"""Exact restart: a run stopped midway (SIGKILL, or SIGTERM which checkpoints and exits) and
+continued with --restart must produce the uninterrupted run's output bit for bit: every probe
+file byte for byte, the XDMF index, every snapshot dataset, and every checkpoint both runs wrote
+(which hold every registered field and every model's private state).
+
+usage: check_restart.py SPHFSI WORKDIR DECK --mode kill|term --every K [--set k=v ...]
+"""
+import argparse
+import glob
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import time
+
+import h5py
+import numpy as np
+
+
+def fail(msg):
+    print("FAIL: " + msg)
+    sys.exit(1)
+
+
+def run(cmd):
+    p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    if p.returncode != 0:
+        fail("%s exited %d:\n%s%s" % (" ".join(cmd), p.returncode, p.stdout, p.stderr))
+    return p
+
+
+def latest_step(out):
+    link = os.path.join(out, "checkpoints", "latest.h5")
+    try:
+        target = os.readlink(link)
+    except OSError:
+        return -1
+    return int(target.rsplit("_", 1)[1].split(".")[0])
+
+
+def datasets(path):
+    """{name: array} of every dataset in an HDF5 file."""
+    out = {}
+    with h5py.File(path, "r") as f:
+        f.visititems(lambda n, o: out.__setitem__(n, o[()]) if isinstance(o, h5py.Dataset) else None)
+        attrs = {k: f.attrs[k] for k in f.attrs}
+    return out, attrs
+
+
+def same_h5(a, b):
+    da, aa = datasets(a)
+    db, ab = datasets(b)
+    if sorted(da) != sorted(db):
+        fail("%s and %s hold different datasets: %s" % (a, b, sorted(set(da) ^ set(db))))
+    for k in da:
+        x, y = np.asarray(da[k]), np.asarray(db[k])
+        if x.dtype != y.dtype or x.shape != y.shape or x.tobytes() != y.tobytes():
+            diff = ""
+            if x.shape == y.shape and x.dtype.kind == "f":
+                diff = " (largest difference %.3e)" % np.max(np.abs(x - y))
+            fail("%s: dataset %s differs from %s%s" % (b, k, a, diff))
+    for k in aa:
+        if str(aa[k]) != str(ab.get(k)):
+            fail("%s: attribute %s = %s, uninterrupted %s" % (b, k, ab.get(k), aa[k]))
+    return len(da)
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("sphfsi")
+    ap.add_argument("work")
+    ap.add_argument("deck")
+    ap.add_argument("--mode", choices=["kill", "term"], required=True)
+    ap.add_argument("--every", type=int, required=True, help="checkpoint every K steps")
+    ap.add_argument("--stop-at", type=int, default=0,
+                    help="stop once a checkpoint at or after this step is in place (default 2K)")
+    ap.add_argument("--set", action="append", default=[])
+    a = ap.parse_args()
+    shutil.rmtree(a.work, ignore_errors=True)
+    os.makedirs(a.work)
+    sets = []
+    for s in a.set + ["output.checkpoint_steps=%d" % a.every, "output.checkpoint_keep=16"]:
+        sets += ["--set", s]
+    ref, vic = os.path.join(a.work, "ref"), os.path.join(a.work, "vic")
+    base = [a.sphfsi, "run", a.deck, "--quiet"] + sets
+
+    t0 = time.time()
+    run(base + ["--out", ref])
+    t_ref = time.time() - t0
+    n_ck = len(glob.glob(os.path.join(ref, "checkpoints", "*_*.h5")))
+    if n_ck < 3:
+        fail("the uninterrupted run wrote %d checkpoints; the test needs >= 3 (lower --every)" % n_ck)
+
+    # the victim: stopped once its checkpoint of step stop_at is in place
+    stop_at = a.stop_at if a.stop_at > 0 else 2 * a.every
+    p = subprocess.Popen(base + ["--out", vic], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                         text=True)
+    while latest_step(vic) < stop_at:
+        if p.poll() is not None:
+            fail("the run ended (status %d) before its checkpoint of step %d:\n%s" %
+                 (p.returncode, stop_at, p.stderr.read()))
+        time.sleep(0.002)
+    p.send_signal(signal.SIGKILL if a.mode == "kill" else signal.SIGTERM)
+    out, err = p.communicate()
+    if a.mode == "kill":
+        if p.returncode != -signal.SIGKILL:
+            fail("the run was not killed midway (status %d): make it longer" % p.returncode)
+    else:
+        if p.returncode != 128 + signal.SIGTERM:
+            fail("SIGTERM: exit status %d, expected %d\n%s" % (p.returncode, 128 + signal.SIGTERM, err))
+        if "stopped by signal 15" not in err or "--restart" not in err:
+            fail("SIGTERM: no stop message naming the checkpoint and the restart command:\n" + err)
+        tmp = glob.glob(os.path.join(vic, "checkpoints", "*.tmp"))
+        if tmp:
+            fail("SIGTERM left temporary files: %s" % tmp)
+    stopped = latest_step(vic)
+    print("stopped (%s) after the checkpoint of step %d; uninterrupted run %.1f s, %d checkpoints"
+          % (a.mode, stopped, t_ref, n_ck))
+
+    run(base + ["--out", vic, "--restart", os.path.join(vic, "checkpoints", "latest.h5")])
+
+    n = 0
+    for f in sorted(glob.glob(os.path.join(ref, "probes", "*.csv"))):
+        g = os.path.join(vic, "probes", os.path.basename(f))
+        if open(f, "rb").read() != open(g, "rb").read():
+            fail("probe file %s differs from the uninterrupted run's" % g)
+        n += 1
+    for f in glob.glob(os.path.join(ref, "*.xdmf")):
+        if open(f, "rb").read() != open(os.path.join(vic, os.path.basename(f)), "rb").read():
+            fail("the XDMF index differs")
+    snaps = sorted(glob.glob(os.path.join(ref, "snapshots", "*.h5")))
+    if not snaps and n == 0:
+        fail("no probes or snapshots to compare")
+    nd = 0
+    for f in snaps:
+        g = os.path.join(vic, "snapshots", os.path.basename(f))
+        if not os.path.exists(g):
+            fail("snapshot %s missing after the restart" % g)
+        nd += same_h5(f, g)
+    later = 0
+    for f in sorted(glob.glob(os.path.join(ref, "checkpoints", "*_*.h5"))):
+        step = int(f.rsplit("_", 1)[1].split(".")[0])
+        g = os.path.join(vic, "checkpoints", os.path.basename(f))
+        if step > stopped:
+            if not os.path.exists(g):
+                fail("checkpoint %s missing after the restart" % g)
+            nd += same_h5(f, g)
+            later += 1
+    if later == 0:
+        fail("no checkpoint after the restart point to compare (stopped at %d)" % stopped)
+    print("PASS: %d probe files, %d snapshots, %d later checkpoints, %d datasets bitwise equal"
+          % (n, len(snaps), later, nd))
+
+
+if __name__ == "__main__":
+    main()
