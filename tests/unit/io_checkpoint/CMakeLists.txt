@@ -1,0 +1,10 @@
+# SPDX-License-Identifier: MIT
+# io/checkpoint: exact-restart files (round trip bit for bit, refusals, atomic writes).
+fsi_add_unit_test(test_checkpoint SOURCES test_checkpoint.c LIBS fsi_io)
+set(checkpoint_env "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+if(FSI_SANITIZE)
+  list(APPEND checkpoint_env
+    "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan.supp:fast_unwind_on_malloc=0"
+    "OMPI_MCA_mca_base_component_disable_dlclose=1")
+endif()
+set_tests_properties(test_checkpoint PROPERTIES ENVIRONMENT "${checkpoint_env}")
