@@ -2,8 +2,10 @@
  * app/deck.c - read and validate a deck into a fsi_case (schema by use, see io/params.h and
  * docs/deck.md). Every check that depends on the input reports file:line:col and key path;
  * nothing is written to disk here. */
+#define _POSIX_C_SOURCE 200809L /* sysconf */
 #include <math.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "app/case.h"
 #include "core/kernel.h"
@@ -13,6 +15,7 @@
 #include "fluid_sph/wcsph_eos.h"
 
 #define DECK_MAX_POLY (2 * FSI_POLY_MAX)
+#define DECK_MIN_BYTES 100.0 /* the least memory a particle of any body takes [bytes] */
 #define FSI_NAME_CHARS "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-."
 
 static const char *const kernel_names[] = {"cubic", "wendland_c2"};
@@ -261,6 +264,16 @@ static fsi_err build_particles(struct fsi_case *c, fsi_params *p, const fsi_pnod
     const int dim = c->dim;
     fsi_real *x = NULL;
     fsi_idx n = 0;
+    /* a spacing far too fine for the geometry (a units slip) is a deck error, found before
+     * any memory is touched: at least DECK_MIN_BYTES per lattice point of the box scanned */
+    double bound = 0;
+    FSI_CALL(fsi_lattice_bound(dim, b->dp, shapes, nshapes, &bound));
+    const double mem = (double)sysconf(_SC_PHYS_PAGES) * (double)sysconf(_SC_PAGESIZE);
+    FSI_CALL(fsi_params_require(
+        p, node, "spacing", bound < 2e9 && (mem <= 0 || bound * DECK_MIN_BYTES < mem),
+        "spacing %g m scans up to %.3g lattice points for body '%s' (at least %.3g GiB; this "
+        "machine has %.3g GiB): check the spacing's units",
+        b->dp, bound, b->name, bound * DECK_MIN_BYTES / 1073741824.0, mem / 1073741824.0));
     FSI_CALL(fsi_lattice_fill(dim, b->dp, shapes, nshapes, NULL, &x, &n));
     if (n == 0) {
         fsi_free(x);
@@ -1016,6 +1029,50 @@ static fsi_err build_fluids(struct fsi_case *c, fsi_params *p)
     return FSI_OK;
 }
 
+/* No two bodies may share space: a particle of body b closer than half the finer spacing to one
+ * of an earlier body a is a deck error at b's geometry (before the coupling adds its mirrors). */
+static fsi_err check_overlaps(const struct fsi_case *c, fsi_params *p, const fsi_pnode *bodies)
+{
+    for (int b = 1; b < c->n_bodies; b++) {
+        const struct fsi_body *B = &c->bodies[b];
+        const fsi_real *xb = fsi_particles_real(B->ps, B->ps->f_x);
+        for (int a = 0; a < b; a++) {
+            const struct fsi_body *A = &c->bodies[a];
+            const fsi_real *xa = fsi_particles_real(A->ps, A->ps->f_x);
+            const fsi_real r = 0.5 * fmin(A->dp, B->dp);
+            struct fsi_cellgrid g = {0};
+            struct fsi_nlist nl = {0};
+            fsi_err e = fsi_cellgrid_build(&g, c->dim, xa, A->ps->n_owned, r);
+            if (e == FSI_OK) {
+                e = fsi_nlist_build(&nl, &g, xb, B->ps->n_owned, xa, r, false);
+            }
+            fsi_idx hit = -1;
+            for (fsi_idx i = 0; e == FSI_OK && i < B->ps->n_owned && hit < 0; i++) {
+                if (nl.offset[i + 1] > nl.offset[i]) {
+                    hit = i;
+                }
+            }
+            fsi_cellgrid_finalize(&g);
+            fsi_nlist_finalize(&nl);
+            FSI_CALL(e);
+            if (hit >= 0) {
+                const fsi_real *q = xb + (size_t)hit * c->dim;
+                char at[96];
+                if (c->dim == 3) {
+                    snprintf(at, sizeof at, "(%g, %g, %g)", q[0], q[1], q[2]);
+                } else {
+                    snprintf(at, sizeof at, "(%g, %g)", q[0], q[1]);
+                }
+                FSI_CALL(fsi_params_require(p, fsi_pnode_seq_at(bodies, b), "geometry", 0,
+                                            "body '%s' overlaps body '%s': its particle at %s lies "
+                                            "within %g m (half the finer spacing) of one of '%s'",
+                                            B->name, A->name, at, r, A->name));
+            }
+        }
+    }
+    return FSI_OK;
+}
+
 fsi_err fsi_case_create(const char *deck, int nsets, char *const *sets, struct fsi_case **out)
 {
     FSI_CHECK(deck && out, FSI_ERR_ARG, "NULL argument");
@@ -1149,10 +1206,26 @@ fsi_err fsi_case_create(const char *deck, int nsets, char *const *sets, struct f
                                c->bodies[b].name),
             e, fail);
     }
+    FSI_CALL_GOTO(check_overlaps(c, p, bodies), e, fail);
     FSI_CALL_GOTO(build_fluids(c, p), e, fail);
     FSI_CALL_GOTO(read_contact(c, p), e, fail);
     FSI_CALL_GOTO(read_probes(c, p), e, fail);
     FSI_CALL_GOTO(fsi_params_check_unused(p), e, fail);
+    {
+        /* a run that cannot end within max_steps (a modulus or end time off by orders of
+         * magnitude) is refused here rather than found out at max_steps */
+        fsi_real dt_s, dt_f;
+        const fsi_real dt = fsi_case_stable_dt_parts(c, &dt_s, &dt_f);
+        const fsi_real dt_loop = c->coupling && isfinite(dt_f) ? dt_f : dt;
+        const double steps = c->solver.end_time / dt_loop;
+        FSI_CALL_GOTO(fsi_params_require(p, sol, "end_time",
+                                         dt_loop > 0 && steps <= (double)c->solver.max_steps,
+                                         "needs about %.3g steps of the stable dt %.3g s, more "
+                                         "than solver.max_steps = %ld: check the units of "
+                                         "end_time, the moduli, densities and sound speeds",
+                                         steps, dt_loop, c->solver.max_steps),
+                      e, fail);
+    }
     *out = c;
     return FSI_OK;
 fail:

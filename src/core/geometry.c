@@ -158,10 +158,12 @@ bool fsi_shape_bbox(const struct fsi_shape *s, int dim, fsi_real *lo, fsi_real *
     }
 }
 
-fsi_err fsi_lattice_fill(int dim, fsi_real dp, const struct fsi_shape *shapes, int nshapes,
-                         const fsi_real *origin, fsi_real **x, fsi_idx *n)
+/* The lattice box of the union of the non-subtracted shapes: origin o, index ranges [k0, k1]
+ * per axis, and the number of box points @p total (0 when there is no shape). */
+static fsi_err lattice_box(int dim, fsi_real dp, const struct fsi_shape *shapes, int nshapes,
+                           const fsi_real *origin, fsi_real *o, int *k0, int *k1, double *total)
 {
-    FSI_CHECK(x && n && (shapes || nshapes == 0), FSI_ERR_ARG, "NULL argument");
+    FSI_CHECK(shapes || nshapes == 0, FSI_ERR_ARG, "NULL argument");
     FSI_CHECK(dim == 2 || dim == 3, FSI_ERR_ARG, "dimension %d", dim);
     FSI_CHECK(dp > 0 && isfinite(dp), FSI_ERR_ARG, "spacing %g must be positive", dp);
     fsi_real lo[FSI_MAXDIM] = {0}, hi[FSI_MAXDIM] = {0};
@@ -179,19 +181,44 @@ fsi_err fsi_lattice_fill(int dim, fsi_real dp, const struct fsi_shape *shapes, i
         }
         any = true;
     }
-    *x = NULL;
-    *n = 0;
+    *total = 0;
     if (!any) {
         return FSI_OK;
     }
-    fsi_real o[FSI_MAXDIM];
-    int k0[FSI_MAXDIM] = {0, 0, 0}, k1[FSI_MAXDIM] = {0, 0, 0};
-    double total = 1;
+    double t = 1;
     for (int d = 0; d < dim; d++) {
         o[d] = origin ? origin[d] : lo[d] + 0.5 * dp;
-        k0[d] = (int)floor((lo[d] - o[d]) / dp) - 1;
-        k1[d] = (int)ceil((hi[d] - o[d]) / dp) + 1;
-        total *= (double)(k1[d] - k0[d] + 1);
+        const double a = floor((lo[d] - o[d]) / dp) - 1, b = ceil((hi[d] - o[d]) / dp) + 1;
+        t *= b - a + 1;
+        /* indices stay ints only for a lattice that could ever be filled */
+        k0[d] = fabs(a) < 1e9 ? (int)a : 0;
+        k1[d] = fabs(b) < 1e9 ? (int)b : 0;
+    }
+    *total = t;
+    return FSI_OK;
+}
+
+fsi_err fsi_lattice_bound(int dim, fsi_real dp, const struct fsi_shape *shapes, int nshapes,
+                          double *total)
+{
+    fsi_real o[FSI_MAXDIM];
+    int k0[FSI_MAXDIM], k1[FSI_MAXDIM];
+    FSI_CHECK(total, FSI_ERR_ARG, "NULL argument");
+    return lattice_box(dim, dp, shapes, nshapes, NULL, o, k0, k1, total);
+}
+
+fsi_err fsi_lattice_fill(int dim, fsi_real dp, const struct fsi_shape *shapes, int nshapes,
+                         const fsi_real *origin, fsi_real **x, fsi_idx *n)
+{
+    FSI_CHECK(x && n, FSI_ERR_ARG, "NULL argument");
+    *x = NULL;
+    *n = 0;
+    fsi_real o[FSI_MAXDIM] = {0, 0, 0};
+    int k0[FSI_MAXDIM] = {0, 0, 0}, k1[FSI_MAXDIM] = {0, 0, 0};
+    double total;
+    FSI_CALL(lattice_box(dim, dp, shapes, nshapes, origin, o, k0, k1, &total));
+    if (total == 0) {
+        return FSI_OK;
     }
     FSI_CHECK(total < 2e9, FSI_ERR_ARG, "lattice of %.3g points is too large (spacing %g)", total,
               dp);

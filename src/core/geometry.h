@@ -45,6 +45,10 @@ bool fsi_shape_bbox(const struct fsi_shape *s, int dim, fsi_real *lo, fsi_real *
  *  CSG, see above). The lattice covers the bounding box of the add shapes; @p origin is a
  *  lattice point (NULL: that box's lower corner plus dp/2 in every direction).
  *  *x is fsi_malloc'ed, *n points interleaved. */
+/** Points of the lattice box that fsi_lattice_fill scans for these shapes (an upper bound of the
+ *  particles it makes; 0 without shapes), without making any. */
+fsi_err fsi_lattice_bound(int dim, fsi_real dp, const struct fsi_shape *shapes, int nshapes,
+                          double *total);
 fsi_err fsi_lattice_fill(int dim, fsi_real dp, const struct fsi_shape *shapes, int nshapes,
                          const fsi_real *origin, fsi_real **x, fsi_idx *n);
 

@@ -1,0 +1,15 @@
+# expect: body 'b2' overlaps body 'b1'
+dimension: 2
+solver: {end_time: 1.0e-3}
+output: {snapshot_interval: 0}
+bodies:
+  - name: b1
+    spacing: 0.01
+    material: {model: svk, density: 1000, young: 1.0e6, poisson: 0.3}
+    geometry:
+      - box: {min: [0, 0], max: [0.1, 0.05]}
+  - name: b2
+    spacing: 0.01
+    material: {model: svk, density: 1000, young: 1.0e6, poisson: 0.3}
+    geometry:
+      - box: {min: [0.05, 0.02], max: [0.15, 0.07]}
