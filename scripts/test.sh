@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # scripts/test.sh - set up (packages, build) and run the whole test suite: the Release build with
 # -Werror, then the same suite (without the `slow` label) under AddressSanitizer +
-# UndefinedBehaviorSanitizer.
+# UndefinedBehaviorSanitizer, then the deck fuzzer (tests/fuzz).
 # Usage: scripts/test.sh [--no-asan] [extra ctest arguments]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -22,5 +22,10 @@ if [ $asan = 1 ]; then
   # every test but the `slow` label (cantilever_3d: three resolutions of a 3D beam, ~100 s in
   # Release, > 10 min under the sanitizers); the Release pass above runs it
   (cd build-asan && ctest --output-on-failure -j2 -LE slow "$@")
+
+  # the deck reader under libFuzzer (clang, ASan + UBSan): a fixed-seed bounded run from the
+  # decks of cases/ and tests/bad_decks/; any crash, leak, UB or unlocated refusal fails
+  CC=clang FSI_BUILD_DIR=build-fuzz scripts/setup.sh -DCMAKE_BUILD_TYPE=Debug -DFSI_FUZZ=ON
+  (cd build-fuzz && ctest --output-on-failure -L fuzz)
 fi
 echo "test.sh: all tests passed"

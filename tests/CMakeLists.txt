@@ -1,3 +1,8 @@
+if(FSI_FUZZ)
+  add_subdirectory(fuzz) # the fuzz build runs the fuzzer only
+  return()
+endif()
+
 # Test registration. Unit tests are cmocka programs under tests/unit/<module>/ (label `unit`);
 # case tests run `sphfsi` on a reduced-resolution deck and check a number (label `case`).
 #

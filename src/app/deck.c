@@ -16,6 +16,9 @@
 
 #define DECK_MAX_POLY (2 * FSI_POLY_MAX)
 #define DECK_MIN_BYTES 100.0 /* the least memory a particle of any body takes [bytes] */
+#ifndef FSI_DECK_MAX_POINTS
+#define FSI_DECK_MAX_POINTS 2e9 /* lattice points one body may scan (the fuzz build lowers it) */
+#endif
 #define FSI_NAME_CHARS "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-."
 
 static const char *const kernel_names[] = {"cubic", "wendland_c2"};
@@ -270,7 +273,7 @@ static fsi_err build_particles(struct fsi_case *c, fsi_params *p, const fsi_pnod
     FSI_CALL(fsi_lattice_bound(dim, b->dp, shapes, nshapes, &bound));
     const double mem = (double)sysconf(_SC_PHYS_PAGES) * (double)sysconf(_SC_PAGESIZE);
     FSI_CALL(fsi_params_require(
-        p, node, "spacing", bound < 2e9 && (mem <= 0 || bound * DECK_MIN_BYTES < mem),
+        p, node, "spacing", bound < FSI_DECK_MAX_POINTS && (mem <= 0 || bound * DECK_MIN_BYTES < mem),
         "spacing %g m scans up to %.3g lattice points for body '%s' (at least %.3g GiB; this "
         "machine has %.3g GiB): check the spacing's units",
         b->dp, bound, b->name, bound * DECK_MIN_BYTES / 1073741824.0, mem / 1073741824.0));
