@@ -35,6 +35,15 @@ add_test(NAME deck_errors COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bad_decks/run_bad_
 set_tests_properties(deck_errors PROPERTIES LABELS "unit;deck" TIMEOUT 900
                      ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 
+# A full disk during output (a 1.5 MB tmpfs; needs root to mount, skipped otherwise): exit status
+# 1 naming the file, every listed snapshot and the latest checkpoint readable, no temporary file.
+add_test(NAME full_disk COMMAND ${FSI_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/io/check_full_disk.py
+         $<TARGET_FILE:sphfsi> ${CMAKE_BINARY_DIR}/tests/full_disk
+         ${PROJECT_SOURCE_DIR}/cases/perturbed_bar/perturbed_bar.yml 1500
+         --set output.checkpoint_steps=500)
+set_tests_properties(full_disk PROPERTIES LABELS "unit;io" TIMEOUT 300 SKIP_RETURN_CODE 77
+                     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+
 # ParaView reads the XDMF index as a time series (only where pvbatch is installed: Debian's
 # paraview + python3-paraview packages; scripts/setup.sh does not install them).
 find_program(FSI_PVBATCH pvbatch)

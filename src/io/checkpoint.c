@@ -140,6 +140,10 @@ static fsi_err put_rows(fsi_checkpoint *ck, hid_t group, const char *gname, cons
     if (ck->rank == 0) {
         offset = 0;
     }
+    FSI_CALL(fsi_h5_check_space(ck->comm, ck->tmp,
+                                (double)n_global * ncomp * fsi_h5_type_size(type) +
+                                    8.0 * ck->size + 8192,
+                                WHO));
     struct fsi_h5_dset j = {ck->tmp, gname, name, NULL, type, ncomp, data,
                             n_local, n_global, offset};
     fsi_err e = fsi_h5_write_dataset(group, ck->dxpl, &j);

@@ -8,6 +8,7 @@
 #include <stdarg.h>
 #include <stdio.h>
 #include <string.h>
+#include <sys/statvfs.h>
 #include <unistd.h>
 
 #include "core/particles.h"
@@ -298,4 +299,35 @@ out:
         H5Dclose(dset);
     }
     return e;
+}
+
+/* Room kept free for the metadata HDF5 writes when the file is closed [bytes]. */
+#define SPACE_MARGIN (320.0 * 1024)
+
+fsi_err fsi_h5_check_space(MPI_Comm comm, const char *path, double bytes, const char *who)
+{
+    int rank = 0;
+    MPI_Comm_rank(comm, &rank);
+    double avail = -1; /* unknown: go ahead */
+    if (rank == 0) {
+        char dir[FSI_PATH_LEN];
+        snprintf(dir, sizeof dir, "%s", path);
+        char *slash = strrchr(dir, '/');
+        if (slash) {
+            *slash = '\0';
+        } else {
+            snprintf(dir, sizeof dir, ".");
+        }
+        struct statvfs sv;
+        if (statvfs(dir, &sv) == 0) {
+            avail = (double)sv.f_bavail * (double)sv.f_frsize;
+        }
+    }
+    FSI_CHECK(MPI_Bcast(&avail, 1, MPI_DOUBLE, 0, comm) == MPI_SUCCESS, FSI_ERR_MPI,
+              "MPI_Bcast failed in the %s", who);
+    FSI_CHECK(avail < 0 || bytes + SPACE_MARGIN <= avail, FSI_ERR_IO,
+              "disk full: '%s' needs %.0f more bytes and its file system has %.0f free "
+              "(No space left on device); earlier files are intact",
+              path, bytes + SPACE_MARGIN, avail);
+    return FSI_OK;
 }

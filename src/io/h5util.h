@@ -73,6 +73,12 @@ fsi_err fsi_h5_write_dataset(hid_t group, hid_t dxpl, const struct fsi_h5_dset *
 /** Read this rank's rows [offset, offset + n_local) of <group>/<name> into @p out, checking
  *  that the dataset has n_global rows of ncomp values. Collective (@p dxpl). */
 fsi_err fsi_h5_read_dataset(hid_t group, hid_t dxpl, const struct fsi_h5_dset *j, void *out);
+/** Collective: whether the file system holding @p path has room for @p bytes more plus a margin
+ *  for HDF5's metadata (rank 0 asks statvfs, all agree). HDF5 1.10 cannot recover from a write
+ *  that runs out of space (the failed H5Fclose leaves a broken file object that crashes at exit),
+ *  so the writers ask before each dataset instead of finding out. FSI_ERR_IO naming the file,
+ *  the bytes needed and the bytes free when there is no room. */
+fsi_err fsi_h5_check_space(MPI_Comm comm, const char *path, double bytes, const char *who);
 /** Move the closed temporary file into place: fsync it, rename it, fsync the folder. */
 fsi_err fsi_h5_commit_file(const char *tmp, const char *path, const char *dir);
 

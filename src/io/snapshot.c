@@ -638,6 +638,16 @@ fsi_err fsi_snapshot_write(fsi_snapshot *w, double t, long step, int nsets,
         layout_set(&rec.sets[s], sets[s], n_global[s]);
     }
 
+    double bytes = 0;
+    for (int s = 0; s < nsets; s++) {
+        const struct rec_set *rs = &rec.sets[s];
+        bytes += (double)rs->n * fsi_h5_type_size(rs->conn_type) + 8192;
+        for (int k = 0; k < rs->n_fields; k++) {
+            bytes += (double)rs->n * rs->fields[k].ncomp * fsi_h5_type_size(rs->fields[k].type) +
+                     8192;
+        }
+    }
+    FSI_CALL_GOTO(fsi_h5_check_space(w->comm, tmp, bytes, "snapshot writer"), e, out);
     e = write_file(w, tmp, t, step, nsets, sets, names, n_global, offset, &rec);
     if (e != FSI_OK) {
         fsi_err_frame(__FILE__, __LINE__, __func__);
