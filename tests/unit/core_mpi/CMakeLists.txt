@@ -1,0 +1,16 @@
+# SPDX-License-Identifier: MIT
+# core/rcb + core/halo on 1, 2 and 4 ranks (label `mpi`; mpirun --oversubscribe on 2 cores).
+fsi_add_unit_test(test_halo SOURCES test_halo.c LIBS fsi_core)
+set(halo_env "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+if(FSI_SANITIZE)
+  list(APPEND halo_env
+    "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan.supp:fast_unwind_on_malloc=0"
+    "OMPI_MCA_mca_base_component_disable_dlclose=1")
+endif()
+set_tests_properties(test_halo PROPERTIES ENVIRONMENT "${halo_env}")
+foreach(np 2 4)
+  add_test(NAME mpi_halo_np${np}
+           COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe -np ${np} $<TARGET_FILE:test_halo>)
+  set_tests_properties(mpi_halo_np${np} PROPERTIES LABELS "mpi;unit" TIMEOUT 120
+                       ENVIRONMENT "${halo_env}")
+endforeach()
