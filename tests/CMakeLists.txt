@@ -27,12 +27,15 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cases/CMakeLists.txt)
   add_subdirectory(cases)
 endif()
 add_subdirectory(restart)
+add_subdirectory(mpi)
 
 # Malformed decks: exit status 2, a file:line:col message naming the key, no output written.
-# 56 sphfsi start-ups (check and run per deck): ~5 minutes under the sanitizers.
+# 84 sphfsi start-ups (check and run per deck): ~10 minutes under the sanitizers, so it runs in
+# the Release pass only (label slow); the reader itself runs under ASan + UBSan in the fuzz pass,
+# every one of these decks among its seeds.
 add_test(NAME deck_errors COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bad_decks/run_bad_decks.sh
          $<TARGET_FILE:sphfsi> ${CMAKE_CURRENT_SOURCE_DIR}/bad_decks ${CMAKE_BINARY_DIR}/tests/bad_decks)
-set_tests_properties(deck_errors PROPERTIES LABELS "unit;deck" TIMEOUT 900
+set_tests_properties(deck_errors PROPERTIES LABELS "unit;deck;slow" TIMEOUT 900
                      ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 
 # A full disk during output (a 1.5 MB tmpfs; needs root to mount, skipped otherwise): exit status

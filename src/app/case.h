@@ -6,6 +6,7 @@
 #define FSI_CASE_H
 #include "core/expr.h"
 #include "core/geometry.h"
+#include "core/halo.h"
 #include "contact/contact.h"
 #include "coupling/coupling.h"
 #include "core/particles.h"
@@ -82,6 +83,7 @@ struct fsi_body {
     int32_t *cons;
     fsi_real *reaction; /* per particle, dim: force the constraints applied [N] */
     fsi_real ext_work;  /* work of loads, gravity and constraints so far [J] */
+    fsi_halo *halo;     /* TLSPH on several ranks: the ghost exchange (NULL on one rank) */
 };
 
 /** A solid body: TLSPH or classic updated-Lagrangian (they share loads, constraints, probes). */
@@ -99,6 +101,7 @@ struct fsi_probe {
 
 struct fsi_case {
     char deck[4096];
+    int rank, nranks; /* this process in MPI_COMM_WORLD (0 and 1 when MPI is not running) */
     int dim;
     char title[256];
     fsi_real gravity[FSI_MAXDIM];
@@ -130,7 +133,7 @@ struct fsi_case {
  *  deck error returns FSI_ERR_CONFIG (message starts with file:line:col). Writes nothing. */
 fsi_err fsi_case_create(const char *deck, int nsets, char *const *sets, struct fsi_case **out);
 void fsi_case_destroy(struct fsi_case **c);
-/** Particles in all bodies. */
+/** Particles in all bodies, owned on all ranks (collective when decomposed). */
 fsi_idx fsi_case_particles(const struct fsi_case *c);
 /** Smallest stable dt over bodies (solver.dt when set). */
 fsi_real fsi_case_stable_dt(const struct fsi_case *c);

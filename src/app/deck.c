@@ -5,12 +5,14 @@
 #define _POSIX_C_SOURCE 200809L /* sysconf */
 #include <math.h>
 #include <string.h>
+#include <mpi.h>
 #include <unistd.h>
 
 #include "app/case.h"
 #include "core/kernel.h"
 #include "core/mem.h"
 #include "core/nlist.h"
+#include "core/rcb.h"
 #include "core/tensor.h"
 #include "fluid_sph/wcsph_eos.h"
 
@@ -331,6 +333,60 @@ static void flag_boundary(struct fsi_body *b)
     fsi_cellgrid_finalize(&g);
 }
 
+/* A TLSPH body on several ranks (DESIGN.md section 8): every rank builds the whole lattice, so
+ * every rank computes the same recursive bisection; each keeps its part as owned particles (in
+ * global id order) and, as ghosts, every particle of another part within the kernel support of
+ * one of its own in the reference configuration -- exactly the bond partners of its particles,
+ * so ownership and ghosts never change (total-Lagrangian). Then the ghost exchange plan. */
+static fsi_err decompose_body(struct fsi_case *c, struct fsi_body *b)
+{
+    struct fsi_particles *ps = b->ps;
+    const int dim = ps->dim;
+    const fsi_idx n = ps->n_owned;
+    const fsi_real *x = fsi_particles_real(ps, ps->f_x);
+    const struct fsi_kernel ker = fsi_kernel_make(b->kernel, dim, b->h);
+    const fsi_real rc = fsi_kernel_support(&ker);
+    int32_t *part = fsi_malloc("decomposition", (size_t)n, sizeof(int32_t));
+    fsi_idx *keep = fsi_malloc("decomposition", (size_t)n, sizeof(fsi_idx));
+    fsi_real *xo = fsi_malloc("decomposition", (size_t)n * dim, sizeof(fsi_real));
+    int *owner = fsi_malloc("decomposition", (size_t)n, sizeof(int));
+    struct fsi_cellgrid g = {0};
+    struct fsi_nlist nl = {0};
+    fsi_err e = FSI_OK;
+    FSI_CHECK_GOTO(part && keep && xo && owner, e, FSI_ERR_MEM, out, "cannot allocate");
+    FSI_CALL_GOTO(fsi_rcb_partition(dim, n, x, NULL, c->nranks, part), e, out);
+    fsi_idx no = 0;
+    for (fsi_idx i = 0; i < n; i++) {
+        if (part[i] == c->rank) {
+            memcpy(xo + (size_t)no * dim, x + (size_t)i * dim, sizeof(fsi_real) * dim);
+            keep[no++] = i;
+        }
+    }
+    FSI_CHECK_GOTO(no > 0, e, FSI_ERR_CONFIG, out,
+                   "%s: body '%s' has %d particles, too few for %d ranks", c->deck, b->name,
+                   (int)n, c->nranks);
+    FSI_CALL_GOTO(fsi_cellgrid_build(&g, dim, xo, no, rc), e, out);
+    FSI_CALL_GOTO(fsi_nlist_build(&nl, &g, x, n, xo, rc, false), e, out);
+    fsi_idx ng = 0;
+    for (fsi_idx i = 0; i < n; i++) {
+        if (part[i] != c->rank && nl.offset[i + 1] > nl.offset[i]) {
+            owner[ng] = part[i];
+            keep[no + ng++] = i;
+        }
+    }
+    FSI_CALL_GOTO(fsi_particles_select(ps, keep, no, ng), e, out);
+    const fsi_gid *gid = fsi_particles_gid(ps, ps->f_gid);
+    FSI_CALL_GOTO(fsi_halo_create(MPI_COMM_WORLD, no, gid, ng, gid + no, owner, &b->halo), e, out);
+out:
+    fsi_cellgrid_finalize(&g);
+    fsi_nlist_finalize(&nl);
+    fsi_free(part);
+    fsi_free(keep);
+    fsi_free(xo);
+    fsi_free(owner);
+    return e;
+}
+
 /* The body's geometry list, its particles (mass rho0 dp^dim) and the boundary flag. */
 static fsi_err read_geometry(struct fsi_case *c, fsi_params *p, const fsi_pnode *node,
                              struct fsi_body *b)
@@ -351,6 +407,9 @@ static fsi_err read_geometry(struct fsi_case *c, fsi_params *p, const fsi_pnode 
     fsi_free(shapes);
     FSI_CALL(e);
     flag_boundary(b);
+    if (c->nranks > 1 && b->kind == FSI_BODY_TLSPH) {
+        FSI_CALL(decompose_body(c, b));
+    }
     return FSI_OK;
 }
 
@@ -560,6 +619,10 @@ static fsi_err read_body(struct fsi_case *c, fsi_params *p, const fsi_pnode *nod
         for (fsi_idx i = 0; i < b->ps->n_owned; i++) {
             cnt += in_region(b, r, x + (size_t)i * dim, dim);
         }
+        if (c->nranks > 1) {
+            fsi_idx local = cnt;
+            MPI_Allreduce(&local, &cnt, 1, MPI_INT32_T, MPI_SUM, MPI_COMM_WORLD);
+        }
         FSI_CALL(
             fsi_params_require(p, regs, rname, cnt > 0, "region '%s' selects no particle", rname));
     }
@@ -639,6 +702,10 @@ static fsi_err read_body(struct fsi_case *c, fsi_params *p, const fsi_pnode *nod
         for (fsi_idx i = 0; i < b->ps->n_owned; i++) {
             ld->count += in_region(b, ld->region, x + (size_t)i * dim, dim);
         }
+        if (c->nranks > 1) { /* a total force is shared by the region's particles on all ranks */
+            fsi_idx local = ld->count;
+            MPI_Allreduce(&local, &ld->count, 1, MPI_INT32_T, MPI_SUM, MPI_COMM_WORLD);
+        }
     }
 
     /* initial state */
@@ -664,6 +731,9 @@ static fsi_err read_body(struct fsi_case *c, fsi_params *p, const fsi_pnode *nod
         FSI_CALL(fsi_ulsph_create(up, b->ps, &b->ul));
     } else {
         FSI_CALL(fsi_tlsph_create(tp, b->ps, &b->tl));
+        if (b->halo) {
+            fsi_tlsph_set_halo(b->tl, b->halo);
+        }
     }
     FSI_CALL(initial_velocity(p, init, b->ps));
     /* a displacement of the particles of one region (perturbation studies, seed fig. 5/11) */
@@ -686,20 +756,35 @@ static fsi_err read_body(struct fsi_case *c, fsi_params *p, const fsi_pnode *nod
     return FSI_OK;
 }
 
-static fsi_err nearest_particle(const struct fsi_body *b, const fsi_real *pt, fsi_idx *out)
+/* The particle nearest @p pt in the reference configuration: the lowest global id among the
+ * nearest over all ranks (so the choice does not depend on the rank count); *out is its local
+ * index on the rank that owns it and -1 on the others. */
+static fsi_err nearest_particle(const struct fsi_case *c, const struct fsi_body *b,
+                                const fsi_real *pt, fsi_idx *out)
 {
     const int dim = b->ps->dim;
     const fsi_real *X = fsi_particles_real(b->ps, fsi_particles_find(b->ps, FSI_TLSPH_F_REF));
+    const fsi_gid *gid = fsi_particles_gid(b->ps, b->ps->f_gid);
     fsi_real best = INFINITY;
+    *out = -1;
     for (fsi_idx i = 0; i < b->ps->n_owned; i++) {
         fsi_real r2 = 0;
         for (int d = 0; d < dim; d++) {
             fsi_real dx = X[(size_t)i * dim + d] - pt[d];
             r2 += dx * dx;
         }
-        if (r2 < best) {
+        if (r2 < best || (r2 == best && gid[i] < gid[*out])) {
             best = r2;
             *out = i;
+        }
+    }
+    if (c->nranks > 1) {
+        fsi_real all;
+        MPI_Allreduce(&best, &all, 1, MPI_DOUBLE, MPI_MIN, MPI_COMM_WORLD);
+        int64_t mine = best == all && *out >= 0 ? gid[*out] : INT64_MAX, pick;
+        MPI_Allreduce(&mine, &pick, 1, MPI_INT64_T, MPI_MIN, MPI_COMM_WORLD);
+        if (mine != pick) {
+            *out = -1;
         }
     }
     return FSI_OK;
@@ -907,7 +992,7 @@ static fsi_err read_probes(struct fsi_case *c, fsi_params *p)
         pr->region = -1;
         if (pr->kind == FSI_PROBE_POINT || pr->kind == FSI_PROBE_STRESS) {
             FSI_CALL(fsi_params_vec(p, pn, "point", c->dim, pr->point));
-            FSI_CALL(nearest_particle(b, pr->point, &pr->particle));
+            FSI_CALL(nearest_particle(c, b, pr->point, &pr->particle));
         }
         if (pr->kind == FSI_PROBE_POINT) {
             FSI_CALL(fsi_params_enum_opt(p, pn, "quantity", quantity_names, 3, 0, &pr->quantity));
@@ -1082,6 +1167,13 @@ fsi_err fsi_case_create(const char *deck, int nsets, char *const *sets, struct f
     struct fsi_case *c = fsi_malloc("case", 1, sizeof(*c));
     FSI_CHECK(c, FSI_ERR_MEM, "cannot allocate the case");
     c->fluid_body = -1;
+    c->nranks = 1;
+    int mpi_on = 0;
+    MPI_Initialized(&mpi_on);
+    if (mpi_on) {
+        MPI_Comm_rank(MPI_COMM_WORLD, &c->rank);
+        MPI_Comm_size(MPI_COMM_WORLD, &c->nranks);
+    }
     snprintf(c->deck, sizeof c->deck, "%s", deck);
     fsi_err e;
     FSI_CALL_GOTO(fsi_params_load(deck, &c->params), e, fail);
@@ -1229,6 +1321,31 @@ fsi_err fsi_case_create(const char *deck, int nsets, char *const *sets, struct f
                                          steps, dt_loop, c->solver.max_steps),
                       e, fail);
     }
+    if (c->nranks > 1) {
+        /* what runs decomposed so far: TLSPH solids with the leapfrog integrator */
+        for (int b = 0; b < c->n_bodies; b++) {
+            const struct fsi_body *bd = &c->bodies[b];
+            const fsi_pnode *bn = fsi_pnode_seq_at(bodies, b);
+            FSI_CALL_GOTO(fsi_params_require(p, bn, "kind", bd->kind == FSI_BODY_TLSPH,
+                                             "runs on %d ranks take TLSPH solids only so far "
+                                             "(run this deck on one rank)",
+                                             c->nranks),
+                          e, fail);
+            FSI_CALL_GOTO(fsi_params_require(p, bn, "stress_points", !bd->tp.stress_points,
+                                             "stress points run on one rank only so far"),
+                          e, fail);
+            FSI_CALL_GOTO(fsi_params_require(p, bn, "gradient", !bd->tp.quadratic,
+                                             "quadratic gradients run on one rank only so far"),
+                          e, fail);
+        }
+        FSI_CALL_GOTO(fsi_params_require(p, root, "contact", !c->contact,
+                                         "contact runs on one rank only so far"),
+                      e, fail);
+        FSI_CALL_GOTO(fsi_params_require(p, sol, "integrator",
+                                         c->solver.integrator == FSI_INT_LEAPFROG,
+                                         "runs on several ranks need the leapfrog integrator"),
+                      e, fail);
+    }
     *out = c;
     return FSI_OK;
 fail:
@@ -1261,6 +1378,7 @@ void fsi_case_destroy(struct fsi_case **cp)
         fsi_free(b->loads);
         fsi_free(b->cons);
         fsi_free(b->reaction);
+        fsi_halo_destroy(&b->halo);
     }
     fsi_contact_destroy(&c->contact);
     fsi_coupling_destroy(&c->coupling);
@@ -1277,6 +1395,11 @@ fsi_idx fsi_case_particles(const struct fsi_case *c)
     fsi_idx n = 0;
     for (int b = 0; b < c->n_bodies; b++) {
         n += c->bodies[b].ps->n_owned;
+    }
+    if (c->nranks > 1) {
+        fsi_idx all = 0;
+        MPI_Allreduce(&n, &all, 1, MPI_INT32_T, MPI_SUM, MPI_COMM_WORLD);
+        n = all;
     }
     return n;
 }
@@ -1295,6 +1418,12 @@ fsi_real fsi_case_stable_dt_parts(const struct fsi_case *c, fsi_real *dt_solid,
         if (c->bodies[b].wc) {
             df = fmin(df, fsi_wcsph_stable_dt(c->bodies[b].wc));
         }
+    }
+    if (c->nranks > 1) { /* one step for all ranks */
+        fsi_real mine[2] = {ds, df}, all[2];
+        MPI_Allreduce(mine, all, 2, MPI_DOUBLE, MPI_MIN, MPI_COMM_WORLD);
+        ds = all[0];
+        df = all[1];
     }
     if (c->solver.dt > 0) {
         ds = df = c->solver.dt;

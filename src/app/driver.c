@@ -469,6 +469,14 @@ static int probe_values(const struct run *r, const struct fsi_probe *pr, fsi_rea
     const int f_ref = fsi_particles_find(ps, FSI_TLSPH_F_REF); /* TLSPH bodies only */
     const fsi_real *X = f_ref >= 0 ? fsi_particles_real(ps, f_ref) : NULL;
     int n = 0;
+    if ((pr->kind == FSI_PROBE_POINT || pr->kind == FSI_PROBE_STRESS) && pr->particle < 0) {
+        /* another rank owns the particle: this one adds zeros to the sum */
+        n = pr->kind == FSI_PROBE_POINT ? dim : 7;
+        for (int q = 0; q < n; q++) {
+            val[q] = 0;
+        }
+        return n;
+    }
     const size_t i = (size_t)pr->particle;
     switch (pr->kind) {
     case FSI_PROBE_POINT:
@@ -548,7 +556,7 @@ static int probe_values(const struct run *r, const struct fsi_probe *pr, fsi_rea
             break;
         }
         const struct fsi_tlsph_stats *st = fsi_tlsph_get_stats(b->tl);
-        val[n++] = (fsi_real)st->n_broken_total;
+        val[n++] = 0.5 * (fsi_real)st->n_broken_total; /* pairs (once summed over ranks) */
         val[n++] = st->max_stretch;
         break;
     }
@@ -597,7 +605,9 @@ static fsi_err open_output(struct run *r, const int64_t *probe_bytes)
         for (int q = 0; q < n; q++) {
             cp[q] = cols[q];
         }
-        if (probe_bytes) {
+        if (c->rank != 0) {
+            r->probes[k] = NULL; /* rank 0 writes the probe files */
+        } else if (probe_bytes) {
             FSI_CALL(fsi_probe_file_resume(r->outdir, c->probes[k].name, n, (long)probe_bytes[k],
                                            &r->probes[k]));
         } else {
@@ -646,8 +656,19 @@ static fsi_err write_probes(struct run *r)
     }
     for (int k = 0; k < r->c->n_probes; k++) {
         fsi_real val[16];
-        probe_values(r, &r->c->probes[k], val);
-        FSI_CALL(fsi_probe_file_row(r->probes[k], r->t, val));
+        const int n = probe_values(r, &r->c->probes[k], val);
+        if (r->c->nranks > 1) {
+            /* each rank holds its particles' share: sums, but the largest stretch is a max */
+            fsi_real all[16];
+            MPI_Allreduce(val, all, n, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+            if (r->c->probes[k].kind == FSI_PROBE_BONDS) {
+                MPI_Allreduce(&val[1], &all[1], 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+            }
+            memcpy(val, all, sizeof(fsi_real) * (size_t)n);
+        }
+        if (r->probes[k]) {
+            FSI_CALL(fsi_probe_file_row(r->probes[k], r->t, val));
+        }
     }
     if (r->c->coupling) {
         fsi_coupling_reset_window(r->c->coupling);
@@ -687,7 +708,23 @@ static fsi_err write_snapshot(struct run *r)
 }
 
 /* Every owned position and velocity finite, else an error naming body, particle and step. */
+static fsi_err guard_finite_local(struct run *r);
+
+/* Every rank's owned particles finite; all ranks stop together, the failing one naming the
+ * particle. */
 static fsi_err guard_finite(struct run *r)
+{
+    fsi_err e = guard_finite_local(r);
+    if (r->c->nranks > 1) {
+        int mine = (int)e, all = 0;
+        MPI_Allreduce(&mine, &all, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+        FSI_CHECK(all == FSI_OK || mine != FSI_OK, (fsi_err)all,
+                  "step %ld (t = %.6e s): a non-finite state on another rank", r->step, r->t);
+    }
+    return e;
+}
+
+static fsi_err guard_finite_local(struct run *r)
 {
     struct fsi_case *c = r->c;
     for (int k = 0; k < c->n_bodies; k++) {
@@ -1008,6 +1045,27 @@ static fsi_err step_checkpoint(struct run *r, bool can_write)
 
 /* --- leapfrog --------------------------------------------------------------------------------- */
 
+/* Decomposed bodies: bring the ghosts' positions and velocities (after each drift), or every
+ * halo field (@p all: at the start and after a restart). */
+static fsi_err halo_update(struct fsi_case *c, bool all)
+{
+    for (int k = 0; k < c->n_bodies; k++) {
+        struct fsi_body *b = &c->bodies[k];
+        if (!b->halo) {
+            continue;
+        }
+        if (all) {
+            FSI_CALL(fsi_halo_forward_fields(b->halo, b->ps));
+        } else {
+            FSI_CALL(fsi_halo_forward(b->halo, fsi_particles_real(b->ps, b->ps->f_x), b->ps->dim,
+                                      sizeof(fsi_real)));
+            FSI_CALL(fsi_halo_forward(b->halo, fsi_particles_real(b->ps, b->ps->f_v), b->ps->dim,
+                                      sizeof(fsi_real)));
+        }
+    }
+    return FSI_OK;
+}
+
 /* Half kick of every solid, v += h/2 a, then the constrained velocities at time @p t_after;
  * @p work: first add the half step's external work with the velocities before the kick. */
 static void solids_kick(struct fsi_case *c, fsi_real h, fsi_real t_after, bool work)
@@ -1063,6 +1121,7 @@ static fsi_err solid_step(struct run *r, fsi_real t, fsi_real h)
         b->ext_work += 0.5 * h * ext_power(b);
     }
     fsi_timer_stop(FSI_TIMER_INTEGRATE);
+    FSI_CALL(halo_update(c, false));
     r->solid_steps++;
     FSI_CALL(compute_forces(r, t + h, h, FORCES_SOLIDS));
     fsi_timer_start(FSI_TIMER_INTEGRATE);
@@ -1585,8 +1644,9 @@ fsi_err fsi_run(struct fsi_case *c, const struct fsi_run_opts *o, struct fsi_run
                     .next_probe = c->output.probe_interval,
                     .next_snap = c->output.snapshot_interval,
                     .ck_wall = fsi_wtime()};
-    struct progress pg = {
-        .tty = isatty(STDOUT_FILENO), .quiet = o->quiet, .np = fsi_case_particles(c)};
+    struct progress pg = {.tty = isatty(STDOUT_FILENO),
+                          .quiet = o->quiet || c->rank != 0,
+                          .np = fsi_case_particles(c)};
     fsi_err e = FSI_OK;
     int64_t *probe_bytes = NULL;
     if (o->restart) {
@@ -1598,6 +1658,7 @@ fsi_err fsi_run(struct fsi_case *c, const struct fsi_run_opts *o, struct fsi_run
             constrain_velocity(&c->bodies[k], 0);
         }
     }
+    FSI_CALL(halo_update(c, true));
     if (c->coupling) { /* the solids start under the fluid's initial load */
         FSI_CALL_GOTO(compute_forces(&r, 0, fsi_case_stable_dt(c), FORCES_FLUIDS), e, out);
         coupling_gather(c);
@@ -1612,7 +1673,8 @@ fsi_err fsi_run(struct fsi_case *c, const struct fsi_run_opts *o, struct fsi_run
             fsi_err_clear();
             FSI_CHECK(0, FSI_ERR_CONFIG, "--restart %s: %s", o->restart, msg);
         }
-        if (!o->quiet) {
+        FSI_CALL_GOTO(halo_update(c, true), e, out); /* checkpoints hold owned particles */
+        if (!o->quiet && c->rank == 0) {
             printf("sphfsi: restarted from %s at step %ld, t = %.6e s\n", o->restart, r.step,
                    r.t);
         }

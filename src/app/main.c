@@ -299,14 +299,17 @@ int main(int argc, char **argv)
     }
     char resolved[4200];
     snprintf(resolved, sizeof resolved, "%s/deck.resolved.yml", outdir);
-    e = fsi_params_write(c->params, resolved);
+    e = rank == 0 ? fsi_params_write(c->params, resolved) : FSI_OK;
     if (e != FSI_OK) {
         status = report(e);
         goto free_case;
     }
+    const fsi_idx np_all = fsi_case_particles(c); /* collective when decomposed */
+    quiet = quiet || rank != 0;
     if (!quiet) {
-        printf("sphfsi: %s: %d bodies, %d particles, dimension %d, output in %s\n", deck,
-               c->n_bodies, (int)fsi_case_particles(c), c->dim, outdir);
+        printf("sphfsi: %s: %d bodies, %d particles, dimension %d, %d rank%s, output in %s\n",
+               deck, c->n_bodies, (int)np_all, c->dim, c->nranks, c->nranks > 1 ? "s" : "",
+               outdir);
     }
     struct fsi_run_stats st = {0};
     install_stop_handlers();
@@ -344,12 +347,13 @@ int main(int argc, char **argv)
                 ntl += c->bodies[k].ps->n_owned;
             }
         }
-        const double np = (double)fsi_case_particles(c);
+        const double np = (double)np_all / c->nranks;
         if (ntl > 0) {
             printf("sphfsi: TLSPH bonds per particle %.1f\n", per / ntl);
         }
-        printf("sphfsi: memory peak %.2f MiB = %.0f bytes/particle\n", fsi_mem_peak() / 1048576.0,
-               (double)fsi_mem_peak() / np);
+        printf("sphfsi: memory peak %.2f MiB = %.0f bytes/particle%s\n",
+               fsi_mem_peak() / 1048576.0, (double)fsi_mem_peak() / np,
+               c->nranks > 1 ? " (rank 0, its share of the particles)" : "");
         printf("sphfsi: ParaView index: %s/%s.xdmf\n", outdir, c->output.base);
     }
 free_case:

@@ -166,6 +166,45 @@ fsi_err fsi_particles_permute(struct fsi_particles *ps, const fsi_idx *perm)
     return FSI_OK;
 }
 
+fsi_err fsi_particles_select(struct fsi_particles *ps, const fsi_idx *keep, fsi_idx n_owned,
+                             fsi_idx n_ghost)
+{
+    FSI_CHECK(ps && (keep || n_owned + n_ghost == 0) && n_owned >= 0 && n_ghost >= 0,
+              FSI_ERR_ARG, "bad arguments");
+    const fsi_idx n = n_owned + n_ghost, have = ps->n_owned + ps->n_ghost;
+    for (fsi_idx i = 0; i < n; i++) {
+        FSI_CHECK(keep[i] >= 0 && keep[i] < have, FSI_ERR_ARG, "keep[%d] = %d outside [0, %d)",
+                  (int)i, (int)keep[i], (int)have);
+    }
+    size_t max_sz = 0;
+    for (int k = 0; k < ps->n_fields; k++) {
+        size_t sz = type_size(ps->fields[k].type) * (size_t)ps->fields[k].ncomp;
+        max_sz = sz > max_sz ? sz : max_sz;
+    }
+    char *tmp = fsi_malloc("select", (size_t)n + 1, max_sz);
+    FSI_CHECK(tmp, FSI_ERR_MEM, "cannot allocate the selection buffer");
+    if (n > ps->capacity) {
+        fsi_err e = fsi_particles_reserve(ps, n);
+        if (e != FSI_OK) {
+            fsi_free(tmp);
+            return e;
+        }
+    }
+    for (int k = 0; k < ps->n_fields; k++) {
+        struct fsi_field *f = &ps->fields[k];
+        size_t sz = type_size(f->type) * (size_t)f->ncomp;
+        const char *src = f->data;
+        for (fsi_idx i = 0; i < n; i++) {
+            memcpy(tmp + sz * (size_t)i, src + sz * (size_t)keep[i], sz);
+        }
+        memcpy(f->data, tmp, sz * (size_t)n);
+    }
+    fsi_free(tmp);
+    ps->n_owned = n_owned;
+    ps->n_ghost = n_ghost;
+    return FSI_OK;
+}
+
 size_t fsi_particles_bytes(const struct fsi_particles *ps)
 {
     size_t b = 0;

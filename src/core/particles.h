@@ -60,6 +60,10 @@ fsi_err fsi_particles_reserve(struct fsi_particles *ps, fsi_idx capacity);
 fsi_err fsi_particles_add(struct fsi_particles *ps, fsi_idx n, fsi_idx *first);
 /** Reorder owned particles: new[i] = old[perm[i]] for every field. */
 fsi_err fsi_particles_permute(struct fsi_particles *ps, const fsi_idx *perm);
+/** Keep particles keep[0..n_owned) as the owned ones and keep[n_owned..n_owned+n_ghost) as
+ *  ghosts, in that order (indices into the current owned + ghost range; any order, a subset). */
+fsi_err fsi_particles_select(struct fsi_particles *ps, const fsi_idx *keep, fsi_idx n_owned,
+                             fsi_idx n_ghost);
 /** Bytes held by the fields. */
 size_t fsi_particles_bytes(const struct fsi_particles *ps);
 

@@ -57,14 +57,15 @@ static fsi_err build_bonds(fsi_tlsph *t)
 {
     struct fsi_particles *ps = t->ps;
     const int dim = ps->dim;
-    const fsi_idx n = ps->n_owned;
+    const fsi_idx n = ps->n_owned, nt = ps->n_owned + ps->n_ghost;
     const fsi_real *X = fsi_particles_real(ps, t->f_ref);
     struct fsi_kernel ker = fsi_kernel_make(t->prm.kernel, dim, t->prm.h);
     const fsi_real rc = fsi_kernel_support(&ker);
     struct fsi_cellgrid grid = {0};
     struct fsi_nlist nl = {0};
     fsi_err e;
-    FSI_CALL_GOTO(fsi_cellgrid_build(&grid, dim, X, n, rc), e, out);
+    /* bonds of the owned particles to every partner, ghosts included */
+    FSI_CALL_GOTO(fsi_cellgrid_build(&grid, dim, X, nt, rc), e, out);
     FSI_CALL_GOTO(fsi_nlist_build(&nl, &grid, X, n, X, rc, true), e, out);
     struct tlsph_bonds *b = &t->bonds;
     const fsi_idx nb = nl.offset[n];
@@ -338,8 +339,9 @@ fsi_err fsi_tlsph_create(const struct fsi_tlsph_params *prm, struct fsi_particle
         }
         *fields[k].id = id;
     }
-    /* reference configuration = current positions; V0 = m / rho0 */
-    const fsi_idx n = ps->n_owned;
+    /* reference configuration = current positions; V0 = m / rho0 (ghosts too: they are the
+     * owners' copies) */
+    const fsi_idx n = ps->n_owned + ps->n_ghost;
     memcpy(fsi_particles_real(ps, t->f_ref), fsi_particles_real(ps, ps->f_x),
            sizeof(fsi_real) * (size_t)n * dim);
     const fsi_real *m = fsi_particles_real(ps, ps->f_m);
@@ -452,6 +454,13 @@ fsi_err fsi_tlsph_compute_stress(fsi_tlsph *t)
 fsi_err fsi_tlsph_compute_accel(fsi_tlsph *t)
 {
     FSI_CHECK(t, FSI_ERR_ARG, "NULL model");
+    if (t->halo) { /* the force on i reads P L, F and the failed flag of its ghost partners */
+        const int dd = t->ps->dim * t->ps->dim;
+        FSI_CALL(fsi_halo_forward(t->halo, t->B, dd, sizeof(fsi_real)));
+        FSI_CALL(fsi_halo_forward(t->halo, fsi_particles_real(t->ps, t->f_F), dd,
+                                  sizeof(fsi_real)));
+        FSI_CALL(fsi_halo_forward(t->halo, t->failed, 1, 1));
+    }
     struct tlsph_view w = view_of(t);
     t->hg_energy = t->ps->dim == 2 ? tlsph_forces_2d(&w) : tlsph_forces_3d(&w);
     if (w.sp) {
@@ -688,4 +697,9 @@ fsi_err fsi_tlsph_state(fsi_tlsph *t, const char *prefix, struct fsi_state *s)
     FSI_CALL(fsi_state_add(s, prefix, "max_stretch", FSI_S_REAL, &t->stats.max_stretch, 1));
     FSI_CALL(fsi_state_add(s, prefix, "hg_energy", FSI_S_REAL, &t->hg_energy, 1));
     return FSI_OK;
+}
+
+void fsi_tlsph_set_halo(fsi_tlsph *t, fsi_halo *h)
+{
+    t->halo = h;
 }

@@ -12,6 +12,7 @@
 #define FSI_TLSPH_H
 #include "core/err.h"
 #include "core/types.h"
+#include "core/halo.h"
 #include "core/state.h"
 #include "materials/material.h"
 
@@ -37,8 +38,10 @@ struct fsi_tlsph_params {
 struct fsi_tlsph_stats {
     fsi_idx n_bad_det;      /* particles with det F <= 0 */
     fsi_idx first_bad;      /* index of the first of them (-1 if none) */
-    fsi_idx n_broken_new;   /* bonds broken in the last defgrad call (each counted once) */
-    int64_t n_broken_total; /* bonds broken since the start (each counted once) */
+    fsi_idx n_broken_new;   /* bond ends broken in the last defgrad call: a pair counts once
+                             * from each of its owned particles (twice on one rank; once on
+                             * each rank when it spans two), so pairs = global sum / 2 */
+    int64_t n_broken_total; /* bond ends broken since the start (the same counting) */
     fsi_real max_stretch;   /* largest bond stretch |x_ij|/|X_ij| - 1 of intact bonds */
 };
 
@@ -77,6 +80,10 @@ bool fsi_tlsph_bonded(const fsi_tlsph *t, fsi_idx i, fsi_idx j);
 fsi_idx fsi_tlsph_intact_within(const fsi_tlsph *t, fsi_idx i, fsi_real r);
 /** Number of stress points (0 without). */
 fsi_idx fsi_tlsph_stress_point_count(const fsi_tlsph *t);
+/** Decomposed runs: @p h (borrowed) brings the ghosts' P L, F and failed flags before each force
+ *  pass; the caller keeps their x and v current. Bonds reach ghosts when ps holds them at
+ *  create. */
+void fsi_tlsph_set_halo(fsi_tlsph *t, fsi_halo *h);
 /** Bytes held by the model (bonds and scratch), excluding the particle fields. */
 size_t fsi_tlsph_bytes(const fsi_tlsph *t);
 /** List the state a checkpoint must hold beyond the particle fields (core/state.h): broken

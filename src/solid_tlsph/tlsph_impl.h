@@ -81,6 +81,7 @@ struct fsi_tlsph {
     int f_ref, f_acc, f_fext, f_vol, f_F, f_P, f_hist, f_disp, f_stress, f_vm, f_rho, f_dmg;
     struct fsi_tlsph_stats stats;
     fsi_real hg_energy; /* last hourglass energy estimate */
+    fsi_halo *halo;     /* ghost exchange when decomposed (borrowed; NULL on one rank) */
 };
 
 /* A particle that lost bonds fails (carries no stress, stores no energy) when too few bonds are

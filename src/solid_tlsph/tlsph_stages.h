@@ -248,7 +248,7 @@ void TL_FN(tlsph_defgrad)(struct tlsph_view *w, struct fsi_tlsph_stats *st)
             fsi_mat_mult(D, A, w->L + (size_t)i * DD, w->F + (size_t)i * DD);
         }
     }
-    st->n_broken_new = broken_new / 2; /* each pair seen from both sides */
+    st->n_broken_new = broken_new; /* bond ends: a broken pair is seen from both particles */
     st->max_stretch = max_stretch;
 }
 

@@ -4,7 +4,8 @@
 # exits 143) -- continues it with --restart, and requires every probe file, snapshot dataset and
 # later checkpoint (all fields, all model state) to equal the uninterrupted run's bit for bit.
 # One case per kind of state: coupled fluid + TLSPH, a re-sorting fluid, TLSPH fracture, pinball
-# contact, a classic UL solid with stress points.
+# contact, a classic UL solid with stress points. The sanitizer pass runs the SIGTERM gate and the
+# UL plate (label slow marks the others Release-only).
 #
 # fsi_add_restart_test(NAME DECK cases/x/x.yml MODE kill|term EVERY K [STOP_AT N] [SET k=v ...]
 #                      [LABELS ...])
@@ -28,13 +29,13 @@ set(_gate bodies.0.spacing=0.0025 bodies.1.spacing=0.0025
     "bodies.1.geometry.0.box.min=[-0.0075,-0.0075]" "bodies.1.geometry.0.box.max=[0.5075,0.2]"
     solver.end_time=0.03 output.snapshot_interval=0.005 output.probe_interval=0.0005)
 fsi_add_restart_test(restart_gate_kill DECK cases/elastic_gate/elastic_gate.yml MODE kill
-  EVERY 100 SET ${_gate})
+  EVERY 100 SET ${_gate} LABELS slow)
 fsi_add_restart_test(restart_gate_term DECK cases/elastic_gate/elastic_gate.yml MODE term
   EVERY 100 SET ${_gate})
 fsi_add_restart_test(restart_dam_break_kill DECK cases/dam_break_2d/dam_break_2d.yml MODE kill
   EVERY 200 SET bodies.0.spacing=0.05 bodies.1.spacing=0.05 bodies.0.material.sound_speed=44.3
   "bodies.1.geometry.0.box.min=[-0.15,-0.15]" "bodies.1.geometry.0.box.max=[4.15,3.0]"
-  output.snapshot_interval=0.25 solver.end_time=1.0)
+  output.snapshot_interval=0.25 solver.end_time=1.0 LABELS slow)
 # killed after most bonds broke (453 by step ~800)
 fsi_add_restart_test(restart_notched_strip_kill DECK cases/notched_strip/notched_strip.yml
   MODE kill EVERY 300 STOP_AT 900 SET output.snapshot_interval=0.0005 LABELS slow)

@@ -831,8 +831,8 @@ static void test_fracture_partial(void **state)
 
         assert_int_equal(fsi_tlsph_compute_stress(b.t), FSI_OK);
         const struct fsi_tlsph_stats *st = fsi_tlsph_get_stats(b.t);
-        assert_int_equal(st->n_broken_new, pc.broken);
-        assert_int_equal(st->n_broken_total, pc.broken);
+        assert_int_equal(st->n_broken_new, 2 * pc.broken); /* bond ends */
+        assert_int_equal(st->n_broken_total, 2 * pc.broken);
         assert_true(fabs(st->max_stretch - pc.smax) < 1e-12);
         assert_int_equal(st->n_bad_det, 0);
         assert_int_equal(st->first_bad, -1);
@@ -844,7 +844,7 @@ static void test_fracture_partial(void **state)
         /* nothing new on the next call; the bond count still includes the broken ones */
         assert_int_equal(fsi_tlsph_compute_stress(b.t), FSI_OK);
         assert_int_equal(st->n_broken_new, 0);
-        assert_int_equal(st->n_broken_total, pc.broken);
+        assert_int_equal(st->n_broken_total, 2 * pc.broken);
         int64_t npairs;
         fsi_tlsph_bond_counts(b.t, &npairs, NULL);
         assert_int_equal(npairs, pc.pairs);
@@ -889,8 +889,8 @@ static void test_fracture_separation(void **state)
             assert_true(pc.crossing > 0);
             assert_int_equal(fsi_tlsph_compute_stress(b.t), FSI_OK);
             const struct fsi_tlsph_stats *st = fsi_tlsph_get_stats(b.t);
-            assert_int_equal(st->n_broken_new, pc.crossing);
-            assert_int_equal(st->n_broken_total, pc.crossing);
+            assert_int_equal(st->n_broken_new, 2 * pc.crossing); /* bond ends */
+            assert_int_equal(st->n_broken_total, 2 * pc.crossing);
             const fsi_real *F = fld(&b, FSI_TLSPH_F_DEFGRAD);
             for (fsi_idx i = 0; i < b.n; i++) {
                 for (int k = 0; k < dd; k++) {
@@ -921,7 +921,7 @@ static void test_fracture_separation(void **state)
             set_affine(&b, R, cr, far_side);
             assert_int_equal(fsi_tlsph_compute_stress(b.t), FSI_OK);
             assert_int_equal(st->n_broken_new, 0);
-            assert_int_equal(st->n_broken_total, pc.crossing);
+            assert_int_equal(st->n_broken_total, 2 * pc.crossing);
             assert_int_equal(fsi_tlsph_compute_accel(b.t), FSI_OK);
             const fsi_real *X = fld(&b, FSI_TLSPH_F_REF), *a = fld(&b, FSI_TLSPH_F_ACC);
             fsi_real anear = 0;
@@ -1294,7 +1294,7 @@ static void test_detached_particle(void **state)
         assert_int_equal(nb[0], dim == 2 ? 7 : 19);
         assert_int_equal(fsi_tlsph_compute_stress(b.t), FSI_OK);
         const struct fsi_tlsph_stats *st = fsi_tlsph_get_stats(b.t);
-        assert_int_equal(st->n_broken_new, nb[0]);
+        assert_int_equal(st->n_broken_new, 2 * nb[0]); /* bond ends */
         assert_int_equal(st->n_bad_det, 0);
         const fsi_real *P = fld(&b, FSI_TLSPH_F_PK1);
         for (int k = 0; k < dd; k++) {
@@ -1389,7 +1389,7 @@ static void test_bug_hourglass_failed(void **state)
     x[0] -= 2 * DP;
     x[1] += 2 * DP;
     assert_int_equal(fsi_tlsph_compute_stress(b->t), FSI_OK);
-    assert_int_equal(fsi_tlsph_get_stats(b->t)->n_broken_new, 6);
+    assert_int_equal(fsi_tlsph_get_stats(b->t)->n_broken_new, 12); /* 6 pairs, 2 ends each */
     x[0] = X0[0];
     x[1] = X0[1];
     assert_int_equal(fsi_tlsph_compute_stress(b->t), FSI_OK);

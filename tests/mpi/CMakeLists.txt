@@ -1,0 +1,44 @@
+# Rank invariance (label `mpi`, names mpi_*): check_ranks.py runs a case on 1, 2 and 4 ranks
+# (mpirun --oversubscribe) and compares every probe column with the one-rank run, broken-bond
+# counts exactly. Decomposed runs add the same terms in another order (each rank's bonds follow
+# its own cell grid; probes sum the ranks' shares), so they differ by round-off amplified over
+# the steps: measured worst 3.2e-9 of the probe's range (plastic bar, 7411 steps; oscillating
+# plate 1.5e-9 over 138525 steps), hence the tolerance 1e-7. Decomposed so far: TLSPH solids with
+# leapfrog (fluids, contact, coupling, stress points run on one rank; docs/parallel.md).
+function(fsi_add_mpi_test name)
+  cmake_parse_arguments(M "" "DECK;TOL" "SET;LABELS" ${ARGN})
+  if(NOT M_TOL)
+    set(M_TOL 1e-7)
+  endif()
+  set(args --ranks 2 4 --tol ${M_TOL} --mpirun ${MPIEXEC_EXECUTABLE})
+  foreach(s ${M_SET})
+    list(APPEND args --set ${s})
+  endforeach()
+  add_test(NAME ${name}
+           COMMAND ${FSI_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_ranks.py $<TARGET_FILE:sphfsi>
+                   ${CMAKE_BINARY_DIR}/tests/mpi/${name} ${PROJECT_SOURCE_DIR}/${M_DECK} ${args})
+  set(env "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+  if(FSI_SANITIZE)
+    list(APPEND env
+      "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan.supp:fast_unwind_on_malloc=0"
+      "OMPI_MCA_mca_base_component_disable_dlclose=1")
+  endif()
+  # three runs each (1, 2, 4 ranks): Release pass only
+  set_tests_properties(${name} PROPERTIES LABELS "mpi;slow;${M_LABELS}" TIMEOUT 900
+                       ENVIRONMENT "${env}")
+endfunction()
+
+# elastic vibration (strain, kinetic and hourglass energy, tip)
+fsi_add_mpi_test(mpi_oscillating_plate DECK cases/oscillating_plate/oscillating_plate.yml
+  SET solver.end_time=0.02 output.snapshot_interval=0)
+# J2 plasticity (history per particle)
+fsi_add_mpi_test(mpi_plastic_bar DECK cases/plastic_bar/plastic_bar.yml
+  SET output.snapshot_interval=0)
+# a total force shared over a region that spans ranks; 3D
+fsi_add_mpi_test(mpi_bar_traction DECK cases/bar_traction/bar_traction.yml
+  SET bodies.0.spacing=0.02 output.snapshot_interval=0)
+# fracture: bonds across the cut break on both sides alike (counts exactly equal)
+fsi_add_mpi_test(mpi_notched_strip DECK cases/notched_strip/notched_strip.yml
+  SET output.snapshot_interval=0)
+# free rotation: momentum and angular momentum summed over ranks
+fsi_add_mpi_test(mpi_free_body DECK cases/free_body/free_body.yml SET output.snapshot_interval=0)
