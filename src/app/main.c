@@ -334,9 +334,20 @@ int main(int argc, char **argv)
                "(%.3g particle-steps/s)\n",
                st.steps, st.rhs_evals, st.t_end, st.wall, st.particle_steps_per_s);
         printf("sphfsi: time split:");
-        for (int k = 0; k < FSI_TIMER_COUNT; k++) {
+        for (int k = 0; k < FSI_TIMER_HALO; k++) {
             printf(" %s %.2f s%s", fsi_timer_name(k), fsi_timer_get(k),
-                   k + 1 < FSI_TIMER_COUNT ? "," : "\n");
+                   k + 1 < FSI_TIMER_HALO ? "," : "\n");
+        }
+        if (c->nranks > 1) {
+            fsi_idx own = 0, ghost = 0;
+            for (int k = 0; k < c->n_bodies; k++) {
+                own += c->bodies[k].ps->n_owned;
+                ghost += c->bodies[k].ps->n_ghost;
+            }
+            printf("sphfsi: rank 0: %d owned particles, %d ghosts (halo fraction %.3f), "
+                   "halo exchange %.2f s of the above\n",
+                   (int)own, (int)ghost, own > 0 ? (double)ghost / own : 0,
+                   fsi_timer_get(FSI_TIMER_HALO));
         }
         double per = 0, ntl = 0;
         for (int k = 0; k < c->n_bodies; k++) {

@@ -12,6 +12,7 @@
 
 #include "core/mem.h"
 #include "core/particles.h"
+#include "core/timer.h"
 
 struct fsi_halo {
     MPI_Comm comm;
@@ -213,7 +214,17 @@ static fsi_err reserve(char **buf, size_t *cap, size_t bytes)
 
 /* Move rows: @p forward: owners' send_idx rows -> peers' recv slots; else recv slots -> owners,
  * handed to @p add (reals summed) row by row. */
+static fsi_err move_rows(fsi_halo *h, char *data, size_t row, bool forward, int ncomp_add);
+
 static fsi_err move(fsi_halo *h, char *data, size_t row, bool forward, int ncomp_add)
+{
+    fsi_timer_start(FSI_TIMER_HALO);
+    const fsi_err e = move_rows(h, data, row, forward, ncomp_add);
+    fsi_timer_stop(FSI_TIMER_HALO);
+    return e;
+}
+
+static fsi_err move_rows(fsi_halo *h, char *data, size_t row, bool forward, int ncomp_add)
 {
     const fsi_idx ns = h->soff[h->npeer], nr = h->roff[h->npeer];
     const fsi_idx nout = forward ? ns : nr, nin = forward ? nr : ns;

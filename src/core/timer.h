@@ -10,7 +10,8 @@
     X(FSI_TIMER_CONTACT, "contact")                                                                \
     X(FSI_TIMER_INTEGRATE, "integrate")                                                            \
     X(FSI_TIMER_OUTPUT, "output")                                                                  \
-    X(FSI_TIMER_OTHER, "other")
+    X(FSI_TIMER_OTHER, "other")                                                                    \
+    X(FSI_TIMER_HALO, "halo exchange") /* inside the others: not part of the split */
 
 enum fsi_timer_id {
 #define FSI_TIMER_ENUM(id, name) id,
