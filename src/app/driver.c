@@ -942,18 +942,28 @@ static fsi_err write_checkpoint(struct run *r)
     }
     FSI_CALL_GOTO(fsi_checkpoint_put_state(ck, &s), e, out);
     FSI_CALL_GOTO(fsi_checkpoint_commit(&ck), e, out);
-    /* latest.h5 -> this file, replaced atomically */
+    /* latest.h5 -> this file, replaced atomically (rank 0; the others learn how it went) */
     char link[4096 + 32], tmp[4096 + 32];
     snprintf(link, sizeof link, "%s/latest.h5", dir);
     snprintf(tmp, sizeof tmp, "%s/latest.h5.tmp", dir);
-    unlink(tmp);
     const char *leaf = strrchr(path, '/') + 1;
-    FSI_CHECK_GOTO(symlink(leaf, tmp) == 0 && rename(tmp, link) == 0, e, FSI_ERR_IO, out,
-                   "cannot point '%s' at '%s': %s", link, leaf, strerror(errno));
+    int ok = 1;
+    if (c->rank == 0) {
+        unlink(tmp);
+        ok = symlink(leaf, tmp) == 0 && rename(tmp, link) == 0;
+        if (!ok) {
+            fsi_err_set(FSI_ERR_IO, __FILE__, __LINE__, __func__, "cannot point '%s' at '%s': %s",
+                        link, leaf, strerror(errno));
+        }
+    }
+    MPI_Bcast(&ok, 1, MPI_INT, 0, MPI_COMM_WORLD);
+    FSI_CHECK_GOTO(ok, e, FSI_ERR_IO, out, "rank 0 could not update '%s'", link);
     const int keep = c->output.checkpoint_keep < 16 ? c->output.checkpoint_keep : 16;
     if (r->n_kept == 0 || strcmp(r->ck_kept[r->n_kept - 1], path) != 0) {
         if (r->n_kept == keep) {
-            unlink(r->ck_kept[0]);
+            if (c->rank == 0) {
+                unlink(r->ck_kept[0]);
+            }
             memmove(r->ck_kept[0], r->ck_kept[1], (size_t)(keep - 1) * sizeof r->ck_kept[0]);
             r->n_kept--;
         }

@@ -317,8 +317,10 @@ int main(int argc, char **argv)
         .outdir = outdir, .quiet = quiet, .restart = restart, .stop = &g_stop};
     e = fsi_run(c, &ro, &st);
     if (e == FSI_ERR_INTERRUPTED) {
-        fprintf(stderr, "sphfsi: %s\n", fsi_err_first());
-        if (st.checkpoint[0]) {
+        if (rank == 0) {
+            fprintf(stderr, "sphfsi: %s\n", fsi_err_first());
+        }
+        if (st.checkpoint[0] && rank == 0) {
             fprintf(stderr, "sphfsi: continue with: sphfsi run %s --out %s --restart %s\n", deck,
                     outdir, st.checkpoint);
         }

@@ -10,8 +10,11 @@
 # fsi_add_restart_test(NAME DECK cases/x/x.yml MODE kill|term EVERY K [STOP_AT N] [SET k=v ...]
 #                      [LABELS ...])
 function(fsi_add_restart_test name)
-  cmake_parse_arguments(R "" "DECK;MODE;EVERY;STOP_AT" "SET;LABELS" ${ARGN})
+  cmake_parse_arguments(R "" "DECK;MODE;EVERY;STOP_AT;NP" "SET;LABELS" ${ARGN})
   set(args --mode ${R_MODE} --every ${R_EVERY})
+  if(R_NP)
+    list(APPEND args --np ${R_NP} --mpirun ${MPIEXEC_EXECUTABLE})
+  endif()
   if(R_STOP_AT)
     list(APPEND args --stop-at ${R_STOP_AT})
   endif()
@@ -44,3 +47,9 @@ fsi_add_restart_test(restart_rings_kill DECK cases/contact/rings.yml MODE kill E
 fsi_add_restart_test(restart_plate_ul_kill DECK cases/seed_study/plate_ul.yml MODE kill EVERY 100
   SET solver.end_time=0.02 bodies.0.stabilisation.type=stress_points
   output.snapshot_interval=0.004)
+# the same on 2 ranks (a decomposed TLSPH body: owned rows and per-rank state; SIGKILL of every
+# rank at once; SIGTERM forwarded by mpirun)
+fsi_add_restart_test(restart_notched_strip_np2_kill DECK cases/notched_strip/notched_strip.yml
+  MODE kill EVERY 300 STOP_AT 900 NP 2 SET output.snapshot_interval=0.0005 LABELS "mpi;slow")
+fsi_add_restart_test(restart_notched_strip_np2_term DECK cases/notched_strip/notched_strip.yml
+  MODE term EVERY 300 STOP_AT 900 NP 2 SET output.snapshot_interval=0.0005 LABELS "mpi;slow")

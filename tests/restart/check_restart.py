@@ -77,8 +77,11 @@ def main():
     ap.add_argument("--every", type=int, required=True, help="checkpoint every K steps")
     ap.add_argument("--stop-at", type=int, default=0,
                     help="stop once a checkpoint at or after this step is in place (default 2K)")
+    ap.add_argument("--np", type=int, default=1, help="ranks (mpirun --oversubscribe)")
+    ap.add_argument("--mpirun", default="mpirun")
     ap.add_argument("--set", action="append", default=[])
     a = ap.parse_args()
+    os.environ.update(OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
     shutil.rmtree(a.work, ignore_errors=True)
     os.makedirs(a.work)
     sets = []
@@ -86,6 +89,8 @@ def main():
         sets += ["--set", s]
     ref, vic = os.path.join(a.work, "ref"), os.path.join(a.work, "vic")
     base = [a.sphfsi, "run", a.deck, "--quiet"] + sets
+    if a.np > 1:
+        base = [a.mpirun, "--oversubscribe", "-np", str(a.np)] + base
 
     t0 = time.time()
     run(base + ["--out", ref])
@@ -97,19 +102,23 @@ def main():
     # the victim: stopped once its checkpoint of step stop_at is in place
     stop_at = a.stop_at if a.stop_at > 0 else 2 * a.every
     p = subprocess.Popen(base + ["--out", vic], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                         text=True)
+                         text=True, start_new_session=True)
     while latest_step(vic) < stop_at:
         if p.poll() is not None:
             fail("the run ended (status %d) before its checkpoint of step %d:\n%s" %
                  (p.returncode, stop_at, p.stderr.read()))
         time.sleep(0.002)
-    p.send_signal(signal.SIGKILL if a.mode == "kill" else signal.SIGTERM)
+    if a.mode == "kill":
+        os.killpg(p.pid, signal.SIGKILL)  # every rank at once, as a node failure would
+    else:
+        p.send_signal(signal.SIGTERM)  # mpirun forwards it to the ranks
     out, err = p.communicate()
     if a.mode == "kill":
         if p.returncode != -signal.SIGKILL:
             fail("the run was not killed midway (status %d): make it longer" % p.returncode)
     else:
-        if p.returncode != 128 + signal.SIGTERM:
+        # one rank exits 143 itself; mpirun reports its ranks' stop as its own failure (1)
+        if p.returncode != 128 + signal.SIGTERM and not (a.np > 1 and p.returncode != 0):
             fail("SIGTERM: exit status %d, expected %d\n%s" % (p.returncode, 128 + signal.SIGTERM, err))
         if "stopped by signal 15" not in err or "--restart" not in err:
             fail("SIGTERM: no stop message naming the checkpoint and the restart command:\n" + err)
