@@ -145,25 +145,7 @@ fsi_err fsi_particles_add(struct fsi_particles *ps, fsi_idx n, fsi_idx *first)
 fsi_err fsi_particles_permute(struct fsi_particles *ps, const fsi_idx *perm)
 {
     FSI_CHECK(ps && perm, FSI_ERR_ARG, "NULL argument");
-    fsi_idx n = ps->n_owned;
-    size_t max_sz = 0;
-    for (int k = 0; k < ps->n_fields; k++) {
-        size_t sz = type_size(ps->fields[k].type) * (size_t)ps->fields[k].ncomp;
-        max_sz = sz > max_sz ? sz : max_sz;
-    }
-    char *tmp = fsi_malloc("permute", (size_t)n, max_sz);
-    FSI_CHECK(tmp || n == 0, FSI_ERR_MEM, "cannot allocate permutation buffer");
-    for (int k = 0; k < ps->n_fields; k++) {
-        struct fsi_field *f = &ps->fields[k];
-        size_t sz = type_size(f->type) * (size_t)f->ncomp;
-        const char *src = f->data;
-        for (fsi_idx i = 0; i < n; i++) {
-            memcpy(tmp + sz * (size_t)i, src + sz * (size_t)perm[i], sz);
-        }
-        memcpy(f->data, tmp, sz * (size_t)n);
-    }
-    fsi_free(tmp);
-    return FSI_OK;
+    return fsi_particles_select(ps, perm, ps->n_owned, 0);
 }
 
 fsi_err fsi_particles_select(struct fsi_particles *ps, const fsi_idx *keep, fsi_idx n_owned,

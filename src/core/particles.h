@@ -58,7 +58,8 @@ int fsi_particles_find(const struct fsi_particles *ps, const char *name);
 fsi_err fsi_particles_reserve(struct fsi_particles *ps, fsi_idx capacity);
 /** Append @p n owned particles (zeroed; ghosts are dropped); @p first receives the first index. */
 fsi_err fsi_particles_add(struct fsi_particles *ps, fsi_idx n, fsi_idx *first);
-/** Reorder owned particles: new[i] = old[perm[i]] for every field. */
+/** Reorder owned particles: new[i] = old[perm[i]] for every field; ghosts are dropped (a re-sort
+ *  is followed by a new halo). */
 fsi_err fsi_particles_permute(struct fsi_particles *ps, const fsi_idx *perm);
 /** Keep particles keep[0..n_owned) as the owned ones and keep[n_owned..n_owned+n_ghost) as
  *  ghosts, in that order (indices into the current owned + ghost range; any order, a subset). */

@@ -127,19 +127,28 @@ out:
     return FSI_OK;
 }
 
+/* All ranks' rows and this rank's first row, in rank order. Collective. */
+static fsi_err row_layout(const fsi_checkpoint *ck, int64_t n_local, int64_t *n_global,
+                          int64_t *offset)
+{
+    *offset = 0;
+    FSI_CHECK(MPI_Allreduce(&n_local, n_global, 1, MPI_INT64_T, MPI_SUM, ck->comm) ==
+                      MPI_SUCCESS &&
+                  MPI_Exscan(&n_local, offset, 1, MPI_INT64_T, MPI_SUM, ck->comm) == MPI_SUCCESS,
+              FSI_ERR_MPI, "MPI reduction of checkpoint row counts failed");
+    if (ck->rank == 0) {
+        *offset = 0; /* MPI_Exscan leaves rank 0 undefined */
+    }
+    return FSI_OK;
+}
+
 /* Write @p n_local rows of @p ncomp values as <group>/<name>, and this rank's row count as
  * /counts/<cname>. Collective; agreed. */
 static fsi_err put_rows(fsi_checkpoint *ck, hid_t group, const char *gname, const char *name,
                         const char *cname, int type, int ncomp, const void *data, int64_t n_local)
 {
     int64_t n_global = 0, offset = 0;
-    FSI_CHECK(MPI_Allreduce(&n_local, &n_global, 1, MPI_INT64_T, MPI_SUM, ck->comm) ==
-                      MPI_SUCCESS &&
-                  MPI_Exscan(&n_local, &offset, 1, MPI_INT64_T, MPI_SUM, ck->comm) == MPI_SUCCESS,
-              FSI_ERR_MPI, "MPI reduction of checkpoint row counts failed");
-    if (ck->rank == 0) {
-        offset = 0;
-    }
+    FSI_CALL(row_layout(ck, n_local, &n_global, &offset));
     FSI_CALL(fsi_h5_check_space(ck->comm, ck->tmp,
                                 (double)n_global * ncomp * fsi_h5_type_size(type) +
                                     8.0 * ck->size + 8192,
@@ -355,13 +364,7 @@ static fsi_err get_rows(fsi_checkpoint *ck, hid_t group, const char *gname, cons
     }
     FSI_CALL(fsi_h5_agree(ck->comm, WHO, e));
     int64_t n_global = 0, offset = 0;
-    FSI_CHECK(MPI_Allreduce(&n_local, &n_global, 1, MPI_INT64_T, MPI_SUM, ck->comm) ==
-                      MPI_SUCCESS &&
-                  MPI_Exscan(&n_local, &offset, 1, MPI_INT64_T, MPI_SUM, ck->comm) == MPI_SUCCESS,
-              FSI_ERR_MPI, "MPI reduction of checkpoint row counts failed");
-    if (ck->rank == 0) {
-        offset = 0;
-    }
+    FSI_CALL(row_layout(ck, n_local, &n_global, &offset));
     struct fsi_h5_dset j = {ck->path, gname, name, NULL, type, ncomp, NULL,
                             n_local, n_global, offset};
     e = fsi_h5_read_dataset(group, ck->dxpl, &j, data);

@@ -149,6 +149,16 @@ out:
 
 /* Create /<set>/<name> and write every rank's rows collectively. Not collective-safe on its
  * own: the caller agrees on the result. */
+/* This rank's rows of the file dataspace (none when it has no rows, also in memory). */
+static herr_t select_rows(hid_t fspace, hid_t mspace, const struct fsi_h5_dset *j,
+                          const hsize_t *start, const hsize_t *count)
+{
+    if (j->n_local > 0) {
+        return H5Sselect_hyperslab(fspace, H5S_SELECT_SET, start, NULL, count, NULL);
+    }
+    return H5Sselect_none(fspace) >= 0 ? H5Sselect_none(mspace) : -1;
+}
+
 fsi_err fsi_h5_write_dataset(hid_t group, hid_t dxpl, const struct fsi_h5_dset *j)
 {
     static const double dummy = 0; /* buffer for ranks that write nothing */
@@ -173,12 +183,7 @@ fsi_err fsi_h5_write_dataset(hid_t group, hid_t dxpl, const struct fsi_h5_dset *
         mspace = H5Screate_simple(rank, count, NULL);
         H5_CHECK_GOTO(mspace >= 0, e, out, "%s: dataset %s: cannot create memory dataspace",
                       j->path, where);
-        herr_t sel;
-        if (j->n_local > 0) {
-            sel = H5Sselect_hyperslab(fspace, H5S_SELECT_SET, start, NULL, count, NULL);
-        } else {
-            sel = H5Sselect_none(fspace) >= 0 ? H5Sselect_none(mspace) : -1;
-        }
+        const herr_t sel = select_rows(fspace, mspace, j, start, count);
         H5_CHECK_GOTO(sel >= 0, e, out, "%s: dataset %s: cannot select rows", j->path, where);
         const void *buf = j->n_local > 0 ? j->data : (const void *)&dummy;
         H5_CHECK_GOTO(H5Dwrite(dset, fsi_h5_mem_type(j->type), mspace, fspace, dxpl, buf) >= 0, e, out,
@@ -274,12 +279,7 @@ fsi_err fsi_h5_read_dataset(hid_t group, hid_t dxpl, const struct fsi_h5_dset *j
         mspace = H5Screate_simple(rank, count, NULL);
         H5_CHECK_GOTO(mspace >= 0, e, out, "%s: dataset %s: cannot create memory dataspace",
                       j->path, where);
-        herr_t sel;
-        if (j->n_local > 0) {
-            sel = H5Sselect_hyperslab(fspace, H5S_SELECT_SET, start, NULL, count, NULL);
-        } else {
-            sel = H5Sselect_none(fspace) >= 0 ? H5Sselect_none(mspace) : -1;
-        }
+        const herr_t sel = select_rows(fspace, mspace, j, start, count);
         H5_CHECK_GOTO(sel >= 0, e, out, "%s: dataset %s: cannot select rows", j->path, where);
         void *buf = j->n_local > 0 ? out : (void *)&dummy;
         H5_CHECK_GOTO(H5Dread(dset, fsi_h5_mem_type(j->type), mspace, fspace, dxpl, buf) >= 0, e,
