@@ -184,6 +184,9 @@ int main(int argc, char **argv)
     int rank = 0;
     MPI_Comm_rank(MPI_COMM_WORLD, &rank);
     fsi_log_set_rank(rank);
+    if (rank != 0 && !freopen("/dev/null", "w", stdout)) { /* rank 0 reports; errors stay */
+        fprintf(stderr, "sphfsi: rank %d: cannot silence its standard output\n", rank);
+    }
     int status = 0;
     fsi_timer_start(FSI_TIMER_SETUP);
     if (argc < 2 || !strcmp(argv[1], "--help") || !strcmp(argv[1], "-h")) {
