@@ -2,8 +2,10 @@
 # (mpirun --oversubscribe) and compares every probe column with the one-rank run, broken-bond
 # counts exactly. Decomposed runs add the same terms in another order (each rank's bonds follow
 # its own cell grid; probes sum the ranks' shares), so they differ by round-off amplified over
-# the steps: measured worst 3.2e-9 of the probe's range (plastic bar, 7411 steps; oscillating
-# plate 1.5e-9 over 138525 steps), hence the tolerance 1e-7. Decomposed so far: TLSPH solids with
+# the steps: measured worst 3.2e-9 of the probe's range (plastic bar to 2.4 ms, 7411 steps;
+# oscillating plate 1.5e-9 over 138525 steps), hence the tolerance 1e-7. The runs here are
+# shortened (still past yield and past the fracture) to keep CI time; each runs alone
+# (RUN_SERIAL) so that its 4 ranks share the 2 cores with nothing else. Decomposed so far: TLSPH solids with
 # leapfrog (fluids, contact, coupling, stress points run on one rank; docs/parallel.md).
 function(fsi_add_mpi_test name)
   cmake_parse_arguments(M "" "DECK;TOL" "SET;LABELS" ${ARGN})
@@ -17,7 +19,8 @@ function(fsi_add_mpi_test name)
   add_test(NAME ${name}
            COMMAND ${FSI_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_ranks.py $<TARGET_FILE:sphfsi>
                    ${CMAKE_BINARY_DIR}/tests/mpi/${name} ${PROJECT_SOURCE_DIR}/${M_DECK} ${args})
-  set(env "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+  # waiting ranks yield the core: the 4-rank runs oversubscribe the 2-core machine
+  set(env "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_mpi_yield_when_idle=1")
   if(FSI_SANITIZE)
     list(APPEND env
       "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan.supp:fast_unwind_on_malloc=0"
@@ -25,7 +28,7 @@ function(fsi_add_mpi_test name)
   endif()
   # three runs each (1, 2, 4 ranks): Release pass only
   set_tests_properties(${name} PROPERTIES LABELS "mpi;slow;${M_LABELS}" TIMEOUT 900
-                       ENVIRONMENT "${env}")
+                       ENVIRONMENT "${env}" RUN_SERIAL TRUE)
 endfunction()
 
 # elastic vibration (strain, kinetic and hourglass energy, tip)
@@ -33,12 +36,12 @@ fsi_add_mpi_test(mpi_oscillating_plate DECK cases/oscillating_plate/oscillating_
   SET solver.end_time=0.02 output.snapshot_interval=0)
 # J2 plasticity (history per particle)
 fsi_add_mpi_test(mpi_plastic_bar DECK cases/plastic_bar/plastic_bar.yml
-  SET output.snapshot_interval=0)
+  SET solver.end_time=1.2e-3 output.snapshot_interval=0)
 # a total force shared over a region that spans ranks; 3D
 fsi_add_mpi_test(mpi_bar_traction DECK cases/bar_traction/bar_traction.yml
-  SET bodies.0.spacing=0.02 output.snapshot_interval=0)
+  SET bodies.0.spacing=0.02 solver.end_time=3.0e-3 output.snapshot_interval=0)
 # fracture: bonds across the cut break on both sides alike (counts exactly equal)
 fsi_add_mpi_test(mpi_notched_strip DECK cases/notched_strip/notched_strip.yml
-  SET output.snapshot_interval=0)
+  SET solver.end_time=1.5e-3 output.snapshot_interval=0)
 # free rotation: momentum and angular momentum summed over ranks
 fsi_add_mpi_test(mpi_free_body DECK cases/free_body/free_body.yml SET output.snapshot_interval=0)

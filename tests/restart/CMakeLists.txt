@@ -25,7 +25,10 @@ function(fsi_add_restart_test name)
            COMMAND ${FSI_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_restart.py $<TARGET_FILE:sphfsi>
                    ${CMAKE_BINARY_DIR}/tests/restart/${name} ${PROJECT_SOURCE_DIR}/${R_DECK} ${args})
   set_tests_properties(${name} PROPERTIES LABELS "restart;${R_LABELS}" TIMEOUT 600
-                       ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+                       ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_mpi_yield_when_idle=1")
+  if(R_NP)
+    set_tests_properties(${name} PROPERTIES RUN_SERIAL TRUE) # its ranks take both cores
+  endif()
 endfunction()
 
 set(_gate bodies.0.spacing=0.0025 bodies.1.spacing=0.0025

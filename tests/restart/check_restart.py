@@ -102,20 +102,29 @@ def main():
     # the victim: stopped once its checkpoint of step stop_at is in place
     stop_at = a.stop_at if a.stop_at > 0 else 2 * a.every
     p = subprocess.Popen(base + ["--out", vic], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                         text=True, start_new_session=True)
+                         text=True)
     while latest_step(vic) < stop_at:
         if p.poll() is not None:
             fail("the run ended (status %d) before its checkpoint of step %d:\n%s" %
                  (p.returncode, stop_at, p.stderr.read()))
         time.sleep(0.002)
     if a.mode == "kill":
-        os.killpg(p.pid, signal.SIGKILL)  # every rank at once, as a node failure would
+        # every process of the run at once, as a node failure would: the ranks are not in
+        # mpirun's process group (its daemon starts them in a session of their own), so they
+        # are found by the run's unique output folder on their command line
+        subprocess.run(["pkill", "-KILL", "-f", "--", "--out " + vic])
     else:
         p.send_signal(signal.SIGTERM)  # mpirun forwards it to the ranks
     out, err = p.communicate()
+    for _ in range(500):  # no process of the stopped run may still write when it restarts
+        if subprocess.run(["pgrep", "-f", "--", "--out " + vic], stdout=subprocess.DEVNULL).returncode:
+            break
+        time.sleep(0.01)
+    else:
+        fail("processes of the stopped run are still alive")
     if a.mode == "kill":
-        if p.returncode != -signal.SIGKILL:
-            fail("the run was not killed midway (status %d): make it longer" % p.returncode)
+        if p.returncode == 0:
+            fail("the run was not killed midway (status 0): make it longer")
     else:
         # one rank exits 143 itself; mpirun reports its ranks' stop as its own failure (1)
         if p.returncode != 128 + signal.SIGTERM and not (a.np > 1 and p.returncode != 0):
