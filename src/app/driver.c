@@ -1040,8 +1040,12 @@ static fsi_err step_checkpoint(struct run *r, bool can_write)
     if (c->output.checkpoint_wall > 0 && fsi_wtime() - r->ck_wall >= c->output.checkpoint_wall) {
         v[1] = 1;
     }
-    FSI_CHECK(MPI_Allreduce(v, all, 2, MPI_INT, MPI_MAX, MPI_COMM_WORLD) == MPI_SUCCESS,
-              FSI_ERR_MPI, "MPI_Allreduce failed");
+    all[0] = v[0];
+    all[1] = v[1];
+    if (c->nranks > 1) { /* the ranks decide together (one signalled rank stops them all) */
+        FSI_CHECK(MPI_Allreduce(v, all, 2, MPI_INT, MPI_MAX, MPI_COMM_WORLD) == MPI_SUCCESS,
+                  FSI_ERR_MPI, "MPI_Allreduce failed");
+    }
     if ((all[0] || all[1]) && can_write && r->outdir) {
         FSI_CALL(write_checkpoint(r));
     }

@@ -40,13 +40,13 @@ static int cmp_gid(const void *a, const void *b)
     return (p > q) - (p < q);
 }
 
-static fsi_err agree(MPI_Comm comm, fsi_err e)
+fsi_err fsi_mpi_agree(MPI_Comm comm, const char *who, fsi_err e)
 {
     int mine = (int)e, all = 0;
     FSI_CHECK(MPI_Allreduce(&mine, &all, 1, MPI_INT, MPI_MAX, comm) == MPI_SUCCESS, FSI_ERR_MPI,
-              "MPI_Allreduce failed in the halo");
+              "MPI_Allreduce failed in the %s", who);
     if (all != FSI_OK && mine == FSI_OK) {
-        fsi_err_set((fsi_err)all, __FILE__, __LINE__, __func__, "halo set-up failed on another rank");
+        fsi_err_set((fsi_err)all, __FILE__, __LINE__, __func__, "%s failed on another rank", who);
     }
     return (fsi_err)all;
 }
@@ -84,7 +84,7 @@ fsi_err fsi_halo_create(MPI_Comm comm, fsi_idx n_owned, const fsi_gid *owned_gid
         nreq[ghost_rank[k]]++;
     }
 out:
-    e = agree(h->comm, e);
+    e = fsi_mpi_agree(h->comm, "halo set-up", e);
     if (e != FSI_OK) {
         goto done;
     }
@@ -161,7 +161,7 @@ out:
             h->send_idx[s] = hit->idx;
         }
     }
-    e = agree(h->comm, e);
+    e = fsi_mpi_agree(h->comm, "halo set-up", e);
 done:
     fsi_free(nreq);
     fsi_free(nask);

@@ -19,6 +19,10 @@
 struct fsi_particles;
 typedef struct fsi_halo fsi_halo;
 
+/** Collective: the worst error code over @p comm; a rank that did not fail itself records that
+ *  @p who failed on another rank, so every rank leaves with the same code and a message. */
+fsi_err fsi_mpi_agree(MPI_Comm comm, const char *who, fsi_err e);
+
 /** Build the plan: this rank owns the @p n_owned particles @p owned_gid; ghost k (slot
  *  n_owned + k) is the particle @p ghost_gid[k] owned by rank @p ghost_rank[k]. Collective over
  *  @p comm (duplicated). Fails on every rank if some rank asks for a gid its named owner does not

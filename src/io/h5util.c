@@ -11,6 +11,7 @@
 #include <sys/statvfs.h>
 #include <unistd.h>
 
+#include "core/halo.h"
 #include "core/particles.h"
 
 bool fsi_h5_path_fmt(char *dst, size_t n, const char *fmt, ...)
@@ -87,14 +88,7 @@ fsi_err fsi_h5_fail(const char *file, int line, const char *func, const char *fm
 
 fsi_err fsi_h5_agree(MPI_Comm comm, const char *who, fsi_err e)
 {
-    int mine = (int)e;
-    int all = 0;
-    FSI_CHECK(MPI_Allreduce(&mine, &all, 1, MPI_INT, MPI_MAX, comm) == MPI_SUCCESS, FSI_ERR_MPI,
-              "MPI_Allreduce failed in the %s", who);
-    if (all != FSI_OK && mine == FSI_OK) {
-        fsi_err_set((fsi_err)all, __FILE__, __LINE__, __func__, "%s failed on another rank", who);
-    }
-    return (fsi_err)all;
+    return fsi_mpi_agree(comm, who, e);
 }
 
 fsi_err fsi_h5_bcast0(MPI_Comm comm, const char *who, fsi_err e)
