@@ -187,6 +187,11 @@ fsi_err fsi_particles_select(struct fsi_particles *ps, const fsi_idx *keep, fsi_
     return FSI_OK;
 }
 
+size_t fsi_field_bytes(const struct fsi_field *f)
+{
+    return type_size(f->type) * (size_t)f->ncomp;
+}
+
 size_t fsi_particles_bytes(const struct fsi_particles *ps)
 {
     size_t b = 0;

@@ -65,6 +65,8 @@ fsi_err fsi_particles_permute(struct fsi_particles *ps, const fsi_idx *perm);
  *  ghosts, in that order (indices into the current owned + ghost range; any order, a subset). */
 fsi_err fsi_particles_select(struct fsi_particles *ps, const fsi_idx *keep, fsi_idx n_owned,
                              fsi_idx n_ghost);
+/** Bytes one particle's values of field @p f take (ncomp times the element size). */
+size_t fsi_field_bytes(const struct fsi_field *f);
 /** Bytes held by the fields. */
 size_t fsi_particles_bytes(const struct fsi_particles *ps);
 

@@ -14,3 +14,12 @@ foreach(np 2 4)
   set_tests_properties(mpi_halo_np${np} PROPERTIES LABELS "mpi;unit" TIMEOUT 120
                        ENVIRONMENT "${halo_env}")
 endforeach()
+# core/decomp (the fluid's dynamic decomposition): tree, migration, ghosts on 1, 2, 3 and 4 ranks
+fsi_add_unit_test(test_decomp SOURCES test_decomp.c LIBS fsi_core)
+set_tests_properties(test_decomp PROPERTIES ENVIRONMENT "${halo_env}")
+foreach(np 2 3 4)
+  add_test(NAME mpi_decomp_np${np}
+           COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe -np ${np} $<TARGET_FILE:test_decomp>)
+  set_tests_properties(mpi_decomp_np${np} PROPERTIES LABELS "mpi;unit" TIMEOUT 120
+                       ENVIRONMENT "${halo_env}")
+endforeach()
