@@ -112,6 +112,7 @@ struct fsi_case {
         fsi_real end_time, cfl, dt, rtol, atol;
         int integrator, order;
         long max_steps;
+        int rebalance_every; /* decomposed fluids: recut the regions every N list builds */
     } solver;
     struct {
         fsi_real snapshot_interval, probe_interval;

@@ -1300,6 +1300,13 @@ fsi_err fsi_case_create(const char *deck, int nsets, char *const *sets, struct f
     FSI_CALL_GOTO(fsi_params_int_opt(p, sol, "max_steps", 100000000, &max_steps), e, fail);
     FSI_CALL_GOTO(fsi_params_require(p, sol, "max_steps", max_steps > 0, "must be > 0"), e, fail);
     c->solver.max_steps = max_steps;
+    FSI_CALL_GOTO(fsi_params_int_opt(p, sol, "rebalance_every", 10, &c->solver.rebalance_every), e,
+                  fail);
+    FSI_CALL_GOTO(fsi_params_require(p, sol, "rebalance_every",
+                                     c->solver.rebalance_every >= 0 &&
+                                         c->solver.rebalance_every <= 1000000,
+                                     "must lie in [0, 1e6] neighbour-list builds (0 = never)"),
+                  e, fail);
     if (c->solver.integrator == FSI_INT_ARKODE_ERK) {
         FSI_CALL_GOTO(fsi_params_real_opt(p, sol, "rtol", 1e-6, &c->solver.rtol), e, fail);
         FSI_CALL_GOTO(fsi_params_real_opt(p, sol, "atol", 0.0, &c->solver.atol), e, fail);
@@ -1409,20 +1416,42 @@ fsi_err fsi_case_create(const char *deck, int nsets, char *const *sets, struct f
                       e, fail);
     }
     if (c->nranks > 1) {
-        /* what runs decomposed so far: TLSPH solids with the leapfrog integrator */
+        /* what runs decomposed so far: TLSPH solids and WCSPH fluids with their walls, with the
+         * leapfrog integrator; the coupling and classic UL solids on one rank */
+        bool fluid = false;
         for (int b = 0; b < c->n_bodies; b++) {
             const struct fsi_body *bd = &c->bodies[b];
             const fsi_pnode *bn = fsi_pnode_seq_at(bodies, b);
-            FSI_CALL_GOTO(fsi_params_require(p, bn, "kind", bd->kind == FSI_BODY_TLSPH,
-                                             "runs on %d ranks take TLSPH solids only so far "
-                                             "(run this deck on one rank)",
+            FSI_CALL_GOTO(fsi_params_require(p, bn, "kind", bd->kind != FSI_BODY_UL,
+                                             "a ul_solid runs on one rank only so far (this run "
+                                             "has %d ranks)",
                                              c->nranks),
                           e, fail);
+            fluid = fluid || bd->kind == FSI_BODY_FLUID;
         }
+        FSI_CALL_GOTO(fsi_params_require(p, root, "coupling", !c->coupling,
+                                         "fluid-structure coupling runs on one rank only so far "
+                                         "(this run has %d ranks)",
+                                         c->nranks),
+                      e, fail);
         FSI_CALL_GOTO(fsi_params_require(p, sol, "integrator",
                                          c->solver.integrator == FSI_INT_LEAPFROG,
                                          "runs on several ranks need the leapfrog integrator"),
                       e, fail);
+        FSI_CALL_GOTO(fsi_params_require(p, outn, "checkpoint_steps",
+                                         !fluid || (c->output.checkpoint_steps == 0 &&
+                                                    c->output.checkpoint_wall == 0),
+                                         "checkpoints of a fluid run on one rank only so far "
+                                         "(this run has %d ranks)",
+                                         c->nranks),
+                      e, fail);
+        for (int b = 0; b < c->n_bodies; b++) { /* each rank keeps a share, then by region */
+            if (c->bodies[b].wc) {
+                FSI_CALL_GOTO(fsi_wcsph_decompose(c->bodies[b].wc, MPI_COMM_WORLD,
+                                                  c->solver.rebalance_every),
+                              e, fail);
+            }
+        }
     }
     *out = c;
     return FSI_OK;

@@ -676,6 +676,16 @@ static fsi_err write_probes(struct run *r)
             if (r->c->probes[k].kind == FSI_PROBE_BONDS) {
                 MPI_Allreduce(&val[1], &all[1], 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
             }
+            if (r->c->probes[k].kind == FSI_PROBE_FRONT) {
+                MPI_Allreduce(val, all, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+            }
+            if (r->c->probes[k].kind == FSI_PROBE_PRESSURE) { /* the Shepard sums, then p */
+                const struct fsi_probe *pr = &r->c->probes[k];
+                fsi_real sums[2], tot[2];
+                fsi_wcsph_probe_pressure_sums(r->c->bodies[pr->body].wc, pr->point, sums);
+                MPI_Allreduce(sums, tot, 2, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+                all[0] = tot[1] > 0 ? tot[0] / tot[1] : 0.0;
+            }
             if (r->c->probes[k].kind == FSI_PROBE_CONTACT) { /* sweeps, residual, penetration */
                 MPI_Allreduce(&val[2], &all[2], 2, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
                 MPI_Allreduce(&val[4 + r->c->dim], &all[4 + r->c->dim], 1, MPI_DOUBLE, MPI_MAX,

@@ -162,6 +162,11 @@ void fsi_wcsph_destroy(fsi_wcsph **wp)
     fsi_free(w->coff);
     fsi_free(w->cnbr);
     fsi_nlist_finalize(&w->hf);
+    fsi_halo_destroy(&w->halo_f);
+    fsi_halo_destroy(&w->halo_w);
+    if (w->decomposed) {
+        fsi_decomp_finalize(&w->dd);
+    }
     fsi_free(w);
     *wp = NULL;
 }
@@ -289,13 +294,62 @@ static fsi_err build_lists(fsi_wcsph *w, const fsi_real *x, const fsi_real *xw)
     return FSI_OK;
 }
 
+/* Decomposed: drop the ghosts, recut the regions when due (first call, then every
+ * rebalance_every list builds) with the cost of each particle from the last lists (1 + its
+ * entries: a fluid particle's fluid and wall neighbours, a wall particle's fluid ones), and send
+ * every owned fluid and wall particle to the rank whose region holds it. */
+static fsi_err redistribute(fsi_wcsph *w)
+{
+    struct fsi_particles *fl = w->fl, *wl = w->wl;
+    const int dim = fl->dim;
+    fl->n_ghost = 0;
+    if (wl) {
+        wl->n_ghost = 0;
+    }
+    const fsi_idx nf = fl->n_owned, nw = wl ? wl->n_owned : 0;
+    const bool due = w->dd.n_builds == 0 ||
+                     (w->rebalance_every > 0 &&
+                      w->stats.n_builds - w->balance_build >= w->rebalance_every);
+    if (due) {
+        fsi_real *pts = fsi_malloc("wcsph decomp", (size_t)(nf + nw) * dim + 1, sizeof(fsi_real));
+        int64_t *wt = fsi_malloc("wcsph decomp", (size_t)(nf + nw) + 1, sizeof(int64_t));
+        fsi_err e = FSI_OK;
+        FSI_CHECK_GOTO(pts && wt, e, FSI_ERR_MEM, done, "cannot allocate the recut");
+        memcpy(pts, fsi_particles_real(fl, fl->f_x), sizeof(fsi_real) * (size_t)nf * dim);
+        if (nw > 0) {
+            memcpy(pts + (size_t)nf * dim, fsi_particles_real(wl, wl->f_x),
+                   sizeof(fsi_real) * (size_t)nw * dim);
+        }
+        /* the lists were built for these particles in this order (nothing moves between builds) */
+        const bool lists = w->built && w->built_nf == nf && w->built_nw == nw;
+        for (fsi_idx i = 0; i < nf; i++) {
+            wt[i] = 1 + (lists ? w->ff.offset[i + 1] - w->ff.offset[i] : 0) +
+                    (lists && wl ? w->fw.offset[i + 1] - w->fw.offset[i] : 0);
+        }
+        for (fsi_idx i = 0; i < nw; i++) {
+            wt[nf + i] = 1 + (lists ? w->wf.offset[i + 1] - w->wf.offset[i] : 0);
+        }
+        e = fsi_decomp_build(&w->dd, nf + nw, pts, wt);
+        w->balance_build = w->stats.n_builds;
+    done:
+        fsi_free(pts);
+        fsi_free(wt);
+        FSI_CALL(e);
+    }
+    FSI_CALL(fsi_decomp_migrate(&w->dd, fl));
+    if (wl) {
+        FSI_CALL(fsi_decomp_migrate(&w->dd, wl));
+    }
+    return FSI_OK;
+}
+
 /* Verlet lists: the fluid-fluid, fluid-wall and wall-fluid lists hold the pairs within
  * rl = 2h + s (s = skin h) at the build positions. While every particle (fluid and wall, owned
  * and ghost) stays within s/2 of its build position, a pair closer than 2h now was closer than
  * 2h + s then, so the lists still contain every interacting pair; the kernels skip the entries
  * with r >= 2h. The test is per local index, so it holds whatever the caller did to the sets
  * between calls as long as their sizes are unchanged (a size change forces a rebuild). */
-static fsi_err refresh_lists(fsi_wcsph *w)
+static fsi_err refresh_lists(fsi_wcsph *w, bool *rebuilt)
 {
     struct fsi_particles *fl = w->fl, *wl = w->wl;
     const int dim = fl->dim;
@@ -304,28 +358,49 @@ static fsi_err refresh_lists(fsi_wcsph *w)
     const fsi_real *x = fsi_particles_real(fl, fl->f_x);
     const fsi_real *xw = wl ? fsi_particles_real(wl, wl->f_x) : NULL;
     const fsi_real s = w->prm.skin * w->prm.h;
+    *rebuilt = false;
     bool build = !w->built || nf != w->built_nf || nft != w->built_nft || nw != w->built_nw ||
                  nwt != w->built_nwt;
     if (!build) {
-        fsi_real d2 = max_disp2(x, w->xb_f, nft, dim);
+        /* decomposed, the ghosts still sit where they were sent: their owners test them */
+        fsi_real d2 = max_disp2(x, w->xb_f, w->decomposed ? nf : nft, dim);
         if (wl) {
-            const fsi_real d2w = max_disp2(xw, w->xb_w, nwt, dim);
+            const fsi_real d2w = max_disp2(xw, w->xb_w, w->decomposed ? nw : nwt, dim);
             d2 = d2w > d2 ? d2w : d2;
         }
         /* rebuild when 2 max|dx| > s; the factor keeps round-off on the safe side */
         build = 4.0 * d2 > s * s * (1.0 - 1e-9) || !(d2 == d2);
     }
+    if (w->decomposed) { /* the ranks rebuild together (ghosts and plans change with the lists) */
+        int b = build;
+        FSI_CHECK(MPI_Allreduce(MPI_IN_PLACE, &b, 1, MPI_INT, MPI_MAX, w->dd.comm) == MPI_SUCCESS,
+                  FSI_ERR_MPI, "MPI_Allreduce failed");
+        build = b;
+    }
     if (!build) {
         return FSI_OK;
+    }
+    *rebuilt = true;
+    if (w->decomposed) {
+        FSI_CALL(redistribute(w));
     }
     const struct fsi_wcsph_stats *st = &w->stats;
     /* re-sort only here, where the lists are rebuilt anyway: between rebuilds no particle has
      * moved more than s/2, so the order is still as good as at the last sort */
-    if (w->prm.resort_every > 0 && st->n_calls - w->sort_call >= w->prm.resort_every && nf > 1) {
+    if (w->prm.resort_every > 0 && st->n_calls - w->sort_call >= w->prm.resort_every &&
+        fl->n_owned > 1) {
         FSI_CALL(resort(w));
         w->sort_call = st->n_calls;
     }
-    return build_lists(w, x, xw);
+    if (w->decomposed) { /* every particle of another rank within the list radius of this one */
+        const fsi_real rl = fsi_kernel_support(&w->ker) + s;
+        FSI_CALL(fsi_decomp_ghosts(&w->dd, fl, rl, &w->halo_f));
+        if (wl) {
+            FSI_CALL(fsi_decomp_ghosts(&w->dd, wl, rl, &w->halo_w));
+        }
+    }
+    return build_lists(w, fsi_particles_real(fl, fl->f_x),
+                       wl ? fsi_particles_real(wl, wl->f_x) : NULL);
 }
 
 /* Grow the per-call scratch to the current set and list sizes (outside the kernels). */
@@ -378,6 +453,7 @@ static struct wcsph_view view_of(fsi_wcsph *w)
     };
     if (wl) {
         v.nw = wl->n_owned;
+        v.nwt = wl->n_owned + wl->n_ghost;
         v.xw = fsi_particles_real(wl, wl->f_x);
         v.vw = fsi_particles_real(wl, wl->f_v);
         v.aw = fsi_particles_real(wl, w->w_acc);
@@ -399,6 +475,46 @@ static const struct wcsph_stages stage_table[2][2] = {
      {wcsph_pairs_3d_wc2, wcsph_walls_3d_wc2, wcsph_rates_3d_wc2}},
 };
 
+/* Forward field @p f (ncomp reals) of @p ps to its ghosts. */
+static fsi_err forward(fsi_halo *h, struct fsi_particles *ps, int f, int ncomp)
+{
+    return fsi_halo_forward(h, fsi_particles_real(ps, f), ncomp, sizeof(fsi_real));
+}
+
+/* Decomposed: every rank learns the count of bad particles over all ranks and the lowest gid
+ * among the first ones, so that all ranks stop together with the same message. */
+static fsi_err agree_bad(fsi_wcsph *w)
+{
+    if (!w->decomposed) {
+        return FSI_OK;
+    }
+    struct fsi_wcsph_stats *st = &w->stats;
+    int64_t n = st->n_bad, g = st->first_bad >= 0 ? st->first_bad : INT64_MAX;
+    FSI_CHECK(MPI_Allreduce(MPI_IN_PLACE, &n, 1, MPI_INT64_T, MPI_SUM, w->dd.comm) ==
+                      MPI_SUCCESS &&
+                  MPI_Allreduce(MPI_IN_PLACE, &g, 1, MPI_INT64_T, MPI_MIN, w->dd.comm) ==
+                      MPI_SUCCESS,
+              FSI_ERR_MPI, "MPI_Allreduce failed");
+    st->n_bad = (fsi_idx)n;
+    st->first_bad = g == INT64_MAX ? -1 : (fsi_gid)g;
+    return FSI_OK;
+}
+
+fsi_err fsi_wcsph_decompose(fsi_wcsph *w, MPI_Comm comm, int rebalance_every)
+{
+    FSI_CHECK(w && rebalance_every >= 0, FSI_ERR_ARG, "bad arguments");
+    FSI_CHECK(!w->built && !w->decomposed, FSI_ERR_ARG,
+              "a fluid is decomposed once, before its first rate call");
+    FSI_CALL(fsi_decomp_init(&w->dd, comm, w->fl->dim));
+    w->decomposed = true;
+    w->rebalance_every = rebalance_every;
+    FSI_CALL(fsi_decomp_take_share(&w->dd, w->fl));
+    if (w->wl) {
+        FSI_CALL(fsi_decomp_take_share(&w->dd, w->wl));
+    }
+    return FSI_OK;
+}
+
 fsi_err fsi_wcsph_compute_rates(fsi_wcsph *w)
 {
     FSI_CHECK(w, FSI_ERR_ARG, "NULL model");
@@ -409,8 +525,19 @@ fsi_err fsi_wcsph_compute_rates(fsi_wcsph *w)
     st->n_coincident = 0;
     st->n_bad = 0;
     st->first_bad = -1;
-    FSI_CALL(refresh_lists(w));
+    bool rebuilt = false;
+    FSI_CALL(refresh_lists(w, &rebuilt));
     FSI_CALL(grow_scratch(w));
+    if (w->decomposed && !rebuilt) { /* the ghosts' state (a rebuild has just copied it) */
+        FSI_CALL(forward(w->halo_f, fl, fl->f_x, dim));
+        FSI_CALL(forward(w->halo_f, fl, fl->f_v, dim));
+        FSI_CALL(forward(w->halo_f, fl, w->f_rho, 1));
+        if (wl) {
+            FSI_CALL(forward(w->halo_w, wl, wl->f_x, dim));
+            FSI_CALL(forward(w->halo_w, wl, wl->f_v, dim));
+            FSI_CALL(forward(w->halo_w, wl, w->w_acc, dim));
+        }
+    }
     const fsi_idx nft = fl->n_owned + fl->n_ghost;
     /* EOS on owned and ghost fluid particles (pointwise), with V = m/rho and p/rho^2 */
     const fsi_real *rho = fsi_particles_real(fl, w->f_rho);
@@ -428,14 +555,23 @@ fsi_err fsi_wcsph_compute_rates(fsi_wcsph *w)
         w->volf[i] = m[i] / rho[i];
         w->prf[i] = p[i] / (rho[i] * rho[i]);
     }
+    FSI_CALL(agree_bad(w));
     FSI_CHECK(st->n_bad == 0, FSI_ERR_NUMERIC,
               "%d fluid particle(s) with a non-positive or non-finite density, first gid %lld",
               (int)st->n_bad, (long long)st->first_bad);
     struct wcsph_view v = view_of(w);
     const struct wcsph_stages *fn = &stage_table[dim - 2][w->prm.kernel];
     st->n_coincident += fn->pairs(&v);
+    if (w->decomposed && v.use_grad) { /* the ghosts' density gradients, for psi_ij */
+        FSI_CALL(forward(w->halo_f, fl, w->f_grad, dim));
+    }
     if (wl) {
         fn->walls(&v);
+        if (w->decomposed) { /* the ghost walls' extrapolated state, from their owners */
+            FSI_CALL(forward(w->halo_w, wl, w->w_p, 1));
+            FSI_CALL(forward(w->halo_w, wl, w->w_rho, 1));
+            FSI_CALL(forward(w->halo_w, wl, w->w_vext, dim));
+        }
         /* m*_w = rho_w m_w/rho0 and p_w/rho_w^2 on owned and ghost walls (pointwise) */
         const fsi_real *mw = fsi_particles_real(wl, wl->f_m), inv_rho0 = 1.0 / w->prm.rho0;
         for (fsi_idx i = 0; i < wl->n_owned + wl->n_ghost; i++) {
@@ -447,6 +583,10 @@ fsi_err fsi_wcsph_compute_rates(fsi_wcsph *w)
     if (bad >= 0) {
         st->first_bad = gid[bad];
     }
+    if (wl && w->decomposed) { /* the reactions on ghost walls, into their owners */
+        FSI_CALL(fsi_halo_backward_add(w->halo_w, fsi_particles_real(wl, w->w_force), dim));
+    }
+    FSI_CALL(agree_bad(w));
     FSI_CHECK(st->n_bad == 0, FSI_ERR_NUMERIC,
               "%d fluid particle(s) with a non-finite rate, first gid %lld", (int)st->n_bad,
               (long long)st->first_bad);
@@ -482,6 +622,13 @@ fsi_real fsi_wcsph_stable_dt(const fsi_wcsph *w)
 
 fsi_real fsi_wcsph_probe_pressure(const fsi_wcsph *w, const fsi_real *x)
 {
+    fsi_real s[2];
+    fsi_wcsph_probe_pressure_sums(w, x, s);
+    return s[1] > 0 ? s[0] / s[1] : 0.0;
+}
+
+void fsi_wcsph_probe_pressure_sums(const fsi_wcsph *w, const fsi_real *x, fsi_real *sums)
+{
     const struct fsi_particles *fl = w->fl;
     const int dim = fl->dim;
     const fsi_real *xf = fsi_particles_real(fl, fl->f_x);
@@ -502,7 +649,8 @@ fsi_real fsi_wcsph_probe_pressure(const fsi_wcsph *w, const fsi_real *x)
         sw += wv;
         sp += wv * fsi_wcsph_eos_pressure(&w->eos, rho[j]);
     }
-    return sw > 0 ? sp / sw : 0.0;
+    sums[0] = sp;
+    sums[1] = sw;
 }
 
 fsi_real fsi_wcsph_total_mass(const fsi_wcsph *w)

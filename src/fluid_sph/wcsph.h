@@ -20,6 +20,7 @@
 #include "core/err.h"
 #include "core/types.h"
 #include "core/state.h"
+#include <mpi.h>
 
 struct fsi_particles; /* core/particles.h */
 struct fsi_nlist;     /* core/nlist.h */
@@ -100,6 +101,20 @@ void fsi_wcsph_destroy(fsi_wcsph **w); /**< NULL-safe; sets *w = NULL. */
  *  (first bad gid in the stats) on a non-positive or non-finite density or a non-finite rate. */
 fsi_err fsi_wcsph_compute_rates(fsi_wcsph *w);
 
+/** Split the model over the ranks of @p comm (borrowed, must outlive the model), before its first
+ *  rate call, when every rank holds the whole fluid and wall sets (as built from the deck). Each
+ *  rank keeps a share; from then on, at every list rebuild (decided by all ranks together), the
+ *  particles go to the rank whose region holds them (core/decomp.h), the regions are recut with
+ *  each particle weighted by its neighbour count at the first rebuild and every
+ *  @p rebalance_every rebuilds after it (0: never), and every rank receives as ghosts the other
+ *  ranks' fluid and wall particles within the list radius (2 + skin) h of its region. Between
+ *  rebuilds each rate call refreshes the ghosts' x, v and rho (walls: x, v, a), then their
+ *  density gradients (delta-SPH) and the extrapolated wall state as they are computed; the
+ *  fluid's force on ghost walls is summed into their owners. Rate calls, stable_dt's reduction
+ *  by the caller, and bad-particle errors (the same on every rank) are then collective.
+ *  Collective. */
+fsi_err fsi_wcsph_decompose(fsi_wcsph *w, MPI_Comm comm, int rebalance_every);
+
 /** Stable step [s]: min(cfl h/(c0 + max|v|), 0.25 sqrt(h/max|a|), 0.125 h^2/nu), from the
  *  velocities and the accelerations of the last compute_rates call (local to this rank). */
 fsi_real fsi_wcsph_stable_dt(const fsi_wcsph *w);
@@ -108,6 +123,9 @@ fsi_real fsi_wcsph_stable_dt(const fsi_wcsph *w);
  *  within the support, sum p_j W_j V_j / sum W_j V_j with p_j from the EOS of the current
  *  density and V_j = m_j/rho_j; 0 if no fluid particle is within 2h. O(N) per call. */
 fsi_real fsi_wcsph_probe_pressure(const fsi_wcsph *w, const fsi_real *x);
+/** The two sums of fsi_wcsph_probe_pressure over the owned particles: @p sums[0] = sum p_j W_j V_j,
+ *  @p sums[1] = sum W_j V_j (decomposed, the ranks' sums add up to the whole fluid's). */
+void fsi_wcsph_probe_pressure_sums(const fsi_wcsph *w, const fsi_real *x, fsi_real *sums);
 /** Total mass of the owned fluid particles [kg, or kg/m in 2D]. */
 fsi_real fsi_wcsph_total_mass(const fsi_wcsph *w);
 /** Kinetic, potential and internal energy of the owned fluid particles. */

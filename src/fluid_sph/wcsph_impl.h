@@ -4,6 +4,8 @@
  * dimension and kernel kind by wcsph_stages2.c and wcsph_stages3.c). */
 #ifndef FSI_WCSPH_IMPL_H
 #define FSI_WCSPH_IMPL_H
+#include "core/decomp.h"
+#include "core/halo.h"
 #include "core/kernel.h"
 #include "core/nlist.h"
 #include "fluid_sph/wcsph.h"
@@ -87,7 +89,7 @@ struct wcsph_view {
     const fsi_real *restrict volf, *restrict prf; /* V = m/rho and p/rho^2, owned + ghost */
     fsi_real *restrict gradrho;                   /* dim per particle; written by the pair stage */
     fsi_real *restrict acc, *restrict drho;
-    fsi_idx nw; /* owned wall particles (0 without walls) */
+    fsi_idx nw, nwt; /* owned, and owned + ghost wall particles (0 without walls) */
     const fsi_real *restrict xw, *restrict vw, *restrict aw;
     fsi_real *restrict pw, *restrict rhow, *restrict vext;
     fsi_real *restrict fwall;                    /* force of the fluid on each wall [N], dim */
@@ -126,6 +128,13 @@ struct fsi_wcsph {
     fsi_idx *coff, *cnbr;
     fsi_idx cap_volf, cap_prf, cap_mws, cap_prw, cap_gsum, cap_cf, cap_coff, cap_cnbr;
     struct fsi_wcsph_stats stats;
+    /* on several ranks (fsi_wcsph_decompose): the regions, the ghost plans of the fluid and the
+     * walls (rebuilt with the lists), the recut period in list builds and the last recut */
+    bool decomposed;
+    fsi_decomp dd;
+    fsi_halo *halo_f, *halo_w;
+    int rebalance_every;
+    int64_t balance_build;
 };
 
 /* The stages, one function per dimension and kernel kind (WC_FN suffixes _2d_cubic, _2d_wc2,

@@ -48,8 +48,8 @@ static fsi_idx WC_RATES(const struct wcsph_view *w, struct fsi_wcsph_stats *st)
         memset(drho, 0, sizeof(fsi_real) * (size_t)nf);
     }
     fsi_real *restrict fwall = w->fwall;
-    if (w->walls && w->nw > 0) {
-        memset(fwall, 0, sizeof(fsi_real) * (size_t)w->nw * D);
+    if (w->walls && w->nwt > 0) { /* ghost walls too: their shares go back to the owners */
+        memset(fwall, 0, sizeof(fsi_real) * (size_t)w->nwt * D);
     }
     fsi_idx n_coinc = 0, n_bad = 0, first_bad = -1;
     for (fsi_idx i = 0; i < nf; i++) {
@@ -212,7 +212,7 @@ static fsi_idx WC_RATES(const struct wcsph_view *w, struct fsi_wcsph_stats *st)
                 if (D == 3) {
                     a2 += m_j * F2;
                 }
-                if (j < w->nw) { /* the reaction on an owned wall particle */
+                { /* the reaction on the wall particle (a ghost's is summed into its owner) */
                     const fsi_real mm = m_i * m_j;
                     fsi_real *fj = fwall + (size_t)j * D;
                     fj[0] -= mm * F0;

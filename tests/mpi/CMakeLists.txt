@@ -79,3 +79,39 @@ fsi_add_mpi_test(mpi_contact_rings DECK cases/contact/rings.yml
 fsi_add_mpi_test(mpi_contact_fragments DECK cases/contact/fragments.yml
   SET "bodies.0.initial.velocity=[\"10 * (2 * step(x - 0.1) - 1) + 2\", \"0\"]"
       output.snapshot_interval=0)
+# WCSPH fluids and their walls (core/decomp.h: particles migrate to the rank whose region holds
+# them at every list rebuild, regions recut by neighbour counts every 10 builds, ghosts within
+# (2 + skin) h): the four fluid case tests at their reduced resolutions (same SETs as
+# tests/cases/fluid.cmake). Measured worst against one rank: 4.1e-11 (2D tank, 4824 steps),
+# 1.8e-12 (2D dam break, 2277 steps), 4.7e-14 (3D tank), 4.3e-12 (SPHERIC P1 pressure, 1097
+# steps with snapshots written by a changing number of particles per rank).
+fsi_add_mpi_test(mpi_hydrostatic_tank_2d DECK cases/hydrostatic_tank_2d/hydrostatic_tank_2d.yml
+  SET bodies.0.spacing=0.04 bodies.1.spacing=0.04 "bodies.0.material.sound_speed=31.3"
+      "bodies.1.geometry.0.box.min=[-0.12,-0.12]" "bodies.1.geometry.0.box.max=[1.12,1.2]"
+      "probes.0.point=[0.5,0.04]" output.snapshot_interval=0)
+fsi_add_mpi_test(mpi_dam_break_2d DECK cases/dam_break_2d/dam_break_2d.yml
+  SET bodies.0.spacing=0.05 bodies.1.spacing=0.05 "bodies.0.material.sound_speed=44.3"
+      "bodies.1.geometry.0.box.min=[-0.15,-0.15]" "bodies.1.geometry.0.box.max=[4.15,3.0]"
+      output.snapshot_interval=0)
+fsi_add_mpi_test(mpi_hydrostatic_tank_3d DECK cases/hydrostatic_tank_3d/hydrostatic_tank_3d.yml
+  SET bodies.0.spacing=0.05 bodies.1.spacing=0.05
+      "bodies.1.geometry.0.box.min=[-0.15,-0.15,-0.15]" "bodies.1.geometry.0.box.max=[0.65,0.6,0.65]"
+      "probes.0.point=[0.25,0.05,0.25]" output.snapshot_interval=0)
+fsi_add_mpi_test(mpi_spheric_test2 DECK cases/spheric_test2/spheric_test2.yml
+  SET bodies.0.spacing=0.05 bodies.1.spacing=0.05
+      "bodies.1.geometry.0.box.min=[-0.15,-0.65,-0.15]" "bodies.1.geometry.0.box.max=[3.37,0.65,1.15]"
+      "probes.0.point=[2.375,0,0.021]" "probes.1.point=[2.375,0,0.101]"
+      solver.end_time=0.5 output.snapshot_interval=0.1)
+
+# What is not decomposed yet is refused on 2 ranks with exit status 2 and the deck's key, before
+# anything is written.
+function(fsi_add_mpi_refusal name)
+  cmake_parse_arguments(M "" "DECK;MATCH" "" ${ARGN})
+  set(out ${CMAKE_BINARY_DIR}/tests/mpi/${name})
+  add_test(NAME ${name}
+           COMMAND sh -c "rm -rf '${out}'; o=$(${MPIEXEC_EXECUTABLE} --oversubscribe -np 2 $<TARGET_FILE:sphfsi> run ${PROJECT_SOURCE_DIR}/${M_DECK} --out '${out}' 2>&1); rc=$?; echo \"$o\"; test $rc -eq 2 && echo \"$o\" | grep -q '${M_MATCH}' && test ! -e '${out}'")
+  set_tests_properties(${name} PROPERTIES LABELS "mpi" TIMEOUT 120
+    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+endfunction()
+fsi_add_mpi_refusal(mpi_refuse_coupling DECK cases/elastic_gate/elastic_gate.yml
+  MATCH "elastic_gate.yml:[0-9]*:[0-9]*: key .coupling.: fluid-structure coupling runs on one rank only")
