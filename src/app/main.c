@@ -334,6 +334,19 @@ int main(int argc, char **argv)
         status = report(e);
         goto free_case;
     }
+    /* each rank's busy time: its timed work less its time in halo exchanges (which includes
+     * waiting for slower ranks); min, max and mean over the ranks (collective) */
+    double busy[3] = {0, 0, 0};
+    if (c->nranks > 1) {
+        double mine = -fsi_timer_get(FSI_TIMER_HALO);
+        for (int k = 0; k < FSI_TIMER_HALO; k++) {
+            mine += fsi_timer_get(k);
+        }
+        MPI_Allreduce(&mine, &busy[0], 1, MPI_DOUBLE, MPI_MIN, MPI_COMM_WORLD);
+        MPI_Allreduce(&mine, &busy[1], 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+        MPI_Allreduce(&mine, &busy[2], 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+        busy[2] /= c->nranks;
+    }
     if (!quiet) {
         printf("sphfsi: done: %ld steps (%ld force evaluations) to t = %.6e s in %.2f s wall "
                "(%.3g particle-steps/s)\n",
@@ -353,6 +366,11 @@ int main(int argc, char **argv)
                    "halo exchange %.2f s of the above\n",
                    (int)own, (int)ghost, own > 0 ? (double)ghost / own : 0,
                    fsi_timer_get(FSI_TIMER_HALO));
+            if (busy[1] > 0) {
+                printf("sphfsi: load balance: busy time (timed work less halo waits) %.2f s to "
+                       "%.2f s over the ranks (%.0f %% imbalance)\n",
+                       busy[0], busy[1], 100.0 * (busy[1] / busy[2] - 1.0));
+            }
         }
         double per = 0, ntl = 0;
         for (int k = 0; k < c->n_bodies; k++) {

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "core/mem.h"
+#include "core/timer.h"
 #include "core/particles.h"
 #include "fluid_sph/wcsph_impl.h"
 
@@ -294,7 +295,14 @@ static fsi_err build_lists(fsi_wcsph *w, const fsi_real *x, const fsi_real *xw)
     return FSI_OK;
 }
 
-/* Decomposed: drop the ghosts, recut the regions when due (first call, then every
+/* The cost of a list entry for the recut's weights: a fluid particle's entries go through the
+ * pair and the rate stages, a wall particle's through the cheap extrapolation stage only (perf on
+ * the 3D dam break, 177k particles: rates 45 %, pairs 38 %, walls 4.5 % of the run). 4 : 1
+ * balanced its two ranks within 5 % of their busy time (3 : 1 and 6 : 1 as well, 1 : 1 only to
+ * 14 %; bench/RESULTS.md). */
+#define WCSPH_COST_FLUID 4
+#define WCSPH_COST_WALL 1
+/* Decomposed: drop the ghosts, recut the regions when due (first call, first rebuild, then every
  * rebalance_every list builds) with the cost of each particle from the last lists (1 + its
  * entries: a fluid particle's fluid and wall neighbours, a wall particle's fluid ones), and send
  * every owned fluid and wall particle to the rank whose region holds it. */
@@ -307,7 +315,9 @@ static fsi_err redistribute(fsi_wcsph *w)
         wl->n_ghost = 0;
     }
     const fsi_idx nf = fl->n_owned, nw = wl ? wl->n_owned : 0;
-    const bool due = w->dd.n_builds == 0 ||
+    /* the first cut weighs every particle alike; the second, at the first rebuild, already has
+     * the neighbour counts (a fluid particle costs several wall particles) */
+    const bool due = w->dd.n_builds < 2 ||
                      (w->rebalance_every > 0 &&
                       w->stats.n_builds - w->balance_build >= w->rebalance_every);
     if (due) {
@@ -323,11 +333,11 @@ static fsi_err redistribute(fsi_wcsph *w)
         /* the lists were built for these particles in this order (nothing moves between builds) */
         const bool lists = w->built && w->built_nf == nf && w->built_nw == nw;
         for (fsi_idx i = 0; i < nf; i++) {
-            wt[i] = 1 + (lists ? w->ff.offset[i + 1] - w->ff.offset[i] : 0) +
-                    (lists && wl ? w->fw.offset[i + 1] - w->fw.offset[i] : 0);
+            wt[i] = WCSPH_COST_FLUID * (1 + (lists ? w->ff.offset[i + 1] - w->ff.offset[i] : 0) +
+                                        (lists && wl ? w->fw.offset[i + 1] - w->fw.offset[i] : 0));
         }
         for (fsi_idx i = 0; i < nw; i++) {
-            wt[nf + i] = 1 + (lists ? w->wf.offset[i + 1] - w->wf.offset[i] : 0);
+            wt[nf + i] = WCSPH_COST_WALL * (1 + (lists ? w->wf.offset[i + 1] - w->wf.offset[i] : 0));
         }
         e = fsi_decomp_build(&w->dd, nf + nw, pts, wt);
         w->balance_build = w->stats.n_builds;
@@ -373,8 +383,10 @@ static fsi_err refresh_lists(fsi_wcsph *w, bool *rebuilt)
     }
     if (w->decomposed) { /* the ranks rebuild together (ghosts and plans change with the lists) */
         int b = build;
-        FSI_CHECK(MPI_Allreduce(MPI_IN_PLACE, &b, 1, MPI_INT, MPI_MAX, w->dd.comm) == MPI_SUCCESS,
-                  FSI_ERR_MPI, "MPI_Allreduce failed");
+        fsi_timer_start(FSI_TIMER_HALO); /* communication, and the wait for the slowest rank */
+        const int rc = MPI_Allreduce(MPI_IN_PLACE, &b, 1, MPI_INT, MPI_MAX, w->dd.comm);
+        fsi_timer_stop(FSI_TIMER_HALO);
+        FSI_CHECK(rc == MPI_SUCCESS, FSI_ERR_MPI, "MPI_Allreduce failed");
         build = b;
     }
     if (!build) {
@@ -382,7 +394,10 @@ static fsi_err refresh_lists(fsi_wcsph *w, bool *rebuilt)
     }
     *rebuilt = true;
     if (w->decomposed) {
-        FSI_CALL(redistribute(w));
+        fsi_timer_start(FSI_TIMER_HALO);
+        const fsi_err e = redistribute(w);
+        fsi_timer_stop(FSI_TIMER_HALO);
+        FSI_CALL(e);
     }
     const struct fsi_wcsph_stats *st = &w->stats;
     /* re-sort only here, where the lists are rebuilt anyway: between rebuilds no particle has
@@ -394,10 +409,13 @@ static fsi_err refresh_lists(fsi_wcsph *w, bool *rebuilt)
     }
     if (w->decomposed) { /* every particle of another rank within the list radius of this one */
         const fsi_real rl = fsi_kernel_support(&w->ker) + s;
-        FSI_CALL(fsi_decomp_ghosts(&w->dd, fl, rl, &w->halo_f));
-        if (wl) {
-            FSI_CALL(fsi_decomp_ghosts(&w->dd, wl, rl, &w->halo_w));
+        fsi_timer_start(FSI_TIMER_HALO);
+        fsi_err e = fsi_decomp_ghosts(&w->dd, fl, rl, &w->halo_f);
+        if (e == FSI_OK && wl) {
+            e = fsi_decomp_ghosts(&w->dd, wl, rl, &w->halo_w);
         }
+        fsi_timer_stop(FSI_TIMER_HALO);
+        FSI_CALL(e);
     }
     return build_lists(w, fsi_particles_real(fl, fl->f_x),
                        wl ? fsi_particles_real(wl, wl->f_x) : NULL);

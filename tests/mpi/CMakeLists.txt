@@ -82,8 +82,8 @@ fsi_add_mpi_test(mpi_contact_fragments DECK cases/contact/fragments.yml
 # WCSPH fluids and their walls (core/decomp.h: particles migrate to the rank whose region holds
 # them at every list rebuild, regions recut by neighbour counts every 10 builds, ghosts within
 # (2 + skin) h): the four fluid case tests at their reduced resolutions (same SETs as
-# tests/cases/fluid.cmake). Measured worst against one rank: 4.1e-11 (2D tank, 4824 steps),
-# 1.8e-12 (2D dam break, 2277 steps), 4.7e-14 (3D tank), 4.3e-12 (SPHERIC P1 pressure, 1097
+# tests/cases/fluid.cmake). Measured worst against one rank: 3.5e-11 (2D tank, 4824 steps),
+# 1.2e-12 (2D dam break, 2277 steps), 4.7e-14 (3D tank), 8.2e-12 (SPHERIC P1 pressure, 1097
 # steps with snapshots written by a changing number of particles per rank).
 fsi_add_mpi_test(mpi_hydrostatic_tank_2d DECK cases/hydrostatic_tank_2d/hydrostatic_tank_2d.yml
   SET bodies.0.spacing=0.04 bodies.1.spacing=0.04 "bodies.0.material.sound_speed=31.3"
