@@ -1418,7 +1418,6 @@ fsi_err fsi_case_create(const char *deck, int nsets, char *const *sets, struct f
     if (c->nranks > 1) {
         /* what runs decomposed so far: TLSPH solids and WCSPH fluids with their walls, with the
          * leapfrog integrator; the coupling and classic UL solids on one rank */
-        bool fluid = false;
         for (int b = 0; b < c->n_bodies; b++) {
             const struct fsi_body *bd = &c->bodies[b];
             const fsi_pnode *bn = fsi_pnode_seq_at(bodies, b);
@@ -1427,7 +1426,6 @@ fsi_err fsi_case_create(const char *deck, int nsets, char *const *sets, struct f
                                              "has %d ranks)",
                                              c->nranks),
                           e, fail);
-            fluid = fluid || bd->kind == FSI_BODY_FLUID;
         }
         FSI_CALL_GOTO(fsi_params_require(p, root, "coupling", !c->coupling,
                                          "fluid-structure coupling runs on one rank only so far "
@@ -1437,13 +1435,6 @@ fsi_err fsi_case_create(const char *deck, int nsets, char *const *sets, struct f
         FSI_CALL_GOTO(fsi_params_require(p, sol, "integrator",
                                          c->solver.integrator == FSI_INT_LEAPFROG,
                                          "runs on several ranks need the leapfrog integrator"),
-                      e, fail);
-        FSI_CALL_GOTO(fsi_params_require(p, outn, "checkpoint_steps",
-                                         !fluid || (c->output.checkpoint_steps == 0 &&
-                                                    c->output.checkpoint_wall == 0),
-                                         "checkpoints of a fluid run on one rank only so far "
-                                         "(this run has %d ranks)",
-                                         c->nranks),
                       e, fail);
         for (int b = 0; b < c->n_bodies; b++) { /* each rank keeps a share, then by region */
             if (c->bodies[b].wc) {

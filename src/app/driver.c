@@ -1049,7 +1049,14 @@ static fsi_err read_checkpoint(struct run *r, const char *path, int64_t **probe_
     }
     r->n_snaps = n_snaps;
     for (int k = 0; k < c->n_bodies; k++) {
-        FSI_CALL_GOTO(fsi_checkpoint_get_set(ck, c->bodies[k].name, c->bodies[k].ps), e, out);
+        /* a fluid's and its walls' particles change ranks: their rows come as written (or an
+         * even share on another rank count); a solid's owners are fixed by the deck */
+        const struct fsi_body *b = &c->bodies[k];
+        if (b->kind == FSI_BODY_FLUID || b->kind == FSI_BODY_WALL) {
+            FSI_CALL_GOTO(fsi_checkpoint_get_set_moving(ck, b->name, b->ps), e, out);
+        } else {
+            FSI_CALL_GOTO(fsi_checkpoint_get_set(ck, b->name, b->ps), e, out);
+        }
     }
     if (c->coupling_walls) {
         FSI_CALL_GOTO(fsi_checkpoint_get_set(ck, CK_WALLS, c->coupling_walls), e, out);
@@ -1061,7 +1068,8 @@ static fsi_err read_checkpoint(struct run *r, const char *path, int64_t **probe_
     }
     for (int k = 0; k < c->n_bodies; k++) {
         if (c->bodies[k].wc) {
-            FSI_CALL_GOTO(fsi_wcsph_restore_lists(c->bodies[k].wc), e, out);
+            FSI_CALL_GOTO(fsi_wcsph_restore_lists(c->bodies[k].wc, fsi_checkpoint_redistributed(ck)),
+                          e, out);
         }
     }
     *probe_bytes = pb;

@@ -25,7 +25,9 @@ fsi_err fsi_decomp_init(fsi_decomp *d, MPI_Comm comm, int dim)
     d->node = fsi_malloc("decomp", (size_t)(2 * P - 1), sizeof(*d->node));
     d->lo = fsi_malloc("decomp", (size_t)P, sizeof(*d->lo));
     d->hi = fsi_malloc("decomp", (size_t)P, sizeof(*d->hi));
-    if (!d->node || !d->lo || !d->hi) {
+    d->node_int = fsi_malloc("decomp", (size_t)(2 * P - 1) * 4, sizeof(int32_t));
+    d->node_cut = fsi_malloc("decomp", (size_t)(2 * P - 1), sizeof(fsi_real));
+    if (!d->node || !d->lo || !d->hi || !d->node_int || !d->node_cut) {
         fsi_decomp_finalize(d);
         FSI_CHECK(0, FSI_ERR_MEM, "cannot allocate the decomposition of %d ranks", P);
     }
@@ -49,6 +51,10 @@ void fsi_decomp_finalize(fsi_decomp *d)
     fsi_free(d->node);
     fsi_free(d->lo);
     fsi_free(d->hi);
+    fsi_free(d->node_int);
+    fsi_free(d->node_cut);
+    d->node_int = NULL;
+    d->node_cut = NULL;
     d->node = NULL;
     d->lo = d->hi = NULL;
 }
@@ -242,6 +248,12 @@ fsi_err fsi_decomp_build(fsi_decomp *d, fsi_idx n, const fsi_real *x, const int6
     }
     const fsi_real lo[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL}, hi[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL};
     leaf_boxes(d, 0, lo, hi);
+    for (int k = 0; k < NN; k++) {
+        const struct fsi_decomp_node *nd = &d->node[k];
+        const int32_t v[4] = {nd->axis, nd->child[0], nd->child[1], nd->part};
+        memcpy(d->node_int + 4 * k, v, sizeof v);
+        d->node_cut[k] = nd->cut;
+    }
 out:
     fsi_free(b.nd);
     fsi_free(b.slot);
@@ -257,6 +269,28 @@ out:
     fsi_free(b.wt);
     fsi_free(b.wab);
     return e;
+}
+
+fsi_err fsi_decomp_unpack_nodes(fsi_decomp *d)
+{
+    FSI_CHECK(d && d->node, FSI_ERR_ARG, "bad arguments");
+    const int NN = 2 * d->nranks - 1;
+    int leaves = 0;
+    for (int k = 0; k < NN; k++) {
+        const int32_t *v = d->node_int + 4 * k;
+        const bool leaf = v[3] >= 0;
+        FSI_CHECK(v[0] >= 0 && v[0] < d->dim && v[3] < d->nranks &&
+                      (leaf || (v[1] > k && v[1] < NN && v[2] > k && v[2] < NN)),
+                  FSI_ERR_IO, "node %d of the restored decomposition is not a tree node", k);
+        d->node[k] = (struct fsi_decomp_node){v[0], d->node_cut[k], {v[1], v[2]}, v[3]};
+        leaves += leaf;
+    }
+    FSI_CHECK(leaves == d->nranks, FSI_ERR_IO, "the restored decomposition has %d leaves for %d "
+              "ranks", leaves, d->nranks);
+    d->n_nodes = NN;
+    const fsi_real lo[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL}, hi[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL};
+    leaf_boxes(d, 0, lo, hi);
+    return FSI_OK;
 }
 
 int fsi_decomp_owner(const fsi_decomp *d, const fsi_real *x)
@@ -436,7 +470,15 @@ out:
 fsi_err fsi_decomp_ghosts(const fsi_decomp *d, struct fsi_particles *ps, fsi_real r,
                           struct fsi_halo **halo)
 {
-    FSI_CHECK(d && ps && halo && ps->dim == d->dim && r >= 0, FSI_ERR_ARG, "bad arguments");
+    FSI_CHECK(ps, FSI_ERR_ARG, "bad arguments");
+    return fsi_decomp_ghosts_at(d, ps, fsi_particles_real(ps, ps->f_x), r, halo);
+}
+
+fsi_err fsi_decomp_ghosts_at(const fsi_decomp *d, struct fsi_particles *ps, const fsi_real *xsel,
+                             fsi_real r, struct fsi_halo **halo)
+{
+    FSI_CHECK(d && ps && halo && ps->dim == d->dim && r >= 0 && (xsel || ps->n_owned == 0),
+              FSI_ERR_ARG, "bad arguments");
     const int P = d->nranks, dim = ps->dim;
     ps->n_ghost = 0;
     const fsi_idx n = ps->n_owned;
@@ -451,7 +493,7 @@ fsi_err fsi_decomp_ghosts(const fsi_decomp *d, struct fsi_particles *ps, fsi_rea
     fsi_gid *ggid = NULL;
     char *sbuf = NULL, *rbuf = NULL;
     FSI_CHECK_GOTO(sc && rc && pos && near, e, FSI_ERR_MEM, out, "cannot allocate");
-    const fsi_real *x = fsi_particles_real(ps, ps->f_x);
+    const fsi_real *x = xsel;
     int64_t nsend = 0;
     for (fsi_idx i = 0; i < n; i++) {
         const int k = fsi_decomp_near(d, x + (size_t)i * dim, r, near, P);

@@ -41,6 +41,8 @@ typedef struct fsi_decomp {
     struct fsi_decomp_node *node;
     fsi_real (*lo)[3], (*hi)[3]; /* [nranks] the region of each rank (+-HUGE_VAL outside) */
     int64_t n_builds;            /* trees built so far */
+    int32_t *node_int;           /* [4 n_nodes] axis, children, part of each node (checkpoints) */
+    fsi_real *node_cut;          /* [n_nodes] cuts (checkpoints) */
 } fsi_decomp;
 
 /** An empty decomposition over @p comm (borrowed; it must outlive @p d): before the first
@@ -70,6 +72,16 @@ fsi_err fsi_decomp_migrate(const fsi_decomp *d, struct fsi_particles *ps);
  *  (core/halo.h; an old plan is destroyed first). */
 fsi_err fsi_decomp_ghosts(const fsi_decomp *d, struct fsi_particles *ps, fsi_real r,
                           struct fsi_halo **halo);
+
+/** The same, choosing the particles to copy by the positions @p xsel (owned count x dim; the
+ *  copies carry the set's current fields): a restart re-creates the ghosts of the last list
+ *  build from its build positions. */
+fsi_err fsi_decomp_ghosts_at(const fsi_decomp *d, struct fsi_particles *ps, const fsi_real *xsel,
+                             fsi_real r, struct fsi_halo **halo);
+
+/** After node_int and node_cut were read back (a checkpoint of the same rank count): rebuild the
+ *  tree and the regions from them. */
+fsi_err fsi_decomp_unpack_nodes(fsi_decomp *d);
 
 /** Keep the share [rank n / P, (rank + 1) n / P) of a set that every rank holds whole (a lattice
  *  every rank built from the deck), as the start of a decomposition. */

@@ -32,8 +32,9 @@ enum fsi_state_layout {
     FSI_L_MAX = 3,   /* per-rank maxima: every rank takes the largest */
     FSI_L_PARTICLE = 4, /* ncomp values per owned particle of set `set` (its checkpoint name), in
                          * owned order: moved to the particle's new owner by gid */
-    FSI_L_DERIVED = 5,  /* rank-local, rebuilt from other items by a FSI_L_GATHER item's restore
-                         * on another rank count (skipped there) */
+    FSI_L_DERIVED = 5,  /* rank-local, rebuilt by its model on another rank count (skipped
+                         * there, and need not exist in the file: a one-rank run may not have
+                         * it) */
     FSI_L_GATHER = 6,   /* a list of any length per rank: every restart reads every writer's
                          * values, concatenated, and hands them to restore(ctx, values, count) */
 };

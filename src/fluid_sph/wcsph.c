@@ -421,6 +421,24 @@ static fsi_err refresh_lists(fsi_wcsph *w, bool *rebuilt)
                        wl ? fsi_particles_real(wl, wl->f_x) : NULL);
 }
 
+/* Restart on the writer's rank count: the ghosts of @p ps chosen at the owned particles' build
+ * positions *@p xb (as the checkpointed run chose them), and the ghosts' build positions from
+ * their owners into *@p xb (grown to owned + ghost). */
+static fsi_err ghosts_at(fsi_wcsph *w, struct fsi_particles *ps, fsi_real **xb, fsi_idx *cap,
+                         fsi_real rl, fsi_halo **halo)
+{
+    const int dim = ps->dim;
+    FSI_CALL(fsi_decomp_ghosts_at(&w->dd, ps, *xb, rl, halo));
+    const fsi_idx nt = ps->n_owned + ps->n_ghost;
+    if (nt > *cap) {
+        fsi_real *q = fsi_realloc("wcsph verlet", *xb, (size_t)nt * dim, sizeof(fsi_real));
+        FSI_CHECK(q, FSI_ERR_MEM, "cannot allocate %d Verlet positions", (int)nt);
+        *xb = q;
+        *cap = nt;
+    }
+    return fsi_halo_forward(*halo, *xb, dim, sizeof(fsi_real));
+}
+
 /* Grow the per-call scratch to the current set and list sizes (outside the kernels). */
 static fsi_err grow_scratch(fsi_wcsph *w)
 {
@@ -783,22 +801,65 @@ fsi_err fsi_wcsph_state(fsi_wcsph *w, const char *prefix, struct fsi_state *s)
 {
     FSI_CHECK(w && prefix && s, FSI_ERR_ARG, "NULL argument");
     FSI_CHECK(w->built, FSI_ERR_ARG, "the fluid's state is listed after its first rate call");
-    const size_t dim = (size_t)w->fl->dim;
+    const int dim = w->fl->dim;
+    const fsi_idx nf = w->fl->n_owned, nw = w->wl ? w->wl->n_owned : 0;
+    /* the counters are the same on every rank */
     FSI_CALL(fsi_state_add(s, prefix, "n_calls", FSI_S_I64, &w->stats.n_calls, 1));
+    FSI_CALL(fsi_state_mark(s, FSI_L_SAME));
     FSI_CALL(fsi_state_add(s, prefix, "sort_call", FSI_S_I64, &w->sort_call, 1));
+    FSI_CALL(fsi_state_mark(s, FSI_L_SAME));
     FSI_CALL(fsi_state_add(s, prefix, "n_sorts", FSI_S_I64, &w->stats.n_sorts, 1));
+    FSI_CALL(fsi_state_mark(s, FSI_L_SAME));
     FSI_CALL(fsi_state_add(s, prefix, "n_builds", FSI_S_I64, &w->stats.n_builds, 1));
-    FSI_CALL(fsi_state_add(s, prefix, "verlet_fluid", FSI_S_REAL, w->xb_f,
-                           (size_t)w->built_nft * dim));
-    FSI_CALL(fsi_state_add(s, prefix, "verlet_wall", FSI_S_REAL, w->xb_w,
-                           (size_t)w->built_nwt * dim));
+    FSI_CALL(fsi_state_mark(s, FSI_L_SAME));
+    /* the owned particles' build positions (a restart's set may have been resized: room for
+     * them first); on another rank count the lists are simply rebuilt (DERIVED: not read) */
+    FSI_CALL(save_positions(&w->xb_f, &w->cap_xb_f, w->xb_f, nf, dim));
+    FSI_CALL(save_positions(&w->xb_w, &w->cap_xb_w, w->xb_w, nw, dim));
+    FSI_CALL(fsi_state_add(s, prefix, "verlet_fluid", FSI_S_REAL, w->xb_f, (size_t)nf * dim));
+    FSI_CALL(fsi_state_mark(s, FSI_L_DERIVED));
+    FSI_CALL(fsi_state_add(s, prefix, "verlet_wall", FSI_S_REAL, w->xb_w, (size_t)nw * dim));
+    FSI_CALL(fsi_state_mark(s, FSI_L_DERIVED));
+    if (w->decomposed) { /* the regions: the same tree on every rank of the writer's count */
+        fsi_decomp *d = &w->dd;
+        FSI_CALL(fsi_state_add(s, prefix, "decomp_nodes", FSI_S_I32, d->node_int,
+                               (size_t)d->n_nodes * 4));
+        FSI_CALL(fsi_state_mark(s, FSI_L_DERIVED));
+        FSI_CALL(fsi_state_add(s, prefix, "decomp_cuts", FSI_S_REAL, d->node_cut,
+                               (size_t)d->n_nodes));
+        FSI_CALL(fsi_state_mark(s, FSI_L_DERIVED));
+        FSI_CALL(fsi_state_add(s, prefix, "decomp_builds", FSI_S_I64, &d->n_builds, 1));
+        FSI_CALL(fsi_state_mark(s, FSI_L_DERIVED));
+        FSI_CALL(fsi_state_add(s, prefix, "balance_build", FSI_S_I64, &w->balance_build, 1));
+        FSI_CALL(fsi_state_mark(s, FSI_L_DERIVED));
+    }
     return FSI_OK;
 }
 
-fsi_err fsi_wcsph_restore_lists(fsi_wcsph *w)
+fsi_err fsi_wcsph_restore_lists(fsi_wcsph *w, bool redistributed)
 {
     FSI_CHECK(w && w->built, FSI_ERR_ARG, "no lists to restore");
+    struct fsi_particles *fl = w->fl, *wl = w->wl;
+    if (redistributed) {
+        /* another rank count: the particles are anywhere; the next rate call cuts the regions
+         * afresh, migrates them, and builds new lists (the same pairs, summed in another order) */
+        w->built = false;
+        if (w->decomposed) {
+            w->dd.n_builds = 0;
+        }
+        return FSI_OK;
+    }
     const int64_t builds = w->stats.n_builds;
+    if (w->decomposed) {
+        /* the ghosts the checkpointed run had: selected at the build positions, in the owners'
+         * order, which has not changed since that build; their build positions from the owners */
+        FSI_CALL(fsi_decomp_unpack_nodes(&w->dd));
+        const fsi_real rl = fsi_kernel_support(&w->ker) + w->prm.skin * w->prm.h;
+        FSI_CALL(ghosts_at(w, fl, &w->xb_f, &w->cap_xb_f, rl, &w->halo_f));
+        if (wl) {
+            FSI_CALL(ghosts_at(w, wl, &w->xb_w, &w->cap_xb_w, rl, &w->halo_w));
+        }
+    }
     FSI_CALL(build_lists(w, w->xb_f, w->xb_w));
     w->stats.n_builds = builds; /* the same build, redone */
     return FSI_OK;

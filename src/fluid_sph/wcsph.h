@@ -143,13 +143,18 @@ const struct fsi_nlist *fsi_wcsph_get_nlist(const fsi_wcsph *w, int which);
 /** Bytes held by the model (lists, grids), excluding the particle fields. */
 size_t fsi_wcsph_bytes(const fsi_wcsph *w);
 /** List the state a checkpoint must hold beyond the particle fields: the call and re-sort
- *  counters, and the Verlet lists' build positions (the lists' contents depend on where they were
- *  built, so a restart rebuilds them from there). Call after the first rate call. Names start
- *  with @p prefix. */
+ *  counters, the owned particles' Verlet build positions (the lists' contents depend on where
+ *  they were built, so a restart rebuilds them from there) and, decomposed, the regions. Call
+ *  after the first rate call, and on restart after the sets were read (fsi_checkpoint_get_set_moving
+ *  may have changed the owned counts). Names start with @p prefix. */
 fsi_err fsi_wcsph_state(fsi_wcsph *w, const char *prefix, struct fsi_state *s);
-/** After the state listed by fsi_wcsph_state was read back: rebuild the neighbour lists from the
- *  restored build positions, so the next call sums every pair as the checkpointed run did. */
-fsi_err fsi_wcsph_restore_lists(fsi_wcsph *w);
+/** After the state listed by fsi_wcsph_state was read back: on the writer's rank count
+ *  (@p redistributed false) rebuild the ghosts (decomposed: chosen at the build positions, as the
+ *  checkpointed run chose them) and the neighbour lists from the restored build positions, so the
+ *  next call sums every pair as the checkpointed run did; on another rank count (true) leave the
+ *  next rate call to cut the regions afresh, migrate and build new lists (the same pairs, summed
+ *  in another order). */
+fsi_err fsi_wcsph_restore_lists(fsi_wcsph *w, bool redistributed);
 
 /* Fields registered on the fluid set by fsi_wcsph_create (besides gid, x, v, m). */
 #define FSI_WCSPH_F_RHO "density"              /* rho [kg/m^3], state */

@@ -515,17 +515,18 @@ bool fsi_checkpoint_redistributed(const fsi_checkpoint *ck)
     return ck && ck->redist;
 }
 
-fsi_err fsi_checkpoint_get_set(fsi_checkpoint *ck, const char *name, struct fsi_particles *ps)
+/* Open set @p name's group *@p g (flat names into gname, cname) after checking it holds as many
+ * fields as @p ps registers. Collective; agreed. */
+static fsi_err open_set(fsi_checkpoint *ck, const char *name, const struct fsi_particles *ps,
+                        hid_t *g, char *gname, char *cname)
 {
-    FSI_CHECK(ck && !ck->writing && name && ps, FSI_ERR_ARG, "bad arguments");
-    char gname[FSI_PATH_LEN], cname[FSI_PATH_LEN];
-    flat_name(gname, sizeof gname, "", name);
-    flat_name(cname, sizeof cname, "sets:", name);
+    flat_name(gname, FSI_PATH_LEN, "", name);
+    flat_name(cname, FSI_PATH_LEN, "sets:", name);
     fsi_err e = FSI_OK;
-    hid_t g = H5I_INVALID_HID;
     H5G_info_t info = {0};
+    *g = H5I_INVALID_HID;
     if (H5Lexists(ck->g_sets, gname, H5P_DEFAULT) <= 0 ||
-        (g = H5Gopen2(ck->g_sets, gname, H5P_DEFAULT)) < 0 || H5Gget_info(g, &info) < 0) {
+        (*g = H5Gopen2(ck->g_sets, gname, H5P_DEFAULT)) < 0 || H5Gget_info(*g, &info) < 0) {
         H5Eclear2(H5E_DEFAULT);
         fsi_err_set(FSI_ERR_IO, __FILE__, __LINE__, __func__,
                     "%s: no particle set '%s': the checkpoint was not written by this deck",
@@ -538,7 +539,16 @@ fsi_err fsi_checkpoint_get_set(fsi_checkpoint *ck, const char *name, struct fsi_
                     ck->path, name, (unsigned long long)info.nlinks, ps->n_fields);
         e = FSI_ERR_IO;
     }
-    FSI_CALL_GOTO(fsi_h5_agree(ck->comm, WHO, e), e, out);
+    return fsi_h5_agree(ck->comm, WHO, e);
+}
+
+fsi_err fsi_checkpoint_get_set(fsi_checkpoint *ck, const char *name, struct fsi_particles *ps)
+{
+    FSI_CHECK(ck && !ck->writing && name && ps, FSI_ERR_ARG, "bad arguments");
+    char gname[FSI_PATH_LEN], cname[FSI_PATH_LEN];
+    hid_t g = H5I_INVALID_HID;
+    fsi_err e = FSI_OK;
+    FSI_CALL_GOTO(open_set(ck, name, ps, &g, gname, cname), e, out);
     if (ck->redist) {
         e = get_set_redist(ck, g, gname, cname, name, ps);
         goto out;
@@ -553,6 +563,68 @@ fsi_err fsi_checkpoint_get_set(fsi_checkpoint *ck, const char *name, struct fsi_
                       e, out);
     }
 out:
+    if (g >= 0) {
+        H5Gclose(g);
+    }
+    return e;
+}
+
+fsi_err fsi_checkpoint_get_set_moving(fsi_checkpoint *ck, const char *name,
+                                      struct fsi_particles *ps)
+{
+    FSI_CHECK(ck && !ck->writing && name && ps, FSI_ERR_ARG, "bad arguments");
+    FSI_CHECK(ck->n_maps < CK_MAX_SETS, FSI_ERR_ARG, "more than %d particle sets", CK_MAX_SETS);
+    char gname[FSI_PATH_LEN], cname[FSI_PATH_LEN], cn[2 * FSI_PATH_LEN], what[2 * FSI_PATH_LEN];
+    hid_t g = H5I_INVALID_HID;
+    fsi_err e = FSI_OK;
+    int64_t *counts = fsi_malloc("checkpoint", (size_t)ck->file_ranks, sizeof(int64_t));
+    FSI_CHECK(counts, FSI_ERR_MEM, "cannot allocate");
+    FSI_CALL_GOTO(open_set(ck, name, ps, &g, gname, cname), e, out);
+    const struct fsi_field *gf = &ps->fields[ps->f_gid];
+    snprintf(cn, sizeof cn, "%s:%s", cname, gf->name);
+    snprintf(what, sizeof what, "field '%s' of set '%s'", gf->name, name);
+    FSI_CALL_GOTO(all_counts(ck, cn, what, counts), e, out);
+    int64_t n_file = 0, first = 0, n_now = ps->n_owned, n_all = 0;
+    for (int r = 0; r < ck->file_ranks; r++) {
+        first += r < ck->rank ? counts[r] : 0;
+        n_file += counts[r];
+    }
+    FSI_CHECK_GOTO(MPI_Allreduce(&n_now, &n_all, 1, MPI_INT64_T, MPI_SUM, ck->comm) ==
+                       MPI_SUCCESS,
+                   e, FSI_ERR_MPI, out, "MPI_Allreduce failed");
+    FSI_CHECK_GOTO(n_all == n_file, e, FSI_ERR_IO, out,
+                   "%s: set '%s' holds %lld particles, the deck builds %lld: it was not written "
+                   "by this deck",
+                   ck->path, name, (long long)n_file, (long long)n_all);
+    /* the writer's rows on its rank count, an even share of them on another */
+    int64_t n = ck->redist ? 0 : counts[ck->rank];
+    if (ck->redist) {
+        first = n_file * ck->rank / ck->size;
+        n = n_file * (ck->rank + 1) / ck->size - first;
+    }
+    ps->n_ghost = 0;
+    FSI_CALL_GOTO(fsi_particles_reserve(ps, (fsi_idx)n), e, out);
+    ps->n_owned = (fsi_idx)n;
+    for (int k = 0; k < ps->n_fields; k++) {
+        const struct fsi_field *f = &ps->fields[k];
+        FSI_CALL_GOTO(some_rows(ck, g, gname, f->name, f->type, f->ncomp, n_file, first, n,
+                                f->data),
+                      e, out);
+    }
+    if (ck->redist) { /* per-particle state of the set follows the same rows */
+        struct setmap *m = &ck->maps[ck->n_maps++];
+        memset(m, 0, sizeof(*m));
+        snprintf(m->name, sizeof m->name, "%s", name);
+        m->n_file = n_file;
+        m->n_local = (fsi_idx)n;
+        m->row = fsi_malloc("checkpoint", (size_t)n + 1, sizeof(int64_t));
+        FSI_CHECK_GOTO(m->row, e, FSI_ERR_MEM, out, "cannot allocate the map of set '%s'", name);
+        for (int64_t i = 0; i < n; i++) {
+            m->row[i] = first + i;
+        }
+    }
+out:
+    fsi_free(counts);
     if (g >= 0) {
         H5Gclose(g);
     }
@@ -709,6 +781,9 @@ fsi_err fsi_checkpoint_get_state(fsi_checkpoint *ck, const struct fsi_state *s)
         char dn[FSI_PATH_LEN], what[FSI_PATH_LEN];
         flat_name(dn, sizeof dn, "", it->name);
         snprintf(what, sizeof what, "state '%s'", it->name);
+        if (ck->redist && it->layout == FSI_L_DERIVED) {
+            continue; /* rebuilt by its model; the writer need not have had it (one rank) */
+        }
         if (ck->redist || it->layout == FSI_L_GATHER) {
             FSI_CALL(get_item_all(ck, it, dn, what));
             continue;

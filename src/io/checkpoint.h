@@ -47,6 +47,12 @@ bool fsi_checkpoint_redistributed(const fsi_checkpoint *ck);
  *  type, components) and as many owned particles on this rank (another rank count: as many in
  *  all, every owned gid among them). Read the sets before the state that refers to them. */
 fsi_err fsi_checkpoint_get_set(fsi_checkpoint *ck, const char *name, struct fsi_particles *ps);
+/** Read set @p name into @p ps, a set whose particles change ranks (a fluid, its walls): on the
+ *  writer's rank count this rank's rows as written (the owned count becomes theirs), on another
+ *  an even share of all rows in file order (the model then redistributes them). The same
+ *  checks of fields and total count as fsi_checkpoint_get_set; ghosts are dropped. */
+fsi_err fsi_checkpoint_get_set_moving(fsi_checkpoint *ck, const char *name,
+                                      struct fsi_particles *ps);
 /** Read every item of @p s back into its memory; each must exist with the same type and count. */
 fsi_err fsi_checkpoint_get_state(fsi_checkpoint *ck, const struct fsi_state *s);
 /** Close a checkpoint being read, or abandon one being written (its temporary file removed);

@@ -86,3 +86,20 @@ fsi_add_restart_test(restart_contact_fragments_np2_to_np1 DECK cases/contact/fra
   MODE kill EVERY 1000 STOP_AT 2000 NP 2 RESTART_NP 1
   SET "bodies.0.initial.velocity=[\"10 * (2 * step(x - 0.1) - 1) + 2\", \"0\"]"
       solver.end_time=1.5e-3 output.snapshot_interval=0 LABELS "mpi;slow")
+# a decomposed fluid (particles migrate, regions recut, ghosts rebuilt with the lists): on 2 ranks
+# bit for bit after SIGKILL (the owned rows as written, the regions and the build positions
+# restored, the ghosts chosen again where the last list build chose them) and after SIGTERM;
+# on another rank count (an even share of the rows, regions cut afresh, new lists) within the
+# rank-invariance tolerance: 2 -> 1 and 1 -> 4 ranks
+set(_dam bodies.0.spacing=0.05 bodies.1.spacing=0.05 bodies.0.material.sound_speed=44.3
+    "bodies.1.geometry.0.box.min=[-0.15,-0.15]" "bodies.1.geometry.0.box.max=[4.15,3.0]"
+    solver.end_time=1.0)
+fsi_add_restart_test(restart_dam_break_np2_kill DECK cases/dam_break_2d/dam_break_2d.yml MODE kill
+  EVERY 200 NP 2 SET ${_dam} output.snapshot_interval=0.25 LABELS "mpi;slow")
+fsi_add_restart_test(restart_dam_break_np2_term DECK cases/dam_break_2d/dam_break_2d.yml MODE term
+  EVERY 200 STOP_AT 700 NP 2 SET ${_dam} output.snapshot_interval=0.25 LABELS "mpi;slow")
+fsi_add_restart_test(restart_dam_break_np2_to_np1 DECK cases/dam_break_2d/dam_break_2d.yml
+  MODE kill EVERY 200 NP 2 RESTART_NP 1 SET ${_dam} output.snapshot_interval=0 LABELS "mpi;slow")
+fsi_add_restart_test(restart_dam_break_np1_to_np4 DECK cases/dam_break_2d/dam_break_2d.yml
+  MODE term EVERY 200 STOP_AT 700 RESTART_NP 4 SET ${_dam} output.snapshot_interval=0
+  LABELS "mpi;slow")
