@@ -29,6 +29,9 @@ def parse(path):
     d["steps"], d["wall"], d["rate"] = int(m.group(1)), float(m.group(2)), float(m.group(3))
     m = re.search(r"memory peak [\d.]+ MiB = (\d+) bytes/particle", txt)
     d["bytes"] = int(m.group(1))
+    m = re.search(r"load balance: busy time .* ([\d.]+) s to ([\d.]+) s over the ranks \((-?\d+) % imbalance", txt)
+    if m:
+        d["imbalance"] = int(m.group(3))
     m = re.search(r"rank 0: (\d+) owned particles, (\d+) ghosts \(halo fraction ([\d.]+)\), "
                   r"halo exchange ([\d.]+) s", txt)
     if m:
@@ -41,7 +44,7 @@ def main():
     logdir, machine, commit, results = sys.argv[1:5]
     runs = {}
     for name in ["beam106k_np1", "beam106k_np2", "beam34k_np1", "beam34k_np2", "dam3d_np1",
-                 "rings_np1", "gate_np1"]:
+                 "dam3d_np2", "rings_np1", "rings_np2", "gate_np1", "gate_np2"]:
         runs[name] = parse(os.path.join(logdir, name + ".log"))
     pp = dict(l.split() for l in open(os.path.join(logdir, "pingpong.log")))
     lam, bw = float(pp["latency_s"]), float(pp["bandwidth_Bps"])
@@ -51,19 +54,20 @@ def main():
     out = ["<!-- suite:begin (written by bench/run_suite.sh; edits here are overwritten) -->",
            "## Benchmark suite (issue 6)", "",
            "Machine: %s. Commit %s. Command: `bench/run_suite.sh build/sphfsi`. Ranks run "
-           "with `mpirun --oversubscribe`, one per core; only TLSPH bodies are decomposed so "
-           "far (fluids, contact and coupling run on one rank)." % (machine, commit), "",
+           "with `mpirun --oversubscribe`, one per core. Imbalance: the most loaded rank's busy "
+           "time (timed work less halo waits) over the mean." % (machine, commit), "",
            "| case | particles | ranks | steps | wall [s] | particle-steps/s per core | speed-up "
-           "| bytes/particle | ghosts/owned (rank 0) | halo exchange [s] |",
-           "|---|---|---|---|---|---|---|---|---|---|"]
+           "| bytes/particle | ghosts/owned (rank 0) | halo exchange [s] | imbalance |",
+           "|---|---|---|---|---|---|---|---|---|---|---|"]
     for name, d in runs.items():
         base = name.split("_")[0]
         one = runs.get(base + "_np1")
         sp = "%.2fx" % (one["wall"] / d["wall"]) if d["ranks"] > 1 else "-"
-        out.append("| %s | %s | %d | %d | %.2f | %.3g | %s | %s | %s | %s |" % (
+        out.append("| %s | %s | %d | %d | %.2f | %.3g | %s | %s | %s | %s | %s |" % (
             labels[base], format(d["particles"], ","), d["ranks"], d["steps"], d["wall"],
             d["rate"] / d["ranks"], sp, format(d["bytes"], ","),
-            "%.3f" % d["frac"] if "frac" in d else "-", "%.2f" % d["halo"] if "halo" in d else "-"))
+            "%.3f" % d["frac"] if "frac" in d else "-", "%.2f" % d["halo"] if "halo" in d else "-",
+            "%d %%" % d["imbalance"] if "imbalance" in d else "-"))
     out += ["", "MPI on this machine (bench/pingpong.c, ranks 0-1): latency %.2e s, bandwidth "
             "%.2e B/s." % (lam, bw), ""]
     # the model, from the 106k beam

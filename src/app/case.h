@@ -85,6 +85,7 @@ struct fsi_body {
     fsi_real *reaction; /* per particle, dim: force the constraints applied [N] */
     fsi_real ext_work;  /* work of loads, gravity and constraints so far [J] */
     fsi_halo *halo;     /* TLSPH on several ranks: the ghost exchange (NULL on one rank) */
+    int32_t *gid_owner; /* TLSPH on several ranks: the rank owning each gid (the coupling's map) */
 };
 
 /** A solid body: TLSPH or classic updated-Lagrangian (they share loads, constraints, probes). */

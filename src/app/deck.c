@@ -394,6 +394,8 @@ static fsi_err decompose_body(struct fsi_case *c, struct fsi_body *b)
     FSI_CALL_GOTO(fsi_particles_select(ps, keep, no, ng), e, out);
     const fsi_gid *gid = fsi_particles_gid(ps, ps->f_gid);
     FSI_CALL_GOTO(fsi_halo_create(MPI_COMM_WORLD, no, gid, ng, gid + no, owner, &b->halo), e, out);
+    b->gid_owner = part; /* gid = lattice index */
+    part = NULL;
 out:
     fsi_cellgrid_finalize(&g);
     fsi_nlist_finalize(&nl);
@@ -1148,6 +1150,7 @@ static fsi_err read_coupling(struct fsi_case *c, fsi_params *p, int fluid,
                                                &bd->coupling_id);
             fsi_free(rigid);
             FSI_CALL(e);
+            FSI_CALL(fsi_coupling_name_solid(c->coupling, bd->coupling_id, bd->name));
         }
     }
     return FSI_OK;
@@ -1427,9 +1430,12 @@ fsi_err fsi_case_create(const char *deck, int nsets, char *const *sets, struct f
                                              c->nranks),
                           e, fail);
         }
-        FSI_CALL_GOTO(fsi_params_require(p, root, "coupling", !c->coupling,
-                                         "fluid-structure coupling runs on one rank only so far "
-                                         "(this run has %d ranks)",
+        FSI_CALL_GOTO(fsi_params_require(p, fsi_pnode_child(root, "coupling"), "method",
+                                         !c->coupling ||
+                                             fsi_coupling_get_params(c->coupling)->method ==
+                                                 FSI_COUPLING_WALL,
+                                         "the pinball coupling runs on one rank only so far "
+                                         "(this run has %d ranks; method wall runs on any)",
                                          c->nranks),
                       e, fail);
         FSI_CALL_GOTO(fsi_params_require(p, sol, "integrator",
@@ -1437,9 +1443,31 @@ fsi_err fsi_case_create(const char *deck, int nsets, char *const *sets, struct f
                                          "runs on several ranks need the leapfrog integrator"),
                       e, fail);
         for (int b = 0; b < c->n_bodies; b++) { /* each rank keeps a share, then by region */
-            if (c->bodies[b].wc) {
-                FSI_CALL_GOTO(fsi_wcsph_decompose(c->bodies[b].wc, MPI_COMM_WORLD,
-                                                  c->solver.rebalance_every),
+            struct fsi_body *bd = &c->bodies[b];
+            if (!bd->wc) {
+                continue;
+            }
+            /* the wall set: the deck's whole lattice, then this rank's mirrors of its solids */
+            const struct fsi_particles *ws = bd->wall >= 0 ? c->bodies[bd->wall].ps
+                                                           : c->coupling_walls;
+            fsi_idx n_whole = ws ? ws->n_owned : 0, first = 0, nm = 0;
+            if (c->coupling && fsi_coupling_get_params(c->coupling)->method == FSI_COUPLING_WALL) {
+                fsi_coupling_mirrors(c->coupling, 0, &first, &nm);
+                n_whole = first;
+            }
+            FSI_CALL_GOTO(fsi_wcsph_decompose(bd->wc, MPI_COMM_WORLD, c->solver.rebalance_every,
+                                              n_whole),
+                          e, fail);
+            if (c->coupling) {
+                const int32_t *owners[256] = {0};
+                for (int k = 0; k < c->n_bodies; k++) {
+                    if (c->bodies[k].coupling_id >= 0) {
+                        owners[c->bodies[k].coupling_id] = c->bodies[k].gid_owner;
+                    }
+                }
+                FSI_CALL_GOTO(fsi_coupling_decompose(c->coupling, MPI_COMM_WORLD,
+                                                     &fsi_wcsph_get_stats(bd->wc)->n_builds,
+                                                     owners),
                               e, fail);
             }
         }
@@ -1477,6 +1505,7 @@ void fsi_case_destroy(struct fsi_case **cp)
         fsi_free(b->cons);
         fsi_free(b->reaction);
         fsi_halo_destroy(&b->halo);
+        fsi_free(b->gid_owner);
     }
     fsi_contact_destroy(&c->contact);
     fsi_coupling_destroy(&c->coupling);

@@ -676,6 +676,9 @@ static fsi_err write_probes(struct run *r)
             if (r->c->probes[k].kind == FSI_PROBE_BONDS) {
                 MPI_Allreduce(&val[1], &all[1], 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
             }
+            if (r->c->probes[k].kind == FSI_PROBE_COUPLING) { /* reduced by the coupling */
+                memcpy(all, val, sizeof(fsi_real) * (size_t)n);
+            }
             if (r->c->probes[k].kind == FSI_PROBE_FRONT) {
                 MPI_Allreduce(val, all, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
             }
@@ -1063,6 +1066,9 @@ static fsi_err read_checkpoint(struct run *r, const char *path, int64_t **probe_
     }
     FSI_CALL_GOTO(run_state(r, &s, pb), e, out);
     FSI_CALL_GOTO(fsi_checkpoint_get_state(ck, &s), e, out);
+    if (c->coupling) {
+        fsi_coupling_restored(c->coupling);
+    }
     if (c->contact && fsi_checkpoint_redistributed(ck)) { /* pinballs of the restored bonds */
         FSI_CALL_GOTO(fsi_contact_restored(c->contact), e, out);
     }
@@ -1259,7 +1265,7 @@ static fsi_err run_leapfrog(struct run *r, long max_steps, struct progress *pg)
         }
         if (fluids) {
             if (c->coupling) {
-                fsi_coupling_sync(c->coupling, dt, 0.5); /* the solids at mid-step */
+                FSI_CALL(fsi_coupling_sync(c->coupling, dt, 0.5)); /* the solids at mid-step */
             }
             FSI_CALL(compute_forces(r, r->t + 0.5 * dt, dt, FORCES_FLUIDS));
             fsi_timer_start(FSI_TIMER_INTEGRATE);
@@ -1286,7 +1292,7 @@ static fsi_err run_leapfrog(struct run *r, long max_steps, struct progress *pg)
         r->step++;
         if (fluids) {
             if (c->coupling) {
-                fsi_coupling_sync(c->coupling, dt, 1.0); /* the solids now */
+                FSI_CALL(fsi_coupling_sync(c->coupling, dt, 1.0)); /* the solids now */
             }
             FSI_CALL(compute_forces(r, r->t, dt, FORCES_FLUIDS));
             FSI_CALL(coupling_gather(c)); /* the force the solids carry through the next step */
@@ -1490,8 +1496,9 @@ static int mri_slow(sunrealtype t, N_Vector y, N_Vector ydot, void *user)
     struct run *r = user;
     struct fsi_case *c = r->c;
     mri_state(c, N_VGetArrayPointer(y), true);
-    fsi_coupling_sync(c->coupling, 0, 1); /* the solids as they are, at rest in acceleration */
-    if (compute_forces(r, t, 0, FORCES_FLUIDS) != FSI_OK) {
+    /* the solids as they are, at rest in acceleration */
+    if (fsi_coupling_sync(c->coupling, 0, 1) != FSI_OK ||
+        compute_forces(r, t, 0, FORCES_FLUIDS) != FSI_OK) {
         return -1;
     }
     if (coupling_gather(c) != FSI_OK) {

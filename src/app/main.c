@@ -345,6 +345,17 @@ int main(int argc, char **argv)
         MPI_Allreduce(&mine, &busy[0], 1, MPI_DOUBLE, MPI_MIN, MPI_COMM_WORLD);
         MPI_Allreduce(&mine, &busy[1], 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
         MPI_Allreduce(&mine, &busy[2], 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+        if (getenv("FSI_RANK_TIMERS")) {
+            fprintf(stderr, "rank %d:", c->rank);
+            for (int k = 0; k <= FSI_TIMER_HALO; k++) {
+                fprintf(stderr, " %s %.2f", fsi_timer_name(k), fsi_timer_get(k));
+            }
+            for (int k = 0; k < c->n_bodies; k++) {
+                fprintf(stderr, " | %s %d+%d", c->bodies[k].name, (int)c->bodies[k].ps->n_owned,
+                        (int)c->bodies[k].ps->n_ghost);
+            }
+            fprintf(stderr, "\n");
+        }
         busy[2] /= c->nranks;
     }
     if (!quiet) {

@@ -271,8 +271,18 @@ static fsi_err search(fsi_contact *c)
     fsi_real rmax = 0;
     for (int k = 0; k < c->nb; k++) {
         struct cbody *b = &c->bodies[k];
-        if (b->every && b->npin != b->ps->n_owned) { /* the set's particle count is fixed */
-            FSI_CHECK(false, FSI_ERR_ARG, "a fluid contact body changed its particle count");
+        if (b->every && b->npin != b->ps->n_owned) { /* a decomposed fluid's particles moved */
+            const fsi_idx n = b->ps->n_owned;
+            fsi_idx *pin = fsi_realloc("contact", b->pin, (size_t)n + 1, sizeof(fsi_idx));
+            uint8_t *rg = pin ? fsi_realloc("contact", b->rigid, (size_t)n + 1, 1) : NULL;
+            b->pin = pin ? pin : b->pin;
+            b->rigid = rg ? rg : b->rigid;
+            FSI_CHECK(pin && rg, FSI_ERR_MEM, "cannot allocate %d fluid pinballs", (int)n);
+            for (fsi_idx i = 0; i < n; i++) {
+                b->pin[i] = i;
+                b->rigid[i] = 0;
+            }
+            b->npin = n;
         }
         np += b->npin;
         rmax = fmax(rmax, b->radius);

@@ -543,17 +543,22 @@ out:
     return e;
 }
 
-fsi_err fsi_decomp_take_share(const fsi_decomp *d, struct fsi_particles *ps)
+fsi_err fsi_decomp_take_share(const fsi_decomp *d, struct fsi_particles *ps, fsi_idx n_whole)
 {
-    FSI_CHECK(d && ps, FSI_ERR_ARG, "bad arguments");
-    const int64_t n = ps->n_owned, P = d->nranks;
+    FSI_CHECK(d && ps && n_whole >= 0 && n_whole <= ps->n_owned, FSI_ERR_ARG, "bad arguments");
+    const int64_t n = n_whole, P = d->nranks;
     const fsi_idx a = (fsi_idx)(n * d->rank / P), b = (fsi_idx)(n * (d->rank + 1) / P);
-    fsi_idx *keep = fsi_malloc("decomp", (size_t)(b - a) + 1, sizeof(fsi_idx));
+    const fsi_idx own = ps->n_owned - n_whole; /* this rank's own particles, kept */
+    fsi_idx *keep = fsi_malloc("decomp", (size_t)(b - a + own) + 1, sizeof(fsi_idx));
     FSI_CHECK(keep, FSI_ERR_MEM, "cannot allocate");
+    fsi_idx k = 0;
     for (fsi_idx i = a; i < b; i++) {
-        keep[i - a] = i;
+        keep[k++] = i;
     }
-    fsi_err e = fsi_particles_select(ps, keep, b - a, 0);
+    for (fsi_idx i = n_whole; i < ps->n_owned; i++) {
+        keep[k++] = i;
+    }
+    fsi_err e = fsi_particles_select(ps, keep, k, 0);
     fsi_free(keep);
     return e;
 }

@@ -83,8 +83,10 @@ fsi_err fsi_decomp_ghosts_at(const fsi_decomp *d, struct fsi_particles *ps, cons
  *  tree and the regions from them. */
 fsi_err fsi_decomp_unpack_nodes(fsi_decomp *d);
 
-/** Keep the share [rank n / P, (rank + 1) n / P) of a set that every rank holds whole (a lattice
- *  every rank built from the deck), as the start of a decomposition. */
-fsi_err fsi_decomp_take_share(const fsi_decomp *d, struct fsi_particles *ps);
+/** Keep the share [rank n / P, (rank + 1) n / P) of the first @p n_whole particles of @p ps, which
+ *  every rank holds whole (a lattice every rank built from the deck), and all the particles after
+ *  them (this rank's own, e.g. the mirrors of its solid particles), as the start of a
+ *  decomposition. */
+fsi_err fsi_decomp_take_share(const fsi_decomp *d, struct fsi_particles *ps, fsi_idx n_whole);
 
 #endif /* FSI_DECOMP_H */

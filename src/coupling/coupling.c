@@ -6,9 +6,11 @@
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "contact/contact.h"
+#include "core/halo.h"
 #include "core/mem.h"
 #include "core/nlist.h"
 #include "core/particles.h"
@@ -27,6 +29,17 @@ struct solid {
     fsi_real *zn;      /* Z A_i n_i [kg/s / 1], dim per particle (impedance along the normal) */
     fsi_real *vbar;    /* the velocity the fluid saw at the gather, dim per particle */
     const int32_t *bnd; /* the solid's "boundary" flags (NULL: every particle interior) */
+    fsi_gid g0;         /* mirror gid = g0 + the solid particle's gid */
+    char set_name[64];  /* the solid set's checkpoint name (fsi_coupling_name_solid) */
+    /* decomposed (coupling_mpi.c): the ranks owning each solid gid, and the plan between the
+     * solid particles' owners and the ranks holding their mirrors (which move with the fluid's
+     * wall set): mirror q of this rank is wall particle mir[q], fed by solid slot src[q] (an
+     * owned index, or n_owned + ghost index of the plan) */
+    const int32_t *owner;
+    struct fsi_halo *plan;
+    fsi_idx n_mir, *mir, *src, cap_mir;
+    fsi_real *buf;
+    size_t cap_buf;
 };
 
 struct fsi_coupling {
@@ -35,14 +48,26 @@ struct fsi_coupling {
     fsi_real rho0_f, c0_f;
     int n_solids;
     struct solid solids[FSI_COUPLING_MAX_SOLIDS];
-    uint8_t *interior; /* per mirror of [solids[0].first, end): an interior solid particle */
+    int f_solid, f_interior; /* wall fields: 1 + the solid a mirror stands for (0: a tank wall),
+                              * and whether its solid particle is interior */
     struct fsi_coupling_stats stats;
+    /* decomposed (coupling_mpi.c) */
+    bool decomposed;
+    MPI_Comm comm;
+    const int64_t *wall_builds; /* the fluid's list builds: the mirrors moved when it changes */
+    int64_t plan_builds;
     struct fsi_particles *fluid; /* fsi_coupling_add_fluid */
     fsi_real fluid_dp;
     fsi_contact *ct;             /* pinball: fluid-solid pairs, solids kinematic */
     struct fsi_cellgrid grid;    /* pinball: gap search scratch */
     struct fsi_nlist nl;
 };
+
+static fsi_err coupling_sync_mirrors(fsi_coupling *cp, fsi_real dt, fsi_real frac);
+static fsi_err coupling_collect(fsi_coupling *cp, const fsi_real *fwall, const fsi_real *vw,
+                                const fsi_real *pw);
+static fsi_err coupling_reduce_stats(fsi_coupling *cp, fsi_real *d2min, fsi_real *d2int,
+                                     fsi_real *dpmin);
 
 /* The pinball layer's multiplier solve: projected Gauss-Seidel, frictionless, to a residual of
  * 1e-6 of the fluid's sound speed (the gap-based right-hand side takes up what is left next step). */
@@ -77,9 +102,21 @@ fsi_err fsi_coupling_create(const struct fsi_coupling_params *prm, struct fsi_pa
         FSI_CALL(fsi_particles_register(walls, FSI_WCSPH_F_WALL_ACC, FSI_T_REAL, walls->dim,
                                         "m/s^2", FSI_F_RESTART | FSI_F_HALO, &id));
     }
+    int f_solid = fsi_particles_find(walls, FSI_COUPLING_F_SOLID);
+    int f_int = fsi_particles_find(walls, FSI_COUPLING_F_INTERIOR);
+    if (f_solid < 0) {
+        FSI_CALL(fsi_particles_register(walls, FSI_COUPLING_F_SOLID, FSI_T_INT, 1, "1",
+                                        FSI_F_RESTART | FSI_F_HALO, &f_solid));
+    }
+    if (f_int < 0) {
+        FSI_CALL(fsi_particles_register(walls, FSI_COUPLING_F_INTERIOR, FSI_T_INT, 1, "1",
+                                        FSI_F_RESTART | FSI_F_HALO, &f_int));
+    }
     fsi_coupling *cp = fsi_malloc("coupling", 1, sizeof(*cp));
     FSI_CHECK(cp, FSI_ERR_MEM, "cannot allocate the coupling");
     memset(cp, 0, sizeof(*cp));
+    cp->f_solid = f_solid;
+    cp->f_interior = f_int;
     cp->prm = *prm;
     cp->walls = walls;
     cp->rho0_f = rho0_fluid;
@@ -129,7 +166,13 @@ void fsi_coupling_destroy(fsi_coupling **cp)
         fsi_free(s->zn);
         fsi_free(s->vbar);
     }
-    fsi_free((*cp)->interior);
+    for (int k = 0; k < (*cp)->n_solids; k++) {
+        struct solid *so = &(*cp)->solids[k];
+        fsi_halo_destroy(&so->plan);
+        fsi_free(so->mir);
+        fsi_free(so->src);
+        fsi_free(so->buf);
+    }
     fsi_contact_destroy(&(*cp)->ct);
     fsi_cellgrid_finalize(&(*cp)->grid);
     fsi_nlist_finalize(&(*cp)->nl);
@@ -189,18 +232,16 @@ fsi_err fsi_coupling_add_solid(fsi_coupling *cp, struct fsi_particles *solid, fs
         mw[s->first + i] = cp->rho0_f * ms[i] / rho0_solid;
         gw[s->first + i] = g0 + gs[i];
     }
-    /* interior flags of the mirrors, over every solid's range */
-    const fsi_idx lo = cp->solids[0].first;
-    const fsi_idx len = s->first + n - lo;
-    uint8_t *fl = fsi_realloc("coupling", cp->interior, (size_t)len + 1, 1);
-    FSI_CHECK(fl, FSI_ERR_MEM, "cannot allocate the coupling flags");
-    cp->interior = fl;
+    s->g0 = g0;
+    /* which solid each mirror stands for, and whether its particle is interior (fields of the
+     * wall set, so that they move with the mirrors when the fluid is decomposed) */
+    int32_t *fs = fsi_particles_int(w, cp->f_solid), *fi = fsi_particles_int(w, cp->f_interior);
     for (fsi_idx i = 0; i < n; i++) {
-        fl[s->first - lo + i] = !(s->bnd && s->bnd[i]);
+        fs[s->first + i] = *id + 1;
+        fi[s->first + i] = !(s->bnd && s->bnd[i]);
     }
     fsi_coupling_begin(cp);
-    fsi_coupling_sync(cp, 0, 1);
-    return FSI_OK;
+    return fsi_coupling_sync(cp, 0, 1);
 }
 
 void fsi_coupling_begin(fsi_coupling *cp)
@@ -229,10 +270,13 @@ const struct fsi_contact_stats *fsi_coupling_contact_stats(const fsi_coupling *c
     return cp->ct ? fsi_contact_get_stats(cp->ct) : NULL;
 }
 
-void fsi_coupling_sync(fsi_coupling *cp, fsi_real dt, fsi_real frac)
+fsi_err fsi_coupling_sync(fsi_coupling *cp, fsi_real dt, fsi_real frac)
 {
     if (cp->ct) {
-        return; /* pinball: no mirrors */
+        return FSI_OK; /* pinball: no mirrors */
+    }
+    if (cp->decomposed) {
+        return coupling_sync_mirrors(cp, dt, frac);
     }
     struct fsi_particles *w = cp->walls;
     const int dim = w->dim;
@@ -259,6 +303,7 @@ void fsi_coupling_sync(fsi_coupling *cp, fsi_real dt, fsi_real frac)
             aw[o + q] = (v[q] - s->v0[q]) * ainv;
         }
     }
+    return FSI_OK;
 }
 
 /* A fluid particle at @p a and a solid particle (or its mirror) at @p b: the smallest squared
@@ -317,7 +362,10 @@ static fsi_err gather_pinball(fsi_coupling *cp, const fsi_real *xf)
         }
         const fsi_real *xs = fsi_particles_real(s->ps, s->ps->f_x);
         const fsi_real rc = 2 * s->dp + 0.5 * cp->fluid_dp; /* beyond the pinballs' contact */
-        FSI_CALL(fsi_cellgrid_build(&cp->grid, dim, xs, s->n, rc));
+        /* decomposed: the solid's ghosts too (its particles within the kernel support of this
+         * rank's own); a fluid particle near the solid is on this rank or a neighbour's */
+        const fsi_idx ns = s->ps->n_owned + (cp->decomposed ? s->ps->n_ghost : 0);
+        FSI_CALL(fsi_cellgrid_build(&cp->grid, dim, xs, ns, rc));
         FSI_CALL(fsi_nlist_build(&cp->nl, &cp->grid, xf, cp->fluid->n_owned, xs, rc, false));
         for (fsi_idx i = 0; i < cp->nl.n; i++) {
             for (fsi_idx q = cp->nl.offset[i]; q < cp->nl.offset[i + 1]; q++) {
@@ -326,6 +374,9 @@ static fsi_err gather_pinball(fsi_coupling *cp, const fsi_real *xf)
                          &d2min, &d2int);
             }
         }
+    }
+    if (cp->decomposed) {
+        FSI_CALL(coupling_reduce_stats(cp, &d2min, &d2int, &dpmin));
     }
     set_gaps(st, d2min, d2int, dpmin);
     return FSI_OK;
@@ -346,16 +397,24 @@ fsi_err fsi_coupling_gather(fsi_coupling *cp, const fsi_real *xf, const struct f
     memset(st->force, 0, sizeof st->force);
     st->n_loaded = 0;
     st->min_gap = st->min_gap_interior = INFINITY;
-    fsi_idx lo = w->n_owned, hi = 0;
     fsi_real dpmin = INFINITY;
+    if (cp->decomposed) { /* the mirrors' force, velocity and pressure, to the solids' owners */
+        FSI_CALL(coupling_collect(cp, fwall, vw, pw));
+    }
     for (int k = 0; k < cp->n_solids; k++) {
         struct solid *s = &cp->solids[k];
         const size_t nd = (size_t)s->n * dim, o = (size_t)s->first * dim;
+        dpmin = fmin(dpmin, s->dp);
         if (nd == 0) {
             continue;
         }
-        memcpy(s->force, fwall + o, nd * sizeof(fsi_real));
-        memcpy(s->vbar, vw + o, nd * sizeof(fsi_real));
+        const fsi_real *ps = pw + s->first; /* each solid particle's mirror pressure */
+        if (cp->decomposed) {
+            ps = s->buf; /* coupling_collect left them there */
+        } else {
+            memcpy(s->force, fwall + o, nd * sizeof(fsi_real));
+            memcpy(s->vbar, vw + o, nd * sizeof(fsi_real));
+        }
         const fsi_real amax = 2.0 * (dim == 2 ? s->dp : s->dp * s->dp), z = zfac;
         for (fsi_idx i = 0; i < s->n; i++) {
             const fsi_real *fi = s->force + (size_t)i * dim;
@@ -366,7 +425,7 @@ fsi_err fsi_coupling_gather(fsi_coupling *cp, const fsi_real *xf, const struct f
             }
             st->n_loaded += f2 > 0;
             /* Z A_i n_i = Z (|F|/p) F/|F| = (Z/p) F, with A_i capped */
-            const fsi_real p = pw[s->first + i], fn = sqrt(f2);
+            const fsi_real p = ps[i], fn = sqrt(f2);
             fsi_real c = 0;
             if (p > 0 && fn > 0) {
                 c = z * fmin(fn / p, amax) / fn;
@@ -375,23 +434,23 @@ fsi_err fsi_coupling_gather(fsi_coupling *cp, const fsi_real *xf, const struct f
                 s->zn[(size_t)i * dim + d] = c * fi[d];
             }
         }
-        lo = s->first < lo ? s->first : lo;
-        hi = s->first + s->n > hi ? s->first + s->n : hi;
-        dpmin = fmin(dpmin, s->dp);
+    }
+    fsi_real d2min = INFINITY, d2int = INFINITY;
+    const int32_t *fs = fsi_particles_int(w, cp->f_solid), *fi = fsi_particles_int(w, cp->f_interior);
+    for (fsi_idx i = 0; fw && xf && i < fw->n; i++) {
+        const fsi_real *xi = xf + (size_t)i * dim;
+        for (fsi_idx k = fw->offset[i]; k < fw->offset[i + 1]; k++) {
+            const fsi_idx j = fw->nbr[k]; /* owned or ghost wall */
+            if (fs[j] > 0) {
+                gap_pair(xi, xw + (size_t)j * dim, dim, fi[j] != 0, &d2min, &d2int);
+            }
+        }
+    }
+    if (cp->decomposed) {
+        FSI_CALL(coupling_reduce_stats(cp, &d2min, &d2int, &dpmin));
     }
     if (!fw || !xf) {
         return FSI_OK;
-    }
-    fsi_real d2min = INFINITY, d2int = INFINITY;
-    for (fsi_idx i = 0; i < fw->n; i++) {
-        const fsi_real *xi = xf + (size_t)i * dim;
-        for (fsi_idx k = fw->offset[i]; k < fw->offset[i + 1]; k++) {
-            const fsi_idx j = fw->nbr[k];
-            if (j < lo || j >= hi) {
-                continue;
-            }
-            gap_pair(xi, xw + (size_t)j * dim, dim, cp->interior[j - lo], &d2min, &d2int);
-        }
     }
     set_gaps(st, d2min, d2int, dpmin);
     return FSI_OK;
@@ -476,6 +535,9 @@ fsi_err fsi_coupling_state(fsi_coupling *cp, const char *prefix, struct fsi_stat
             char name[32];
             snprintf(name, sizeof name, "solid%d_%s", k, names[q]);
             FSI_CALL(fsi_state_add(s, prefix, name, FSI_S_REAL, arr[q], nd));
+            if (so->set_name[0]) { /* per owned solid particle: follows it to its new owner */
+                FSI_CALL(fsi_state_mark_particles(s, so->set_name, so->ps->dim));
+            }
         }
     }
     if (cp->ct) {
@@ -483,8 +545,222 @@ fsi_err fsi_coupling_state(fsi_coupling *cp, const char *prefix, struct fsi_stat
         snprintf(pre, sizeof pre, "%s_contact", prefix);
         FSI_CALL(fsi_contact_state(cp->ct, pre, s));
     }
+    /* the gaps are reduced over the ranks: the same on every rank */
     FSI_CALL(fsi_state_add(s, prefix, "window_gap", FSI_S_REAL, &cp->stats.window_gap, 1));
+    FSI_CALL(fsi_state_mark(s, FSI_L_SAME));
     FSI_CALL(fsi_state_add(s, prefix, "window_gap_interior", FSI_S_REAL,
                            &cp->stats.window_gap_interior, 1));
+    FSI_CALL(fsi_state_mark(s, FSI_L_SAME));
+    return FSI_OK;
+}
+
+fsi_err fsi_coupling_name_solid(fsi_coupling *cp, int id, const char *name)
+{
+    FSI_CHECK(cp && id >= 0 && id < cp->n_solids && name && strlen(name) < 64, FSI_ERR_ARG,
+              "bad arguments");
+    snprintf(cp->solids[id].set_name, sizeof cp->solids[id].set_name, "%s", name);
+    return FSI_OK;
+}
+
+void fsi_coupling_restored(fsi_coupling *cp)
+{
+    cp->plan_builds = -1; /* the mirrors are wherever the checkpoint put them */
+}
+
+/* --- decomposed runs ------------------------------------------------------------------------- */
+
+fsi_err fsi_coupling_decompose(fsi_coupling *cp, MPI_Comm comm, const int64_t *wall_builds,
+                               const int32_t *const *owners)
+{
+    FSI_CHECK(cp && wall_builds && owners, FSI_ERR_ARG, "NULL argument");
+    /* pinball: the layer's Gauss-Seidel sweeps become Jacobi between ranks, which converge to
+     * the solver's tolerance, not to round-off, and its gap diagnostic would only see the solid
+     * particles each rank holds: one rank only so far */
+    FSI_CHECK(!cp->ct, FSI_ERR_ARG, "the pinball coupling runs on one rank only so far");
+    cp->decomposed = true;
+    cp->comm = comm;
+    cp->wall_builds = wall_builds;
+    cp->plan_builds = -1;
+    for (int k = 0; k < cp->n_solids; k++) {
+        FSI_CHECK(owners[k], FSI_ERR_ARG, "solid %d has no owner map", k);
+        cp->solids[k].owner = owners[k];
+    }
+    return FSI_OK;
+}
+
+static int cmp_gid_key(const void *a, const void *b)
+{
+    const fsi_gid p = *(const fsi_gid *)a, q = *(const fsi_gid *)b;
+    return (p > q) - (p < q);
+}
+
+/* The mirrors of every solid on this rank and the plan that feeds them, rebuilt whenever the
+ * fluid rebuilt its lists (its walls, the mirrors among them, may have changed ranks). A mirror
+ * whose solid particle this rank owns reads it directly; the others are ghost slots of the plan
+ * (solid owners -> this rank). Collective. */
+static fsi_err refresh_plans(fsi_coupling *cp)
+{
+    if (cp->plan_builds == *cp->wall_builds) {
+        return FSI_OK;
+    }
+    struct fsi_particles *w = cp->walls;
+    const fsi_gid *gw = fsi_particles_gid(w, w->f_gid);
+    const int32_t *fs = fsi_particles_int(w, cp->f_solid);
+    int rank;
+    MPI_Comm_rank(cp->comm, &rank);
+    for (int k = 0; k < cp->n_solids; k++) {
+        struct solid *s = &cp->solids[k];
+        fsi_halo_destroy(&s->plan);
+        fsi_idx n = 0;
+        for (fsi_idx j = 0; j < w->n_owned; j++) {
+            n += fs[j] == k + 1;
+        }
+        if (n > s->cap_mir) {
+            fsi_free(s->mir);
+            fsi_free(s->src);
+            s->mir = fsi_malloc("coupling mirrors", (size_t)n, sizeof(fsi_idx));
+            s->src = fsi_malloc("coupling mirrors", (size_t)n, sizeof(fsi_idx));
+            FSI_CHECK(s->mir && s->src, FSI_ERR_MEM, "cannot allocate %d mirrors", (int)n);
+            s->cap_mir = n;
+        }
+        fsi_gid *want = fsi_malloc("coupling plan", (size_t)n + 1, sizeof(fsi_gid));
+        int *from = fsi_malloc("coupling plan", (size_t)n + 1, sizeof(int));
+        fsi_err e = want && from ? FSI_OK : FSI_ERR_MEM;
+        const fsi_gid *gs = fsi_particles_gid(s->ps, s->ps->f_gid); /* owned, in gid order */
+        fsi_idx q = 0, ng = 0;
+        for (fsi_idx j = 0; e == FSI_OK && j < w->n_owned; j++) {
+            if (fs[j] != k + 1) {
+                continue;
+            }
+            const fsi_gid g = gw[j] - s->g0;
+            s->mir[q] = j;
+            const fsi_gid *hit = s->ps->n_owned > 0 ? bsearch(&g, gs, (size_t)s->ps->n_owned,
+                                                              sizeof(fsi_gid), cmp_gid_key)
+                                                    : NULL;
+            if (hit) {
+                s->src[q] = (fsi_idx)(hit - gs);
+            } else {
+                s->src[q] = s->ps->n_owned + ng;
+                want[ng] = g;
+                from[ng++] = s->owner[g];
+            }
+            q++;
+        }
+        s->n_mir = q;
+        if (e == FSI_OK) {
+            e = fsi_halo_create(cp->comm, s->ps->n_owned, gs, ng, want, from, &s->plan);
+        }
+        fsi_free(want);
+        fsi_free(from);
+        FSI_CHECK(e == FSI_OK, e, "cannot build the mirror plan of solid %d", k);
+        const size_t need = (size_t)(s->ps->n_owned + ng) * (4 * w->dim + 1) + 1;
+        if (need > s->cap_buf) {
+            fsi_free(s->buf);
+            s->buf = fsi_malloc("coupling plan", need, sizeof(fsi_real));
+            FSI_CHECK(s->buf, FSI_ERR_MEM, "cannot allocate the mirror buffer");
+            s->cap_buf = need;
+        }
+    }
+    cp->plan_builds = *cp->wall_builds;
+    return FSI_OK;
+}
+
+/* fsi_coupling_sync on several ranks: the solids' x, x0, v, v0 from their owners to the mirrors'
+ * ranks, then the same mirror state as on one rank. */
+static fsi_err coupling_sync_mirrors(fsi_coupling *cp, fsi_real dt, fsi_real frac)
+{
+    FSI_CALL(refresh_plans(cp));
+    struct fsi_particles *w = cp->walls;
+    const int dim = w->dim, nc = 4 * dim;
+    fsi_real *xw = fsi_particles_real(w, w->f_x), *vw = fsi_particles_real(w, w->f_v);
+    fsi_real *aw = fsi_particles_real(w, fsi_particles_find(w, FSI_WCSPH_F_WALL_ACC));
+    const fsi_real inv = dt > 0 ? 1.0 / dt : 0.0;
+    const fsi_real ainv = cp->prm.wall_acceleration ? inv : 0.0;
+    for (int k = 0; k < cp->n_solids; k++) {
+        struct solid *s = &cp->solids[k];
+        const fsi_real *x = fsi_particles_real(s->ps, s->ps->f_x);
+        const fsi_real *v = fsi_particles_real(s->ps, s->ps->f_v);
+        for (fsi_idx i = 0; i < s->ps->n_owned; i++) {
+            fsi_real *b = s->buf + (size_t)i * nc;
+            for (int d = 0; d < dim; d++) {
+                const size_t o = (size_t)i * dim + d;
+                b[d] = x[o];
+                b[dim + d] = s->x0[o];
+                b[2 * dim + d] = v[o];
+                b[3 * dim + d] = s->v0[o];
+            }
+        }
+        FSI_CALL(fsi_halo_forward(s->plan, s->buf, nc, sizeof(fsi_real)));
+        for (fsi_idx q = 0; q < s->n_mir; q++) {
+            const fsi_real *b = s->buf + (size_t)s->src[q] * nc;
+            const size_t o = (size_t)s->mir[q] * dim;
+            for (int d = 0; d < dim; d++) {
+                if (!(dt > 0)) { /* no step yet: the current state, at rest */
+                    xw[o + d] = b[d];
+                    vw[o + d] = b[2 * dim + d];
+                    aw[o + d] = 0;
+                    continue;
+                }
+                xw[o + d] = b[dim + d] + frac * (b[d] - b[dim + d]);
+                vw[o + d] = (b[d] - b[dim + d]) * inv;
+                aw[o + d] = (b[2 * dim + d] - b[3 * dim + d]) * ainv;
+            }
+        }
+    }
+    return FSI_OK;
+}
+
+/* The mirrors' fluid force, velocity and pressure summed back to the solid particles' owners:
+ * s->force, s->vbar, and the pressures in s->buf[0 .. n_owned). Collective. */
+static fsi_err coupling_collect(fsi_coupling *cp, const fsi_real *fwall, const fsi_real *vw,
+                                const fsi_real *pw)
+{
+    FSI_CALL(refresh_plans(cp));
+    const int dim = cp->walls->dim, nc = 2 * dim + 1;
+    for (int k = 0; k < cp->n_solids; k++) {
+        struct solid *s = &cp->solids[k];
+        const fsi_idx no = s->ps->n_owned;
+        memset(s->buf, 0, sizeof(fsi_real) * (size_t)no * nc);
+        for (fsi_idx q = 0; q < s->n_mir; q++) {
+            fsi_real *b = s->buf + (size_t)s->src[q] * nc;
+            const size_t o = (size_t)s->mir[q] * dim;
+            for (int d = 0; d < dim; d++) {
+                b[d] = fwall[o + d];
+                b[dim + d] = vw[o + d];
+            }
+            b[2 * dim] = pw[s->mir[q]];
+        }
+        FSI_CALL(fsi_halo_backward_add(s->plan, s->buf, nc));
+        /* one mirror per solid particle: the sums are its values */
+        for (fsi_idx i = 0; i < no; i++) {
+            const fsi_real *b = s->buf + (size_t)i * nc;
+            for (int d = 0; d < dim; d++) {
+                s->force[(size_t)i * dim + d] = b[d];
+                s->vbar[(size_t)i * dim + d] = b[dim + d];
+            }
+        }
+        for (fsi_idx i = 0; i < no; i++) { /* the pressures, packed at the buffer's start */
+            s->buf[i] = s->buf[(size_t)i * nc + 2 * dim];
+        }
+    }
+    return FSI_OK;
+}
+
+/* The statistics over the ranks: forces and loaded counts summed, gaps the smallest. */
+static fsi_err coupling_reduce_stats(fsi_coupling *cp, fsi_real *d2min, fsi_real *d2int,
+                                     fsi_real *dpmin)
+{
+    struct fsi_coupling_stats *st = &cp->stats;
+    fsi_real sum[4] = {st->force[0], st->force[1], st->force[2], (fsi_real)st->n_loaded};
+    fsi_real mn[3] = {*d2min, *d2int, *dpmin};
+    FSI_CHECK(MPI_Allreduce(MPI_IN_PLACE, sum, 4, MPI_DOUBLE, MPI_SUM, cp->comm) == MPI_SUCCESS &&
+                  MPI_Allreduce(MPI_IN_PLACE, mn, 3, MPI_DOUBLE, MPI_MIN, cp->comm) ==
+                      MPI_SUCCESS,
+              FSI_ERR_MPI, "MPI_Allreduce failed");
+    memcpy(st->force, sum, sizeof st->force);
+    st->n_loaded = (fsi_idx)sum[3];
+    *d2min = mn[0];
+    *d2int = mn[1];
+    *dpmin = mn[2];
     return FSI_OK;
 }

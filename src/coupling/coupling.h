@@ -27,14 +27,17 @@
  * structure with a lagged force (the explicit added-mass loop: a first version that held the
  * reaction for the next step's substeps, the solid kinematic in the solve, blew up on the
  * hydrostatic plate).
- * Serial for now (owned particles only); pointers are borrowed. */
+ * Method wall runs decomposed (fsi_coupling_decompose); pinball on one rank. Pointers are
+ * borrowed. */
 #ifndef FSI_COUPLING_H
 #define FSI_COUPLING_H
 #include "core/err.h"
 #include "core/types.h"
 #include "core/state.h"
 
+#include <mpi.h>
 #include <stdbool.h>
+#include <stdint.h>
 
 struct fsi_particles; /* core/particles.h */
 struct fsi_nlist;     /* core/nlist.h */
@@ -108,7 +111,7 @@ fsi_err fsi_coupling_constrain(fsi_coupling *cp, fsi_real dt);
  *  the held fluid force answer the solid's own acceleration one step late with an added mass of
  *  the order of rho_f h per unit area, more than a rubber gate's particle layer (rho_s dp): the
  *  explicit loop then has a gain above 1 and diverges within 2 ms (docs/coupling.md). Left out, p_w misses rho_f a_w . r, about 1 % of the gate's load. */
-void fsi_coupling_sync(fsi_coupling *cp, fsi_real dt, fsi_real frac);
+fsi_err fsi_coupling_sync(fsi_coupling *cp, fsi_real dt, fsi_real frac);
 /** Take the wall set's "fluid_force" of the mirrors (pinball: the reaction of the last
  *  constraint's impulses) as the solids' coupling force (held until the next gather) and fill
  *  the statistics; the gap is measured over the fluid-wall list @p fw (the fluid model's,
@@ -124,6 +127,12 @@ void fsi_coupling_reset_window(fsi_coupling *cp);
  *  velocity the fluid saw, the step-start state, and the window minima. Names start with
  *  @p prefix. */
 fsi_err fsi_coupling_state(fsi_coupling *cp, const char *prefix, struct fsi_state *s);
+/** The checkpoint name of solid @p id's particle set: its per-particle state (held force, step
+ *  start, impedance terms) is then listed per particle and follows the particles to their new
+ *  owners on a restart on another rank count (without a name it is rank-local). */
+fsi_err fsi_coupling_name_solid(fsi_coupling *cp, int id, const char *name);
+/** After a checkpoint was read: the mirror plans are rebuilt at the next sync. */
+void fsi_coupling_restored(fsi_coupling *cp);
 /** Add the coupling force of solid @p id at its current velocities to its external force array
  *  @p fext (dim per particle): the force of the last gather, plus the fluid's acoustic response
  *  to the solid's velocity change since then,
@@ -134,6 +143,16 @@ fsi_err fsi_coupling_state(fsi_coupling *cp, const char *prefix, struct fsi_stat
  *  that lag drives particle-scale oscillations of the solid (negative damping of about 0.16 Z A
  *  at the fluid's Courant number 0.25) unless the response is applied in the substeps. */
 void fsi_coupling_add_force(const fsi_coupling *cp, int id, fsi_real *fext);
+
+/** Decomposed runs (method wall; the fluid decomposed with fsi_wcsph_decompose, the solids by
+ *  TLSPH's fixed bisection): the solid particles stay with their owners, whose rank for each gid
+ *  of solid k is @p owners[k][gid] (borrowed); the mirrors move with the fluid's wall set, and
+ *  every sync and gather first rebuilds the plans between the two when *@p wall_builds (the
+ *  fluid's list-build counter, borrowed) has changed since. Sync then sends x, x0, v, v0 of each
+ *  solid particle to its mirror's rank; gather sends the mirror's force, velocity and pressure
+ *  back, and sums the statistics over the ranks. Sync and gather become collective. */
+fsi_err fsi_coupling_decompose(fsi_coupling *cp, MPI_Comm comm, const int64_t *wall_builds,
+                               const int32_t *const *owners);
 
 /** Solid substeps and their length for a fluid step: from the stable steps @p dt_fluid and
  *  @p dt_solid, returns k and sets *dt to the fluid step (k substeps of *dt / k each). */
@@ -150,5 +169,9 @@ const struct fsi_contact_stats *fsi_coupling_contact_stats(const fsi_coupling *c
 
 /* The per-particle force field of the pinball method's contact layer (fluid and solids). */
 #define FSI_COUPLING_F_FORCE "coupling_force"
+/* Wall-set fields the wall method registers: 1 + the solid a mirror stands for (0: a tank wall),
+ * and 1 where its solid particle is interior (not flagged "boundary") */
+#define FSI_COUPLING_F_SOLID "coupling_solid"
+#define FSI_COUPLING_F_INTERIOR "coupling_interior"
 
 #endif /* FSI_COUPLING_H */

@@ -536,7 +536,8 @@ static fsi_err agree_bad(fsi_wcsph *w)
     return FSI_OK;
 }
 
-fsi_err fsi_wcsph_decompose(fsi_wcsph *w, MPI_Comm comm, int rebalance_every)
+fsi_err fsi_wcsph_decompose(fsi_wcsph *w, MPI_Comm comm, int rebalance_every,
+                            fsi_idx n_wall_whole)
 {
     FSI_CHECK(w && rebalance_every >= 0, FSI_ERR_ARG, "bad arguments");
     FSI_CHECK(!w->built && !w->decomposed, FSI_ERR_ARG,
@@ -544,9 +545,9 @@ fsi_err fsi_wcsph_decompose(fsi_wcsph *w, MPI_Comm comm, int rebalance_every)
     FSI_CALL(fsi_decomp_init(&w->dd, comm, w->fl->dim));
     w->decomposed = true;
     w->rebalance_every = rebalance_every;
-    FSI_CALL(fsi_decomp_take_share(&w->dd, w->fl));
+    FSI_CALL(fsi_decomp_take_share(&w->dd, w->fl, w->fl->n_owned));
     if (w->wl) {
-        FSI_CALL(fsi_decomp_take_share(&w->dd, w->wl));
+        FSI_CALL(fsi_decomp_take_share(&w->dd, w->wl, n_wall_whole));
     }
     return FSI_OK;
 }

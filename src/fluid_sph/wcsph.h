@@ -102,8 +102,9 @@ void fsi_wcsph_destroy(fsi_wcsph **w); /**< NULL-safe; sets *w = NULL. */
 fsi_err fsi_wcsph_compute_rates(fsi_wcsph *w);
 
 /** Split the model over the ranks of @p comm (borrowed, must outlive the model), before its first
- *  rate call, when every rank holds the whole fluid and wall sets (as built from the deck). Each
- *  rank keeps a share; from then on, at every list rebuild (decided by all ranks together), the
+ *  rate call, when every rank holds the whole fluid set and the first @p n_wall_whole particles
+ *  of the wall set (as built from the deck; the wall particles after them are this rank's own,
+ *  e.g. the coupling's mirrors of its solid particles, and stay). Each rank keeps a share; from then on, at every list rebuild (decided by all ranks together), the
  *  particles go to the rank whose region holds them (core/decomp.h), the regions are recut with
  *  each particle weighted by its neighbour count at the first rebuild and every
  *  @p rebalance_every rebuilds after it (0: never), and every rank receives as ghosts the other
@@ -113,7 +114,8 @@ fsi_err fsi_wcsph_compute_rates(fsi_wcsph *w);
  *  fluid's force on ghost walls is summed into their owners. Rate calls, stable_dt's reduction
  *  by the caller, and bad-particle errors (the same on every rank) are then collective.
  *  Collective. */
-fsi_err fsi_wcsph_decompose(fsi_wcsph *w, MPI_Comm comm, int rebalance_every);
+fsi_err fsi_wcsph_decompose(fsi_wcsph *w, MPI_Comm comm, int rebalance_every,
+                            fsi_idx n_wall_whole);
 
 /** Stable step [s]: min(cfl h/(c0 + max|v|), 0.25 sqrt(h/max|a|), 0.125 h^2/nu), from the
  *  velocities and the accelerations of the last compute_rates call (local to this rank). */

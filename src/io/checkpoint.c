@@ -611,17 +611,37 @@ fsi_err fsi_checkpoint_get_set_moving(fsi_checkpoint *ck, const char *name,
                                 f->data),
                       e, out);
     }
-    if (ck->redist) { /* per-particle state of the set follows the same rows */
+    if (ck->redist) {
+        /* the share in gid order: on one rank that is the deck's own order (a lattice, then the
+         * mirrors of the solids by solid gid), which index-mapped users of the set expect; per-
+         * particle state of the set follows the same rows */
         struct setmap *m = &ck->maps[ck->n_maps++];
         memset(m, 0, sizeof(*m));
         snprintf(m->name, sizeof m->name, "%s", name);
         m->n_file = n_file;
         m->n_local = (fsi_idx)n;
         m->row = fsi_malloc("checkpoint", (size_t)n + 1, sizeof(int64_t));
-        FSI_CHECK_GOTO(m->row, e, FSI_ERR_MEM, out, "cannot allocate the map of set '%s'", name);
-        for (int64_t i = 0; i < n; i++) {
-            m->row[i] = first + i;
+        int64_t *pairs = fsi_malloc("checkpoint", 2 * (size_t)n + 2, sizeof(int64_t));
+        fsi_idx *perm = fsi_malloc("checkpoint", (size_t)n + 1, sizeof(fsi_idx));
+        if (!m->row || !pairs || !perm) {
+            fsi_free(pairs);
+            fsi_free(perm);
+            FSI_CHECK_GOTO(0, e, FSI_ERR_MEM, out, "cannot allocate the map of set '%s'", name);
         }
+        const fsi_gid *gid = fsi_particles_gid(ps, ps->f_gid);
+        for (int64_t i = 0; i < n; i++) {
+            pairs[2 * i] = gid[i];
+            pairs[2 * i + 1] = i;
+        }
+        qsort(pairs, (size_t)n, 2 * sizeof(int64_t), cmp_pair);
+        for (int64_t i = 0; i < n; i++) {
+            perm[i] = (fsi_idx)pairs[2 * i + 1];
+            m->row[i] = first + pairs[2 * i + 1];
+        }
+        e = fsi_particles_permute(ps, perm);
+        fsi_free(pairs);
+        fsi_free(perm);
+        FSI_CALL_GOTO(e, e, out);
     }
 out:
     fsi_free(counts);

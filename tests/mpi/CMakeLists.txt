@@ -106,12 +106,37 @@ fsi_add_mpi_test(mpi_spheric_test2 DECK cases/spheric_test2/spheric_test2.yml
 # What is not decomposed yet is refused on 2 ranks with exit status 2 and the deck's key, before
 # anything is written.
 function(fsi_add_mpi_refusal name)
-  cmake_parse_arguments(M "" "DECK;MATCH" "" ${ARGN})
+  cmake_parse_arguments(M "" "DECK;MATCH" "SET" ${ARGN})
   set(out ${CMAKE_BINARY_DIR}/tests/mpi/${name})
+  set(sets "")
+  foreach(x ${M_SET})
+    string(APPEND sets " --set ${x}")
+  endforeach()
   add_test(NAME ${name}
-           COMMAND sh -c "rm -rf '${out}'; o=$(${MPIEXEC_EXECUTABLE} --oversubscribe -np 2 $<TARGET_FILE:sphfsi> run ${PROJECT_SOURCE_DIR}/${M_DECK} --out '${out}' 2>&1); rc=$?; echo \"$o\"; test $rc -eq 2 && echo \"$o\" | grep -q '${M_MATCH}' && test ! -e '${out}'")
+           COMMAND sh -c "rm -rf '${out}'; o=$(${MPIEXEC_EXECUTABLE} --oversubscribe -np 2 $<TARGET_FILE:sphfsi> run ${PROJECT_SOURCE_DIR}/${M_DECK}${sets} --out '${out}' 2>&1); rc=$?; echo \"$o\"; test $rc -eq 2 && echo \"$o\" | grep -q -e '${M_MATCH}' && test ! -e '${out}'")
   set_tests_properties(${name} PROPERTIES LABELS "mpi" TIMEOUT 120
     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 endfunction()
-fsi_add_mpi_refusal(mpi_refuse_coupling DECK cases/elastic_gate/elastic_gate.yml
-  MATCH "elastic_gate.yml:[0-9]*:[0-9]*: key .coupling.: fluid-structure coupling runs on one rank only")
+fsi_add_mpi_refusal(mpi_refuse_pinball_coupling DECK cases/elastic_gate/elastic_gate.yml
+  SET coupling.method=pinball
+  MATCH "--set:1:[0-9]*: key .coupling.method.: the pinball coupling runs on one rank only")
+
+# Fluid-structure coupling, method wall (coupling.h fsi_coupling_decompose: the solids split by
+# TLSPH's fixed bisection, the mirrors moving with the fluid's walls, x/v to the mirrors and the
+# fluid's force back through a plan rebuilt with the fluid's lists): the coupled case tests,
+# shortened. Measured worst against one rank: 2.0e-12 (gate to 0.05 s, 1475 steps of 15
+# substeps), 5.7e-11 (plate, 0.02 s), 8.1e-12 (obstacle, 0.05 s), 6.8e-13 (3D column on a
+# plate, 0.05 s).
+fsi_add_mpi_test(mpi_elastic_gate_2d DECK cases/elastic_gate/elastic_gate.yml
+  SET bodies.0.spacing=0.0025 bodies.1.spacing=0.0025 "bodies.1.geometry.0.box.min=[-0.0075,-0.0075]"
+      "bodies.1.geometry.0.box.max=[0.5075,0.2]" solver.end_time=0.05 output.snapshot_interval=0)
+fsi_add_mpi_test(mpi_hydrostatic_plate_2d DECK cases/hydrostatic_plate/hydrostatic_plate.yml
+  SET bodies.0.spacing=0.04 bodies.1.spacing=0.04 "bodies.1.geometry.0.box.min=[-0.12,0]"
+      "bodies.1.geometry.0.box.max=[1.12,2.2]" bodies.2.spacing=0.0125
+      "bodies.2.geometry.0.box.min=[-0.05,-0.05]" "bodies.2.geometry.0.box.max=[1.05,0]"
+      solver.end_time=0.02 output.snapshot_interval=0)
+fsi_add_mpi_test(mpi_elastic_obstacle_2d DECK cases/elastic_obstacle/elastic_obstacle.yml
+  SET bodies.0.spacing=0.004 bodies.1.spacing=0.004 "bodies.1.geometry.0.box.min=[-0.012,-0.012]"
+      "bodies.1.geometry.0.box.max=[0.596,0.4]" solver.end_time=0.05 output.snapshot_interval=0)
+fsi_add_mpi_test(mpi_column_plate_3d DECK cases/column_plate_3d/column_plate_3d.yml
+  SET solver.end_time=0.05 output.snapshot_interval=0)

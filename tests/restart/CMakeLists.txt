@@ -96,10 +96,21 @@ set(_dam bodies.0.spacing=0.05 bodies.1.spacing=0.05 bodies.0.material.sound_spe
     solver.end_time=1.0)
 fsi_add_restart_test(restart_dam_break_np2_kill DECK cases/dam_break_2d/dam_break_2d.yml MODE kill
   EVERY 200 NP 2 SET ${_dam} output.snapshot_interval=0.25 LABELS "mpi;slow")
+# (mpirun forwards SIGTERM to its ranks about a second late: the run goes on to 3 s, 9,000
+# steps, so that the signal arrives well before its end)
 fsi_add_restart_test(restart_dam_break_np2_term DECK cases/dam_break_2d/dam_break_2d.yml MODE term
-  EVERY 200 STOP_AT 700 NP 2 SET ${_dam} output.snapshot_interval=0.25 LABELS "mpi;slow")
+  EVERY 200 STOP_AT 700 NP 2 SET ${_dam} solver.end_time=3.0 output.snapshot_interval=0.5
+  LABELS "mpi;slow")
 fsi_add_restart_test(restart_dam_break_np2_to_np1 DECK cases/dam_break_2d/dam_break_2d.yml
   MODE kill EVERY 200 NP 2 RESTART_NP 1 SET ${_dam} output.snapshot_interval=0 LABELS "mpi;slow")
 fsi_add_restart_test(restart_dam_break_np1_to_np4 DECK cases/dam_break_2d/dam_break_2d.yml
   MODE term EVERY 200 STOP_AT 700 RESTART_NP 4 SET ${_dam} output.snapshot_interval=0
   LABELS "mpi;slow")
+# the coupled gate on 2 ranks (mirrors moving with the fluid's walls, the plans rebuilt after the
+# restart): bit for bit after SIGKILL; continued on 1 rank (the coupling's per-particle state
+# follows the gate's particles by gid; the wall set back in the deck's gid order) within the
+# rank-invariance tolerance
+fsi_add_restart_test(restart_gate_np2_kill DECK cases/elastic_gate/elastic_gate.yml MODE kill
+  EVERY 100 NP 2 SET ${_gate} LABELS "mpi;slow")
+fsi_add_restart_test(restart_gate_np2_to_np1 DECK cases/elastic_gate/elastic_gate.yml MODE kill
+  EVERY 100 NP 2 RESTART_NP 1 SET ${_gate} LABELS "mpi;slow")
