@@ -23,6 +23,9 @@ foreach(f ${FSI_UNIT_DIRS})
   add_subdirectory(${d} ${CMAKE_BINARY_DIR}/tests/unit/${n})
 endforeach()
 
+# The seed study's plate (cases/seed_study/plate_ul.yml): its first-mode velocity at the
+# paper's large amplitude V_f = 0.05 (tests/cases/seed_study.cmake, tests/mpi)
+set(_plate_vf005 "0.05 * 57.0266 * ((sin(1.875) + sinh(1.875)) * (cos(9.375 * x) - cosh(9.375 * x)) - (cos(1.875) + cosh(1.875)) * (sin(9.375 * x) - sinh(9.375 * x))) / (2 * (cos(1.875) * sinh(1.875) - sin(1.875) * cosh(1.875))) * step(x)")
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cases/CMakeLists.txt)
   add_subdirectory(cases)
 endif()

@@ -385,7 +385,9 @@ static fsi_err decompose_body(struct fsi_case *c, struct fsi_body *b)
     FSI_CALL_GOTO(fsi_cellgrid_build(&g, dim, xo, no, rc), e, out);
     FSI_CALL_GOTO(fsi_nlist_build(&nl, &g, x, n, xo, rc, false), e, out);
     fsi_idx ng = 0;
-    for (fsi_idx i = 0; i < n; i++) {
+    /* a classic UL solid chooses its ghosts at every search (its neighbours change) */
+    const bool fixed_ghosts = b->kind == FSI_BODY_TLSPH;
+    for (fsi_idx i = 0; fixed_ghosts && i < n; i++) {
         if (part[i] != c->rank && nl.offset[i + 1] > nl.offset[i]) {
             owner[ng] = part[i];
             keep[no + ng++] = i;
@@ -393,7 +395,10 @@ static fsi_err decompose_body(struct fsi_case *c, struct fsi_body *b)
     }
     FSI_CALL_GOTO(fsi_particles_select(ps, keep, no, ng), e, out);
     const fsi_gid *gid = fsi_particles_gid(ps, ps->f_gid);
-    FSI_CALL_GOTO(fsi_halo_create(MPI_COMM_WORLD, no, gid, ng, gid + no, owner, &b->halo), e, out);
+    if (fixed_ghosts) {
+        FSI_CALL_GOTO(fsi_halo_create(MPI_COMM_WORLD, no, gid, ng, gid + no, owner, &b->halo), e,
+                      out);
+    }
     b->gid_owner = part; /* gid = lattice index */
     part = NULL;
 out:
@@ -455,7 +460,7 @@ static fsi_err read_geometry(struct fsi_case *c, fsi_params *p, const fsi_pnode 
     if (b->packing == FSI_PACK_LATTICE) {
         flag_boundary(b);
     }
-    if (c->nranks > 1 && b->kind == FSI_BODY_TLSPH) {
+    if (c->nranks > 1 && fsi_body_is_solid(b)) {
         FSI_CALL(decompose_body(c, b));
     }
     return FSI_OK;
@@ -781,7 +786,15 @@ static fsi_err read_body(struct fsi_case *c, fsi_params *p, const fsi_pnode *nod
         up->av_beta = tp->av_beta;
         up->crit_stretch = tp->crit_stretch;
         memcpy(up->S0, tp->S0, sizeof up->S0);
+        FSI_CALL(fsi_params_require(p, fsi_pnode_child(node, "stabilisation"), "type",
+                                    c->nranks == 1 || up->stab != FSI_UL_STRESS_POINTS,
+                                    "a ul_solid's stress points run on one rank only so far "
+                                    "(this run has %d ranks)",
+                                    c->nranks));
         FSI_CALL(fsi_ulsph_create(up, b->ps, &b->ul));
+        if (c->nranks > 1) { /* its own particles (split at its geometry), ghosts per search */
+            FSI_CALL(fsi_ulsph_decompose(b->ul, MPI_COMM_WORLD));
+        }
     } else {
         FSI_CALL(fsi_tlsph_create(tp, b->ps, &b->tl));
         if (b->halo) {
@@ -1419,17 +1432,8 @@ fsi_err fsi_case_create(const char *deck, int nsets, char *const *sets, struct f
                       e, fail);
     }
     if (c->nranks > 1) {
-        /* what runs decomposed so far: TLSPH solids and WCSPH fluids with their walls, with the
-         * leapfrog integrator; the coupling and classic UL solids on one rank */
-        for (int b = 0; b < c->n_bodies; b++) {
-            const struct fsi_body *bd = &c->bodies[b];
-            const fsi_pnode *bn = fsi_pnode_seq_at(bodies, b);
-            FSI_CALL_GOTO(fsi_params_require(p, bn, "kind", bd->kind != FSI_BODY_UL,
-                                             "a ul_solid runs on one rank only so far (this run "
-                                             "has %d ranks)",
-                                             c->nranks),
-                          e, fail);
-        }
+        /* what runs decomposed so far: TLSPH and classic UL solids (no stress points), WCSPH
+         * fluids with their walls, the coupling by method wall, with the leapfrog integrator */
         FSI_CALL_GOTO(fsi_params_require(p, fsi_pnode_child(root, "coupling"), "method",
                                          !c->coupling ||
                                              fsi_coupling_get_params(c->coupling)->method ==

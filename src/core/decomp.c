@@ -369,17 +369,16 @@ static void unpack(struct fsi_particles *ps, fsi_idx i, const char *buf)
 
 /* The exchange of records: @p sc[p] records to rank p, packed in rank order in @p sbuf; returns
  * the received records (rank order) in *@p rbuf and their count per source in @p rc. */
-static fsi_err exchange(const fsi_decomp *d, size_t rec, const int *sc, const char *sbuf,
+static fsi_err exchange(MPI_Comm comm, int P, size_t rec, const int *sc, const char *sbuf,
                         int *rc, char **rbuf, fsi_idx *nrecv)
 {
-    const int P = d->nranks;
     fsi_err e = FSI_OK;
     int *sd = fsi_malloc("decomp", (size_t)P, sizeof(int));
     int *rd = fsi_malloc("decomp", (size_t)P, sizeof(int));
     MPI_Datatype t = MPI_DATATYPE_NULL;
     *rbuf = NULL;
     FSI_CHECK_GOTO(sd && rd, e, FSI_ERR_MEM, out, "cannot allocate the exchange counts");
-    FSI_CHECK_GOTO(MPI_Alltoall(sc, 1, MPI_INT, rc, 1, MPI_INT, d->comm) == MPI_SUCCESS, e,
+    FSI_CHECK_GOTO(MPI_Alltoall(sc, 1, MPI_INT, rc, 1, MPI_INT, comm) == MPI_SUCCESS, e,
                    FSI_ERR_MPI, out, "MPI_Alltoall failed");
     int64_t ns = 0, nr = 0;
     for (int p = 0; p < P; p++) {
@@ -396,7 +395,7 @@ static fsi_err exchange(const fsi_decomp *d, size_t rec, const int *sc, const ch
     FSI_CHECK_GOTO(MPI_Type_contiguous((int)rec, MPI_BYTE, &t) == MPI_SUCCESS &&
                        MPI_Type_commit(&t) == MPI_SUCCESS,
                    e, FSI_ERR_MPI, out, "cannot make the record type");
-    FSI_CHECK_GOTO(MPI_Alltoallv(sbuf, sc, sd, t, *rbuf, rc, rd, t, d->comm) == MPI_SUCCESS, e,
+    FSI_CHECK_GOTO(MPI_Alltoallv(sbuf, sc, sd, t, *rbuf, rc, rd, t, comm) == MPI_SUCCESS, e,
                    FSI_ERR_MPI, out, "MPI_Alltoallv failed");
     *nrecv = (fsi_idx)nr;
 out:
@@ -449,7 +448,7 @@ fsi_err fsi_decomp_migrate(const fsi_decomp *d, struct fsi_particles *ps)
         }
     }
     fsi_idx nrecv = 0;
-    FSI_CALL_GOTO(exchange(d, rec, sc, sbuf, rc, &rbuf, &nrecv), e, out);
+    FSI_CALL_GOTO(exchange(d->comm, P, rec, sc, sbuf, rc, &rbuf, &nrecv), e, out);
     FSI_CALL_GOTO(fsi_particles_select(ps, keep, nkeep, 0), e, out);
     fsi_idx first = 0;
     FSI_CALL_GOTO(fsi_particles_add(ps, nrecv, &first), e, out);
@@ -474,12 +473,15 @@ fsi_err fsi_decomp_ghosts(const fsi_decomp *d, struct fsi_particles *ps, fsi_rea
     return fsi_decomp_ghosts_at(d, ps, fsi_particles_real(ps, ps->f_x), r, halo);
 }
 
-fsi_err fsi_decomp_ghosts_at(const fsi_decomp *d, struct fsi_particles *ps, const fsi_real *xsel,
-                             fsi_real r, struct fsi_halo **halo)
+/* The ghost exchange once each owned particle's destinations are known: near(ctx, i, out)
+ * writes the other ranks that want particle i and returns their count. */
+typedef int (*near_fn)(const void *ctx, fsi_idx i, int *out);
+
+static fsi_err ghosts_by(MPI_Comm comm, struct fsi_particles *ps, near_fn near_of,
+                        const void *ctx, struct fsi_halo **halo)
 {
-    FSI_CHECK(d && ps && halo && ps->dim == d->dim && r >= 0 && (xsel || ps->n_owned == 0),
-              FSI_ERR_ARG, "bad arguments");
-    const int P = d->nranks, dim = ps->dim;
+    int P;
+    MPI_Comm_size(comm, &P);
     ps->n_ghost = 0;
     const fsi_idx n = ps->n_owned;
     const size_t rec = record_bytes(ps);
@@ -493,10 +495,9 @@ fsi_err fsi_decomp_ghosts_at(const fsi_decomp *d, struct fsi_particles *ps, cons
     fsi_gid *ggid = NULL;
     char *sbuf = NULL, *rbuf = NULL;
     FSI_CHECK_GOTO(sc && rc && pos && near, e, FSI_ERR_MEM, out, "cannot allocate");
-    const fsi_real *x = xsel;
     int64_t nsend = 0;
     for (fsi_idx i = 0; i < n; i++) {
-        const int k = fsi_decomp_near(d, x + (size_t)i * dim, r, near, P);
+        const int k = near_of(ctx, i, near);
         for (int q = 0; q < k; q++) {
             sc[near[q]]++;
         }
@@ -510,13 +511,13 @@ fsi_err fsi_decomp_ghosts_at(const fsi_decomp *d, struct fsi_particles *ps, cons
         o += sc[p];
     }
     for (fsi_idx i = 0; i < n; i++) {
-        const int k = fsi_decomp_near(d, x + (size_t)i * dim, r, near, P);
+        const int k = near_of(ctx, i, near);
         for (int q = 0; q < k; q++) {
             pack(ps, i, sbuf + rec * (size_t)pos[near[q]]++);
         }
     }
     fsi_idx nrecv = 0;
-    FSI_CALL_GOTO(exchange(d, rec, sc, sbuf, rc, &rbuf, &nrecv), e, out);
+    FSI_CALL_GOTO(exchange(comm, P, rec, sc, sbuf, rc, &rbuf, &nrecv), e, out);
     FSI_CALL_GOTO(fsi_particles_reserve(ps, n + nrecv), e, out);
     src = fsi_malloc("decomp", (size_t)nrecv + 1, sizeof(int));
     ggid = fsi_malloc("decomp", (size_t)nrecv + 1, sizeof(fsi_gid));
@@ -530,7 +531,7 @@ fsi_err fsi_decomp_ghosts_at(const fsi_decomp *d, struct fsi_particles *ps, cons
         }
     }
     ps->n_ghost = nrecv;
-    FSI_CALL_GOTO(fsi_halo_create(d->comm, n, gid, nrecv, ggid, src, halo), e, out);
+    FSI_CALL_GOTO(fsi_halo_create(comm, n, gid, nrecv, ggid, src, halo), e, out);
 out:
     fsi_free(sc);
     fsi_free(rc);
@@ -540,6 +541,84 @@ out:
     fsi_free(ggid);
     fsi_free(sbuf);
     fsi_free(rbuf);
+    return e;
+}
+
+struct near_tree {
+    const fsi_decomp *d;
+    const fsi_real *x;
+    fsi_real r;
+};
+
+static int near_tree_of(const void *ctx, fsi_idx i, int *out)
+{
+    const struct near_tree *t = ctx;
+    return fsi_decomp_near(t->d, t->x + (size_t)i * t->d->dim, t->r, out, t->d->nranks);
+}
+
+fsi_err fsi_decomp_ghosts_at(const fsi_decomp *d, struct fsi_particles *ps, const fsi_real *xsel,
+                             fsi_real r, struct fsi_halo **halo)
+{
+    FSI_CHECK(d && ps && halo && ps->dim == d->dim && r >= 0 && (xsel || ps->n_owned == 0),
+              FSI_ERR_ARG, "bad arguments");
+    const struct near_tree t = {d, xsel, r};
+    return ghosts_by(d->comm, ps, near_tree_of, &t, halo);
+}
+
+struct near_boxes {
+    const double *box; /* [P][6] lo, hi of each rank's owned particles */
+    const fsi_real *x;
+    fsi_real r;
+    int P, rank, dim;
+};
+
+static int near_boxes_of(const void *ctx, fsi_idx i, int *out)
+{
+    const struct near_boxes *t = ctx;
+    const fsi_real *x = t->x + (size_t)i * t->dim;
+    int n = 0;
+    for (int p = 0; p < t->P; p++) {
+        if (p == t->rank) {
+            continue;
+        }
+        fsi_real d2 = 0;
+        for (int a = 0; a < t->dim; a++) {
+            const fsi_real lo = t->box[6 * p + a] - x[a], hi = x[a] - t->box[6 * p + 3 + a];
+            const fsi_real g = lo > 0 ? lo : hi > 0 ? hi : 0;
+            d2 += g * g;
+        }
+        if (d2 <= t->r * t->r) {
+            out[n++] = p;
+        }
+    }
+    return n;
+}
+
+fsi_err fsi_decomp_ghosts_boxes(MPI_Comm comm, struct fsi_particles *ps, fsi_real r,
+                                struct fsi_halo **halo)
+{
+    FSI_CHECK(ps && halo && r >= 0, FSI_ERR_ARG, "bad arguments");
+    int P, rank;
+    MPI_Comm_size(comm, &P);
+    MPI_Comm_rank(comm, &rank);
+    const int dim = ps->dim;
+    const fsi_real *x = fsi_particles_real(ps, ps->f_x);
+    double mine[6] = {HUGE_VAL, HUGE_VAL, HUGE_VAL, -HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+    for (fsi_idx i = 0; i < ps->n_owned; i++) {
+        for (int a = 0; a < dim; a++) {
+            mine[a] = fmin(mine[a], x[(size_t)i * dim + a]);
+            mine[3 + a] = fmax(mine[3 + a], x[(size_t)i * dim + a]);
+        }
+    }
+    double *box = fsi_malloc("decomp", (size_t)6 * P, sizeof(double));
+    FSI_CHECK(box, FSI_ERR_MEM, "cannot allocate");
+    if (MPI_Allgather(mine, 6, MPI_DOUBLE, box, 6, MPI_DOUBLE, comm) != MPI_SUCCESS) {
+        fsi_free(box);
+        FSI_CHECK(0, FSI_ERR_MPI, "MPI_Allgather failed");
+    }
+    const struct near_boxes t = {box, x, r, P, rank, dim};
+    fsi_err e = ghosts_by(comm, ps, near_boxes_of, &t, halo);
+    fsi_free(box);
     return e;
 }
 

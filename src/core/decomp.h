@@ -79,6 +79,13 @@ fsi_err fsi_decomp_ghosts(const fsi_decomp *d, struct fsi_particles *ps, fsi_rea
 fsi_err fsi_decomp_ghosts_at(const fsi_decomp *d, struct fsi_particles *ps, const fsi_real *xsel,
                              fsi_real r, struct fsi_halo **halo);
 
+/** Collective, without regions (particles with fixed owners that move a little, e.g. a classic
+ *  UL solid split once): replace the ghosts of @p ps by copies of every other rank's owned
+ *  particles within @p r of this rank's owned particles' bounding box (all-gathered), ordered
+ *  by source rank then the sender's order, and (re)build *@p halo. */
+fsi_err fsi_decomp_ghosts_boxes(MPI_Comm comm, struct fsi_particles *ps, fsi_real r,
+                                struct fsi_halo **halo);
+
 /** After node_int and node_cut were read back (a checkpoint of the same rank count): rebuild the
  *  tree and the regions from them. */
 fsi_err fsi_decomp_unpack_nodes(fsi_decomp *d);

@@ -1,8 +1,10 @@
 /* SPDX-License-Identifier: MIT
  * fluid_sph/ulsph.c - UL solid lifecycle, neighbour search, stage dispatch, watched pairs. */
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
+#include "core/decomp.h"
 #include "core/mem.h"
 #include "core/particles.h"
 #include "core/tensor.h"
@@ -74,15 +76,85 @@ static struct ulsph_view view_of(fsi_ulsph *u)
     return w;
 }
 
+/* Room for owned + ghost particles in the scratch read at neighbours (G, R). */
+static fsi_err grow_scratch(fsi_ulsph *u, fsi_idx nt)
+{
+    if (nt <= u->cap_scr) {
+        return FSI_OK;
+    }
+    const size_t dd = (size_t)u->ps->dim * u->ps->dim, c = (size_t)nt + (size_t)nt / 4 + 16;
+    fsi_real *g = fsi_realloc("ulsph scratch", u->G, c * dd, sizeof(fsi_real));
+    FSI_CHECK(g, FSI_ERR_MEM, "cannot allocate the UL scratch");
+    u->G = g;
+    if (u->R) {
+        fsi_real *r = fsi_realloc("ulsph scratch", u->R, c * dd, sizeof(fsi_real));
+        FSI_CHECK(r, FSI_ERR_MEM, "cannot allocate the UL scratch");
+        u->R = r;
+    }
+    u->cap_scr = (fsi_idx)c;
+    return FSI_OK;
+}
+
 static fsi_err search(fsi_ulsph *u)
 {
     struct fsi_particles *ps = u->ps;
-    const fsi_real *x = fsi_particles_real(ps, ps->f_x);
     const fsi_real rc = FSI_KERNEL_SUPPORT * u->prm.h;
-    FSI_CALL(fsi_cellgrid_build(&u->grid, ps->dim, x, ps->n_owned, rc));
+    if (u->decomposed) { /* the other ranks' particles within the support of this one's */
+        FSI_CALL(fsi_decomp_ghosts_boxes(u->comm, ps, rc, &u->halo));
+        FSI_CALL(grow_scratch(u, ps->n_owned + ps->n_ghost));
+    }
+    const fsi_real *x = fsi_particles_real(ps, ps->f_x);
+    FSI_CALL(fsi_cellgrid_build(&u->grid, ps->dim, x, ps->n_owned + ps->n_ghost, rc));
     FSI_CALL(fsi_nlist_build(&u->nl, &u->grid, x, ps->n_owned, x, rc, true));
     u->stats.mean_neighbours =
         ps->n_owned > 0 ? (fsi_real)u->nl.offset[ps->n_owned] / ps->n_owned : 0;
+    return FSI_OK;
+}
+
+/* The watched pairs: every neighbour pair of the last search once (one rank: i < j; decomposed:
+ * kept by the owner of the lower gid, its partner by gid), with its length now. */
+static fsi_err take_pairs(fsi_ulsph *u)
+{
+    const struct fsi_particles *ps = u->ps;
+    const int dim = ps->dim;
+    const bool by_gid = u->decomposed;
+    const fsi_real *x = fsi_particles_real(ps, ps->f_x);
+    const fsi_gid *gid = fsi_particles_gid(ps, ps->f_gid);
+    int64_t np = 0;
+    for (fsi_idx i = 0; i < ps->n_owned; i++) {
+        for (fsi_idx k = u->nl.offset[i]; k < u->nl.offset[i + 1]; k++) {
+            const fsi_idx j = u->nl.nbr[k];
+            np += by_gid ? gid[j] > gid[i] : j > i;
+        }
+    }
+    fsi_free(u->pair);
+    fsi_free(u->len0);
+    fsi_free(u->pair_gid);
+    u->pair = fsi_malloc("ulsph pairs", (size_t)np * 2 + 1, sizeof(fsi_idx));
+    u->len0 = fsi_malloc("ulsph pairs", (size_t)np + 1, sizeof(fsi_real));
+    u->pair_gid = by_gid ? fsi_malloc("ulsph pairs", (size_t)np + 1, sizeof(fsi_gid)) : NULL;
+    FSI_CHECK(u->pair && u->len0 && (!by_gid || u->pair_gid), FSI_ERR_MEM,
+              "cannot allocate pairs");
+    u->n_pairs = 0;
+    for (fsi_idx i = 0; i < ps->n_owned; i++) {
+        for (fsi_idx k = u->nl.offset[i]; k < u->nl.offset[i + 1]; k++) {
+            const fsi_idx j = u->nl.nbr[k];
+            if (by_gid ? gid[j] <= gid[i] : j <= i) {
+                continue;
+            }
+            fsi_real r2 = 0;
+            for (int d = 0; d < dim; d++) {
+                const fsi_real dx = x[(size_t)j * dim + d] - x[(size_t)i * dim + d];
+                r2 += dx * dx;
+            }
+            u->pair[2 * u->n_pairs] = i;
+            u->pair[2 * u->n_pairs + 1] = by_gid ? -1 : j;
+            if (by_gid) {
+                u->pair_gid[u->n_pairs] = gid[j];
+            }
+            u->len0[u->n_pairs++] = sqrt(r2);
+        }
+    }
     return FSI_OK;
 }
 
@@ -119,6 +191,7 @@ fsi_err fsi_ulsph_create(const struct fsi_ulsph_params *prm, struct fsi_particle
         FSI_CHECK_GOTO(u->R, e, FSI_ERR_MEM, fail, "cannot allocate the artificial stress");
     }
     FSI_CHECK_GOTO(u->B && u->G && u->dv && u->L && u->drho, e, FSI_ERR_MEM, fail, "cannot allocate scratch");
+    u->cap_scr = n;
     for (fsi_idx i = 0; i < n; i++) {
         fsi_mat_identity(dim, u->B + (size_t)i * dd);
     }
@@ -139,32 +212,7 @@ fsi_err fsi_ulsph_create(const struct fsi_ulsph_params *prm, struct fsi_particle
     if (prm->stab == FSI_UL_STRESS_POINTS) {
         FSI_CALL_GOTO(ulsph_sp_create(u), e, fail);
     }
-    int64_t np = 0;
-    for (fsi_idx i = 0; i < n; i++) {
-        for (fsi_idx k = u->nl.offset[i]; k < u->nl.offset[i + 1]; k++) {
-            np += u->nl.nbr[k] > i;
-        }
-    }
-    u->pair = fsi_malloc("ulsph pairs", (size_t)np * 2 + 1, sizeof(fsi_idx));
-    u->len0 = fsi_malloc("ulsph pairs", (size_t)np + 1, sizeof(fsi_real));
-    FSI_CHECK_GOTO(u->pair && u->len0, e, FSI_ERR_MEM, fail, "cannot allocate pairs");
-    u->n_pairs = 0;
-    for (fsi_idx i = 0; i < n; i++) {
-        for (fsi_idx k = u->nl.offset[i]; k < u->nl.offset[i + 1]; k++) {
-            const fsi_idx j = u->nl.nbr[k];
-            if (j <= i) {
-                continue;
-            }
-            fsi_real r2 = 0;
-            for (int d = 0; d < dim; d++) {
-                const fsi_real dx = x[(size_t)j * dim + d] - x[(size_t)i * dim + d];
-                r2 += dx * dx;
-            }
-            u->pair[2 * u->n_pairs] = i;
-            u->pair[2 * u->n_pairs + 1] = j;
-            u->len0[u->n_pairs++] = sqrt(r2);
-        }
-    }
+    FSI_CALL_GOTO(take_pairs(u), e, fail);
     u->stats.first_bad = -1;
     *out = u;
     return FSI_OK;
@@ -189,20 +237,58 @@ void fsi_ulsph_destroy(fsi_ulsph **up)
     fsi_free(u->L);
     fsi_free(u->drho);
     fsi_free(u->pair);
+    fsi_free(u->pair_gid);
     fsi_free(u->len0);
+    fsi_halo_destroy(&u->halo);
     fsi_free(u);
     *up = NULL;
 }
 
-static void measure_pairs(fsi_ulsph *u)
+struct gid_slot {
+    fsi_gid gid;
+    fsi_idx idx;
+};
+
+static int cmp_slot(const void *a, const void *b)
+{
+    const fsi_gid p = ((const struct gid_slot *)a)->gid, q = ((const struct gid_slot *)b)->gid;
+    return (p > q) - (p < q);
+}
+
+/* The watched pairs' largest stretch and the count beyond crit_stretch. Decomposed, each pair's
+ * partner is found by gid among this rank's owned and ghost particles; a partner that is not
+ * among them is beyond the kernel support of this rank's particles, so the pair counts as broken
+ * (with crit_stretch) and is left out of the largest stretch. */
+static fsi_err measure_pairs(fsi_ulsph *u)
 {
     const struct fsi_particles *ps = u->ps;
     const int dim = ps->dim;
+    const fsi_idx nt = ps->n_owned + ps->n_ghost;
     const fsi_real *x = fsi_particles_real(ps, ps->f_x);
+    struct gid_slot *map = NULL;
+    if (u->decomposed) {
+        const fsi_gid *gid = fsi_particles_gid(ps, ps->f_gid);
+        map = fsi_malloc("ulsph pairs", (size_t)nt + 1, sizeof(*map));
+        FSI_CHECK(map, FSI_ERR_MEM, "cannot allocate the pair map");
+        for (fsi_idx i = 0; i < nt; i++) {
+            map[i] = (struct gid_slot){gid[i], i};
+        }
+        qsort(map, (size_t)nt, sizeof(*map), cmp_slot);
+    }
     fsi_real smax = 0;
     int64_t nb = 0;
     for (int64_t k = 0; k < u->n_pairs; k++) {
-        const fsi_idx i = u->pair[2 * k], j = u->pair[2 * k + 1];
+        const fsi_idx i = u->pair[2 * k];
+        fsi_idx j = u->pair[2 * k + 1];
+        if (map) {
+            const struct gid_slot key = {u->pair_gid[k], 0};
+            const struct gid_slot *hit = bsearch(&key, map, (size_t)nt, sizeof(*map), cmp_slot);
+            if (!hit) {
+                nb += u->prm.crit_stretch > 0;
+                continue;
+            }
+            j = hit->idx;
+        }
         fsi_real r2 = 0;
         for (int d = 0; d < dim; d++) {
             const fsi_real dx = x[(size_t)j * dim + d] - x[(size_t)i * dim + d];
@@ -212,8 +298,22 @@ static void measure_pairs(fsi_ulsph *u)
         smax = fmax(smax, s);
         nb += u->prm.crit_stretch > 0 && s > u->prm.crit_stretch;
     }
+    fsi_free(map);
     u->stats.max_stretch = smax;
     u->stats.n_broken_total = nb;
+    return FSI_OK;
+}
+
+fsi_err fsi_ulsph_decompose(fsi_ulsph *u, MPI_Comm comm)
+{
+    FSI_CHECK(u && !u->decomposed, FSI_ERR_ARG, "a UL solid is decomposed once");
+    FSI_CHECK(u->sp.n == 0, FSI_ERR_ARG, "stress points run on one rank only so far");
+    u->decomposed = true;
+    u->comm = comm;
+    /* the watched pairs again, across ranks: every initial neighbour pair once over all ranks,
+     * kept by the owner of the lower gid, its partner by gid */
+    FSI_CALL(search(u));
+    return take_pairs(u);
 }
 
 fsi_err fsi_ulsph_compute_stress(fsi_ulsph *u, fsi_real dt)
@@ -224,6 +324,9 @@ fsi_err fsi_ulsph_compute_stress(fsi_ulsph *u, fsi_real dt)
     struct ulsph_view w = view_of(u);
     if (u->prm.stab == FSI_UL_CONSERVATIVE_SMOOTHING && dt > 0) {
         dim == 2 ? ulsph_smooth_2d(&w) : ulsph_smooth_3d(&w);
+        if (u->decomposed) { /* the ghosts' smoothed velocities, for L */
+            FSI_CALL(fsi_halo_forward(u->halo, w.v, dim, sizeof(fsi_real)));
+        }
     }
     if (u->prm.stab == FSI_UL_CORRECTED_GRADIENT) {
         dim == 2 ? ulsph_correction_2d(&w) : ulsph_correction_3d(&w);
@@ -234,8 +337,23 @@ fsi_err fsi_ulsph_compute_stress(fsi_ulsph *u, fsi_real dt)
     if (u->sp.n > 0) {
         FSI_CALL(ulsph_sp_update(u, dt));
     }
+    if (u->decomposed) { /* what the force pass reads at neighbours: rho, G = sigma B / rho^2, R */
+        const int dd = dim * dim;
+        FSI_CALL(fsi_halo_forward(u->halo, w.rho, 1, sizeof(fsi_real)));
+        FSI_CALL(fsi_halo_forward(u->halo, u->G, dd, sizeof(fsi_real)));
+        if (u->R) {
+            FSI_CALL(fsi_halo_forward(u->halo, u->R, dd, sizeof(fsi_real)));
+        }
+        int64_t nbad = u->stats.n_bad; /* all ranks stop together */
+        FSI_CHECK(MPI_Allreduce(MPI_IN_PLACE, &nbad, 1, MPI_INT64_T, MPI_SUM, u->comm) ==
+                      MPI_SUCCESS,
+                  FSI_ERR_MPI, "MPI_Allreduce failed");
+        if (nbad > 0 && u->stats.n_bad == 0) {
+            u->stats.n_bad = (fsi_idx)nbad; /* first_bad stays -1: another rank's */
+        }
+    }
     if (u->prm.track_stretch || u->prm.crit_stretch > 0) {
-        measure_pairs(u);
+        FSI_CALL(measure_pairs(u));
     }
     FSI_CHECK(u->stats.n_bad == 0, FSI_ERR_NUMERIC,
               "%lld particles with non-positive density or non-finite stress (first: %lld)",

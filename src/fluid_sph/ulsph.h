@@ -36,6 +36,8 @@
 #include "core/state.h"
 #include "materials/material.h"
 
+#include <mpi.h>
+
 struct fsi_particles;
 
 enum fsi_ulsph_stab {
@@ -99,6 +101,14 @@ const struct fsi_ulsph_stats *fsi_ulsph_get_stats(const fsi_ulsph *u);
 /** Kinetic and stored elastic energy sum_i V_i (S:S / 4G + (p - p0)^2 / 2K). */
 void fsi_ulsph_compute_energy(const fsi_ulsph *u, struct fsi_ulsph_energy *e);
 void fsi_ulsph_set_track_stretch(fsi_ulsph *u, bool on);
+/** Split over the ranks of @p comm (borrowed): each rank holds its own particles of a body split
+ *  once (their owners fixed, as for TLSPH) and, at every neighbour search, copies of the other
+ *  ranks' particles within the kernel support of its own (core/decomp.h
+ *  fsi_decomp_ghosts_boxes); the smoothed velocities, and rho, sigma B / rho^2 and the artificial
+ *  stress after the stress pass, are refreshed in them; the watched pairs are taken again across
+ *  ranks, each by the owner of its lower gid. Stress points run on one rank only. Collective;
+ *  compute_stress becomes collective. */
+fsi_err fsi_ulsph_decompose(fsi_ulsph *u, MPI_Comm comm);
 size_t fsi_ulsph_bytes(const fsi_ulsph *u);
 /** List the state a checkpoint must hold beyond the particle fields: the stress points'
  *  positions, densities and stresses. Names start with @p prefix. */

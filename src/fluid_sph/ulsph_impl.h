@@ -4,9 +4,11 @@
 #ifndef FSI_ULSPH_IMPL_H
 #define FSI_ULSPH_IMPL_H
 #include <math.h>
+#include <mpi.h>
 
 #include "core/kernel.h"
 #include "core/nlist.h"
+#include "core/halo.h"
 #include "fluid_sph/ulsph.h"
 
 /* Borrowed pointers for one stage call; kernels write only to [0, n). */
@@ -154,7 +156,14 @@ struct fsi_ulsph {
     int64_t n_pairs;
     fsi_idx *pair;  /* [2 n_pairs] */
     fsi_real *len0; /* [n_pairs] */
+    fsi_gid *pair_gid; /* decomposed: the partner's gid (pair[2k + 1] unused) */
     fsi_real amax;  /* largest |a| of the last accel call */
+    /* decomposed (fsi_ulsph_decompose): ghosts within the support of this rank's particles,
+     * chosen again at every search, and their exchange plan */
+    bool decomposed;
+    MPI_Comm comm;
+    struct fsi_halo *halo;
+    fsi_idx cap_scr; /* particles (owned + ghost) G and R have room for */
     int f_ref, f_acc, f_fext, f_rho, f_S, f_p, f_disp, f_stress, f_vm;
     struct fsi_ulsph_stats stats;
     struct ulsph_spoints sp; /* n = 0 without stress points */

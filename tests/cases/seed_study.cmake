@@ -29,8 +29,7 @@ fsi_add_case_test(seed_fig5_perturbed_tlsph_compression DECK cases/perturbed_bar
   SET output.snapshot_interval=0 "bodies.0.initial.stress=[-3.0e9,0,0,0,0,0]"
   ARGS --expect decay)
 
-# The plate's first-mode velocity at the paper's large amplitude V_f = 0.05.
-set(_plate_vf005 "0.05 * 57.0266 * ((sin(1.875) + sinh(1.875)) * (cos(9.375 * x) - cosh(9.375 * x)) - (cos(1.875) + cosh(1.875)) * (sin(9.375 * x) - sinh(9.375 * x))) / (2 * (cos(1.875) * sinh(1.875) - sin(1.875) * cosh(1.875))) * step(x)")
+# _plate_vf005 (tests/CMakeLists.txt): the plate's first-mode velocity at V_f = 0.05.
 
 # Fig. 8: conservative smoothing (alpha 0.1) damps the free small-amplitude bending: the 2nd
 # positive tip peak is below 0.8 of the 1st (measured 0.69 here, 0.47 at the 3rd peak; TLSPH

@@ -140,3 +140,26 @@ fsi_add_mpi_test(mpi_elastic_obstacle_2d DECK cases/elastic_obstacle/elastic_obs
       "bodies.1.geometry.0.box.max=[0.596,0.4]" solver.end_time=0.05 output.snapshot_interval=0)
 fsi_add_mpi_test(mpi_column_plate_3d DECK cases/column_plate_3d/column_plate_3d.yml
   SET solver.end_time=0.05 output.snapshot_interval=0)
+
+# The classic UL solid (fluid_sph/ulsph.h fsi_ulsph_decompose: owners fixed by the bisection,
+# ghosts within the support chosen again at every search, watched pairs across ranks by gid):
+# the seed study's UL cases, shortened. Measured worst against one rank: 1.1e-11 (bar, plain UL,
+# 4761 steps), 4.4e-12 (plate with conservative smoothing), 7.6e-14 (artificial stress), 3.9e-13
+# (the large bending that tears 79 watched pairs by 0.03 s: counts equal).
+fsi_add_mpi_test(mpi_seed_bar_traction_ul DECK cases/seed_study/bar_traction_ul.yml
+  SET bodies.0.spacing=0.025 "bodies.0.regions.roller.box.max=[0.025,1,1]"
+      "bodies.0.regions.end.box.min=[0.975,-1,-1]" output.snapshot_interval=0)
+fsi_add_mpi_test(mpi_seed_plate_ul_cs DECK cases/seed_study/plate_ul.yml
+  SET output.snapshot_interval=0 solver.end_time=0.1 bodies.0.spacing=0.0025
+      bodies.0.stabilisation.type=conservative_smoothing bodies.0.stabilisation.alpha=0.1)
+fsi_add_mpi_test(mpi_seed_plate_large_ul_as DECK cases/seed_study/plate_ul.yml
+  SET output.snapshot_interval=0 solver.end_time=0.02
+      bodies.0.stabilisation.type=artificial_stress bodies.0.stabilisation.eta=0.3
+      bodies.0.viscosity.alpha=1 bodies.0.viscosity.beta=1
+      "bodies.0.initial.velocity.1=${_plate_vf005}")
+fsi_add_mpi_test(mpi_seed_plate_large_ul DECK cases/seed_study/plate_ul.yml
+  SET output.snapshot_interval=0 solver.end_time=0.03 bodies.0.spacing=0.0025
+      "bodies.0.initial.velocity.1=${_plate_vf005}")
+fsi_add_mpi_refusal(mpi_refuse_ul_stress_points DECK cases/seed_study/plate_ul.yml
+  SET bodies.0.stabilisation.type=stress_points
+  MATCH "stabilisation.type.: a ul_solid.s stress points run on one rank only")

@@ -114,3 +114,11 @@ fsi_add_restart_test(restart_gate_np2_kill DECK cases/elastic_gate/elastic_gate.
   EVERY 100 NP 2 SET ${_gate} LABELS "mpi;slow")
 fsi_add_restart_test(restart_gate_np2_to_np1 DECK cases/elastic_gate/elastic_gate.yml MODE kill
   EVERY 100 NP 2 RESTART_NP 1 SET ${_gate} LABELS "mpi;slow")
+# a classic UL solid split over 2 ranks (ghosts chosen at every search): bit for bit, and
+# continued on 1 rank within the rank-invariance tolerance
+fsi_add_restart_test(restart_plate_ul_np2_kill DECK cases/seed_study/plate_ul.yml MODE kill
+  EVERY 100 NP 2 SET solver.end_time=0.02 bodies.0.stabilisation.type=conservative_smoothing
+  output.snapshot_interval=0.004 LABELS "mpi;slow")
+fsi_add_restart_test(restart_plate_ul_np2_to_np1 DECK cases/seed_study/plate_ul.yml MODE kill
+  EVERY 100 NP 2 RESTART_NP 1 SET solver.end_time=0.02
+  bodies.0.stabilisation.type=conservative_smoothing output.snapshot_interval=0 LABELS "mpi;slow")

@@ -235,6 +235,41 @@ static void test_migrate_ghosts(void **unused)
     for (fsi_idx i = ps->n_owned; i < ps->n_owned + ps->n_ghost; i++) {
         assert_true(val[3 * i] == -3.0 * gid[i]);
     }
+    /* ghosts by bounding boxes: exactly the other ranks' points within R_GHOST of this rank's
+     * owned points' box */
+    {
+        fsi_halo *hb = NULL;
+        const fsi_real *xo = fsi_particles_real(ps, ps->f_x);
+        fsi_real lo[2] = {HUGE_VAL, HUGE_VAL}, hi[2] = {-HUGE_VAL, -HUGE_VAL};
+        for (fsi_idx i = 0; i < ps->n_owned; i++) {
+            for (int a = 0; a < 2; a++) {
+                lo[a] = fmin(lo[a], xo[2 * i + a]);
+                hi[a] = fmax(hi[a], xo[2 * i + a]);
+            }
+        }
+        assert_int_equal(fsi_decomp_ghosts_boxes(MPI_COMM_WORLD, ps, R_GHOST, &hb), FSI_OK);
+        int64_t wn = 0, ws = 0, hs = 0;
+        for (int k = 0; k < N; k++) {
+            fsi_real p[2], d2 = 0;
+            point(k, p);
+            if (fsi_decomp_owner(&d, p) == g_rank) {
+                continue;
+            }
+            for (int a = 0; a < 2; a++) {
+                const fsi_real g = lo[a] - p[a] > 0 ? lo[a] - p[a] : p[a] - hi[a] > 0 ? p[a] - hi[a] : 0;
+                d2 += g * g;
+            }
+            wn += d2 <= R_GHOST * R_GHOST;
+            ws += d2 <= R_GHOST * R_GHOST ? k : 0;
+        }
+        const fsi_gid *gb = fsi_particles_gid(ps, ps->f_gid);
+        for (fsi_idx i = ps->n_owned; i < ps->n_owned + ps->n_ghost; i++) {
+            hs += gb[i];
+        }
+        assert_int_equal(ps->n_ghost, wn);
+        assert_int_equal(hs, ws);
+        fsi_halo_destroy(&hb);
+    }
     /* a second migration after a move keeps every point once */
     fsi_real *xm = fsi_particles_real(ps, ps->f_x);
     for (fsi_idx i = 0; i < ps->n_owned; i++) {
