@@ -973,10 +973,6 @@ static fsi_err read_contact(struct fsi_case *c, fsi_params *p)
     FSI_CALL(fsi_params_require(p, cn, "tolerance", cp.tol > 0, "must be > 0"));
     bool self;
     FSI_CALL(fsi_params_bool_opt(p, cn, "self_contact", true, &self));
-    if (c->nranks > 1) { /* decomposed: pairs across ranks through ghost pinballs */
-        FSI_CALL(fsi_params_require(p, cn, "solver", cp.solver == FSI_CONTACT_PGS,
-                                    "the pcg contact solver runs on one rank only so far"));
-    }
     FSI_CALL(fsi_contact_create(&cp, c->dim, &c->contact));
     if (c->nranks > 1) {
         FSI_CALL(fsi_contact_set_comm(c->contact, MPI_COMM_WORLD));

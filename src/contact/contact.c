@@ -82,8 +82,6 @@ static fsi_err new_body(fsi_contact *c, struct fsi_particles *ps, struct cbody *
 fsi_err fsi_contact_set_comm(fsi_contact *c, MPI_Comm comm)
 {
     FSI_CHECK(c, FSI_ERR_ARG, "NULL argument");
-    FSI_CHECK(c->prm.method == FSI_CONTACT_PENALTY || c->prm.solver == FSI_CONTACT_PGS,
-              FSI_ERR_ARG, "the PCG contact solver runs on one rank only so far");
     c->comm = comm;
     return FSI_OK;
 }
@@ -453,6 +451,7 @@ fsi_err fsi_contact_enforce_step(fsi_contact *c, fsi_real drift, fsi_real dt)
         FSI_CALL(sync_ghosts(c));
     } else if (c->prm.solver == FSI_CONTACT_PCG) {
         FSI_CALL(contact_solve_pcg(c, drift));
+        FSI_CALL(sync_ghosts(c)); /* the ghosts' impulses to their owners */
     } else {
         int mine = c->ncons > 0, any = mine; /* ranks with no constraint sweep with the others */
         if (c->comm != MPI_COMM_NULL) {

@@ -134,6 +134,10 @@ fsi_err contact_ghosts(fsi_contact *c, fsi_real rc);
 /** Send the impulses given to ghosts since the last call to their owners (which apply them),
  *  then refresh the ghosts' velocities; collective. */
 fsi_err contact_exchange(fsi_contact *c);
+/** Complete a velocity change @p dv (dim per pinball, owned and ghost) made of this rank's
+ *  constraints only: each ghost's share is added into its owner, and the owners' totals are
+ *  copied back into the ghosts; collective. */
+fsi_err contact_sum_ghost_dv(fsi_contact *c, fsi_real *dv);
 /** Add the impulses the exported pinballs received through their ghosts, over @p dt, to the
  *  owners' force fields. */
 void contact_ghost_forces(fsi_contact *c, fsi_real dt);

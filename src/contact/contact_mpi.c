@@ -210,6 +210,31 @@ fsi_err contact_exchange(fsi_contact *c)
     return FSI_OK;
 }
 
+fsi_err contact_sum_ghost_dv(fsi_contact *c, fsi_real *dv)
+{
+    const int dim = c->dim;
+    FSI_CALL(grow((void **)&c->sbuf, &c->cap_sbuf, (size_t)(c->n_ex + c->n_im) * dim + 1,
+                  sizeof(double), "ghost buffers"));
+    FSI_CALL(grow((void **)&c->rbuf, &c->cap_rbuf, (size_t)(c->n_ex + c->n_im) * dim + 1,
+                  sizeof(double), "ghost buffers"));
+    /* the ghosts' shares -> their owners, which add them */
+    memcpy(c->sbuf, dv + (size_t)c->nloc * dim, (size_t)c->n_im * dim * sizeof(double));
+    FSI_CALL(alltoall(c, c->im_n, c->ex_n, dim));
+    for (fsi_idx k = 0; k < c->n_ex; k++) {
+        fsi_real *o = dv + (size_t)c->ex_pin[k] * dim;
+        for (int d = 0; d < dim; d++) {
+            o[d] += c->rbuf[(size_t)k * dim + d];
+        }
+    }
+    /* the owners' totals -> the ghosts */
+    for (fsi_idx k = 0; k < c->n_ex; k++) {
+        memcpy(c->sbuf + (size_t)k * dim, dv + (size_t)c->ex_pin[k] * dim, dim * sizeof(double));
+    }
+    FSI_CALL(alltoall(c, c->ex_n, c->im_n, dim));
+    memcpy(dv + (size_t)c->nloc * dim, c->rbuf, (size_t)c->n_im * dim * sizeof(double));
+    return FSI_OK;
+}
+
 void contact_ghost_forces(fsi_contact *c, fsi_real dt)
 {
     const int dim = c->dim;

@@ -8,10 +8,14 @@
  * without impulses, the loop drops members whose multiplier came out negative and adds the
  * constraints still penetrating, until neither happens. W_AA is singular for redundant
  * constraints: it is regularised by 1e-8 diag W (least-norm in the limit), and a convergence
- * failure of PCG is not fatal -- the active-set test on the resulting impulses decides. */
+ * failure of PCG is not fatal -- the active-set test on the resulting impulses decides.
+ * On several ranks the multipliers of every rank's constraints form one N_VParallel vector, the
+ * operator completes each velocity change through the ghost pinballs (contact_sum_ghost_dv), and
+ * the active-set decisions and the residual are reduced, so every rank takes the same steps. */
 #include <math.h>
 #include <string.h>
 
+#include <nvector/nvector_parallel.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_iterative.h>
 #include <sunlinsol/sunlinsol_pcg.h>
@@ -36,7 +40,11 @@ static int atimes(void *data, N_Vector v, N_Vector z)
     const int dim = c->dim;
     const sunrealtype *vp = N_VGetArrayPointer(v);
     sunrealtype *zp = N_VGetArrayPointer(z);
-    for (fsi_idx q = 0; q < pd->na; q++) { /* clear the touched entries only */
+    const bool ranks = c->comm != MPI_COMM_NULL;
+    if (ranks) { /* other ranks' constraints reach this rank's pinballs through their ghosts */
+        memset(c->dv, 0, (size_t)c->npin * dim * sizeof(fsi_real));
+    }
+    for (fsi_idx q = 0; !ranks && q < pd->na; q++) { /* clear the touched entries only */
         const struct ccons *k = &c->cons[pd->act[q]];
         memset(c->dv + (size_t)k->a * dim, 0, dim * sizeof(fsi_real));
         if (k->b >= 0) {
@@ -52,6 +60,9 @@ static int atimes(void *data, N_Vector v, N_Vector z)
                 c->dv[(size_t)k->b * dim + d] -= ib * vp[q] * k->n[d];
             }
         }
+    }
+    if (ranks && c->ex_n && contact_sum_ghost_dv(c, c->dv) != FSI_OK) {
+        return -1; /* (no ghost pinballs: every pair involves one rank's pinballs only) */
     }
     for (fsi_idx q = 0; q < pd->na; q++) {
         const struct ccons *k = &c->cons[pd->act[q]];
@@ -82,8 +93,8 @@ static int psolve(void *data, N_Vector r, N_Vector z, sunrealtype tol, int lr)
 }
 
 /* Normal relative velocity of every candidate with the current velocities plus the impulses
- * lambda (in c->cons[].lam) applied through dv. */
-static void rates(fsi_contact *c, const fsi_real *u0, fsi_real dt, fsi_real *r)
+ * lambda (in c->cons[].lam) applied through dv (collective on several ranks). */
+static fsi_err rates(fsi_contact *c, const fsi_real *u0, fsi_real dt, fsi_real *r)
 {
     const int dim = c->dim;
     memset(c->dv, 0, (size_t)c->npin * dim * sizeof(fsi_real));
@@ -100,6 +111,9 @@ static void rates(fsi_contact *c, const fsi_real *u0, fsi_real dt, fsi_real *r)
             }
         }
     }
+    if (c->comm != MPI_COMM_NULL && c->ex_n) {
+        FSI_CALL(contact_sum_ghost_dv(c, c->dv));
+    }
     for (fsi_idx q = 0; q < c->ncons; q++) {
         const struct ccons *k = &c->cons[q];
         fsi_real s = u0[q];
@@ -109,6 +123,18 @@ static void rates(fsi_contact *c, const fsi_real *u0, fsi_real dt, fsi_real *r)
         }
         r[q] = k->g / dt + s;
     }
+    return FSI_OK;
+}
+
+/* Several ranks: the sum (op MPI_SUM), maximum or logical or of @p v over the ranks. */
+static fsi_err reduce(const fsi_contact *c, void *v, MPI_Datatype t, MPI_Op op)
+{
+    if (c->comm == MPI_COMM_NULL) {
+        return FSI_OK;
+    }
+    FSI_CHECK(MPI_Allreduce(MPI_IN_PLACE, v, 1, t, op, c->comm) == MPI_SUCCESS, FSI_ERR_MPI,
+              "MPI_Allreduce failed in the contact PCG");
+    return FSI_OK;
 }
 
 /* Solve W_AA lambda_A = b_A (+ reg diag W) with PCG from zero, or from the current multipliers
@@ -116,10 +142,15 @@ static void rates(fsi_contact *c, const fsi_real *u0, fsi_real dt, fsi_real *r)
 static fsi_err pcg(fsi_contact *c, const fsi_idx *act, fsi_idx na, const fsi_real *u0, fsi_real dt,
                    fsi_real reg, bool warm)
 {
-    N_Vector x = N_VNew_Serial((sunindextype)na, c->sunctx);
+    /* the multipliers of all ranks are one vector (N_VParallel: its dot products reduce) */
+    int64_t n_all = na;
+    FSI_CALL(reduce(c, &n_all, MPI_INT64_T, MPI_SUM));
+    N_Vector x = c->comm != MPI_COMM_NULL
+                     ? N_VNew_Parallel(c->comm, (sunindextype)na, (sunindextype)n_all, c->sunctx)
+                     : N_VNew_Serial((sunindextype)na, c->sunctx);
     N_Vector b = x ? N_VClone(x) : NULL;
     SUNLinearSolver LS =
-        b ? SUNLinSol_PCG(x, SUN_PREC_LEFT, (int)fmin(na + 10, 1000), c->sunctx) : NULL;
+        b ? SUNLinSol_PCG(x, SUN_PREC_LEFT, (int)fmin((double)n_all + 10, 1000), c->sunctx) : NULL;
     struct pcg_data pd = {c, act, na, reg};
     int flag = -1;
     if (LS && SUNLinSolSetATimes(LS, &pd, atimes) == 0 &&
@@ -130,11 +161,14 @@ static fsi_err pcg(fsi_contact *c, const fsi_idx *act, fsi_idx na, const fsi_rea
             bp[q] = -(c->cons[act[q]].g / dt + u0[act[q]]);
             xp[q] = warm ? c->cons[act[q]].lam : 0;
         }
-        flag = SUNLinSolSolve(LS, NULL, x, b, c->prm.tol * sqrt((fsi_real)na));
+        flag = SUNLinSolSolve(LS, NULL, x, b, c->prm.tol * sqrt((fsi_real)n_all));
         c->st.iterations += SUNLinSolNumIters(LS);
-        bool ok = flag >= 0;
+        int ok = flag >= 0;
         for (fsi_idx q = 0; warm && q < na; q++) {
             ok = ok && xp[q] >= 0;
+        }
+        if (reduce(c, &ok, MPI_INT, MPI_LAND) != FSI_OK) {
+            ok = 0;
         }
         for (fsi_idx q = 0; q < na && (ok || !warm); q++) {
             c->cons[act[q]].lam = xp[q];
@@ -163,7 +197,9 @@ fsi_err contact_solve_pcg(fsi_contact *c, fsi_real dt)
     const fsi_idx m = c->ncons;
     c->st.iterations = 0;
     c->st.residual = 0;
-    if (m == 0) {
+    int64_t m_all = m; /* ranks without constraints take part in the others' solve */
+    FSI_CALL(reduce(c, &m_all, MPI_INT64_T, MPI_SUM));
+    if (m_all == 0) {
         return FSI_OK;
     }
     if (!c->sunctx) {
@@ -176,10 +212,10 @@ fsi_err contact_solve_pcg(fsi_contact *c, fsi_real dt)
         FSI_CHECK(c->dv, FSI_ERR_MEM, "cannot allocate the PCG scratch");
         c->cap_dv = c->npin;
     }
-    fsi_real *u0 = fsi_malloc("contact pcg", (size_t)m, sizeof(fsi_real));
-    fsi_real *r = fsi_malloc("contact pcg", (size_t)m, sizeof(fsi_real));
-    fsi_idx *act = fsi_malloc("contact pcg", (size_t)m, sizeof(fsi_idx));
-    uint8_t *in = fsi_malloc("contact pcg", (size_t)m, 1);
+    fsi_real *u0 = fsi_malloc("contact pcg", (size_t)m + 1, sizeof(fsi_real));
+    fsi_real *r = fsi_malloc("contact pcg", (size_t)m + 1, sizeof(fsi_real));
+    fsi_idx *act = fsi_malloc("contact pcg", (size_t)m + 1, sizeof(fsi_idx));
+    uint8_t *in = fsi_malloc("contact pcg", (size_t)m + 1, 1);
     fsi_err e = FSI_OK;
     FSI_CHECK_GOTO(u0 && r && act && in, e, FSI_ERR_MEM, out, "cannot allocate the PCG system");
     for (fsi_idx q = 0; q < m; q++) {
@@ -202,29 +238,34 @@ fsi_err contact_solve_pcg(fsi_contact *c, fsi_real dt)
                 c->cons[q].lam = 0;
             }
         }
-        if (na > 0) {
+        int64_t na_all = na;
+        FSI_CALL_GOTO(reduce(c, &na_all, MPI_INT64_T, MPI_SUM), e, out);
+        if (na_all > 0) {
             FSI_CALL_GOTO(pcg(c, act, na, u0, dt, PCG_REG, false), e, out);
         }
-        bool changed = false;
+        int changed = 0;
         for (fsi_idx q = 0; q < m; q++) { /* drop negative multipliers */
             if (in[q] && c->cons[q].lam < 0) {
                 in[q] = 0;
                 c->cons[q].lam = 0;
-                changed = true;
+                changed = 1;
             }
         }
+        FSI_CALL_GOTO(reduce(c, &changed, MPI_INT, MPI_LOR), e, out);
         if (changed) {
             continue;
         }
-        rates(c, u0, dt, r);
+        FSI_CALL_GOTO(rates(c, u0, dt, r), e, out);
         fsi_real res = 0;
         for (fsi_idx q = 0; q < m; q++) { /* add constraints still penetrating */
             if (!in[q] && c->cons[q].w > 0 && r[q] < -tol) {
                 in[q] = 1;
-                changed = true;
+                changed = 1;
             }
             res = fmax(res, in[q] ? fabs(r[q]) : fmax(0.0, -r[q]));
         }
+        FSI_CALL_GOTO(reduce(c, &res, MPI_DOUBLE, MPI_MAX), e, out);
+        FSI_CALL_GOTO(reduce(c, &changed, MPI_INT, MPI_LOR), e, out);
         c->st.residual = res;
         if (!changed) {
             break;
@@ -237,7 +278,9 @@ fsi_err contact_solve_pcg(fsi_contact *c, fsi_real dt)
                 act[na++] = q;
             }
         }
-        if (na > 0) {
+        int64_t na_all = na;
+        FSI_CALL_GOTO(reduce(c, &na_all, MPI_INT64_T, MPI_SUM), e, out);
+        if (na_all > 0) {
             FSI_CALL_GOTO(pcg(c, act, na, u0, dt, 0, true), e, out);
         }
     }

@@ -72,6 +72,19 @@ fsi_add_mpi_test(mpi_contact_redundant DECK cases/contact/two_bars.yml
       solver.end_time=1.5e-4 output.snapshot_interval=0)
 fsi_add_mpi_test(mpi_contact_rings DECK cases/contact/rings.yml
   SET solver.end_time=1.0e-4 output.snapshot_interval=0)
+# The PCG multiplier solve across ranks (contact_pcg.c: the multipliers of every rank one
+# N_VParallel vector, the operator completed through the ghost pinballs, the active-set decisions
+# reduced): the strip on the wall, the two strips, the mismatched strips (redundant constraints,
+# the regularised solve) and the rings. Measured worst: 3.1e-10, 9.1e-12, 7.7e-12, 3.1e-9.
+fsi_add_mpi_test(mpi_contact_bar_wall_pcg DECK cases/contact/bar_wall.yml
+  SET contact.self_contact=false contact.solver=pcg output.snapshot_interval=0)
+fsi_add_mpi_test(mpi_contact_two_bars_pcg DECK cases/contact/two_bars.yml
+  SET contact.self_contact=false contact.solver=pcg output.snapshot_interval=0)
+fsi_add_mpi_test(mpi_contact_redundant_pcg DECK cases/contact/two_bars.yml
+  SET contact.self_contact=false contact.solver=pcg bodies.0.spacing=0.00125
+      bodies.1.spacing=0.005 solver.end_time=1.5e-4 output.snapshot_interval=0)
+fsi_add_mpi_test(mpi_contact_rings_pcg DECK cases/contact/rings.yml
+  SET contact.solver=pcg solver.end_time=1.0e-4 output.snapshot_interval=0)
 # fracture and self-contact across ranks (fragments of a torn strip meet again; a pinball's bonds
 # to another rank's pinballs asked by global id). The deck's halves fly apart symmetrically, so its
 # net plane force and momentum are zero to round-off and cannot be compared relatively: the test
