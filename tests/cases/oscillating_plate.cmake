@@ -3,11 +3,14 @@
 # oscillating_plate_period: the deck as it is (dp = H/10 = 0.002, h = 0.8 dp, V_f = 0.001): T
 # within 3 % of thin-plate theory, 3rd tip peak >= 95 % of the 1st. It runs at FULL resolution
 # because no cheaper one meets 3 % honestly (h = 0.8 dp: dp = 0.0025 gives +3.5 %, 0.004 +6.5 %,
-# 0.005 +8.1 %; measured +2.7 % at 0.002). About 25 s in Release on 2 cores.
+# 0.005 +8.1 %; measured +2.7 % at 0.002). About 38 s in Release on 2 cores; label slow (Release
+# pass only): under the sanitizers it took 224 s, the longest test of that pass, and
+# oscillating_plate_stability_vf005 below runs the same TLSPH code there.
 fsi_add_case_test(oscillating_plate_period
   DECK cases/oscillating_plate/oscillating_plate.yml CHECK check_oscillating_plate.py
   SET output.snapshot_interval=0
   ARGS --mode period
+  LABELS slow
   TIMEOUT 600)
 
 # oscillating_plate_stability_vf005: the paper's large amplitude V_f = 0.05 (tip ~ 0.55 L) at
