@@ -668,16 +668,14 @@ static fsi_err write_probes(struct run *r)
     for (int k = 0; k < r->c->n_probes; k++) {
         fsi_real val[16];
         const int n = probe_values(r, &r->c->probes[k], val);
-        if (r->c->nranks > 1) {
-            /* each rank holds its particles' share: sums, but the largest stretch, the contact
+        if (r->c->nranks > 1 && r->c->probes[k].kind != FSI_PROBE_COUPLING) {
+            /* (the coupling reduces its statistics itself) each rank holds its particles' share:
+             * sums, but the largest stretch, the contact
              * sweeps, residual and penetration are maxima */
             fsi_real all[16];
             MPI_Allreduce(val, all, n, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
             if (r->c->probes[k].kind == FSI_PROBE_BONDS) {
                 MPI_Allreduce(&val[1], &all[1], 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
-            }
-            if (r->c->probes[k].kind == FSI_PROBE_COUPLING) { /* reduced by the coupling */
-                memcpy(all, val, sizeof(fsi_real) * (size_t)n);
             }
             if (r->c->probes[k].kind == FSI_PROBE_FRONT) {
                 MPI_Allreduce(val, all, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);

@@ -211,8 +211,8 @@ static fsi_err grow_idx(fsi_idx **p, fsi_idx *cap, fsi_idx need)
     return FSI_OK;
 }
 
-/* Copy @p n points of @p dim coordinates into the grown buffer *@p xb. */
-static fsi_err save_positions(fsi_real **xb, fsi_idx *cap, const fsi_real *x, fsi_idx n, int dim)
+/* Room for @p n points of @p dim coordinates in *@p xb (contents kept). */
+static fsi_err grow_positions(fsi_real **xb, fsi_idx *cap, fsi_idx n, int dim)
 {
     if (n > *cap) {
         fsi_real *q = fsi_realloc("wcsph verlet", *xb, (size_t)n * dim, sizeof(fsi_real));
@@ -220,7 +220,16 @@ static fsi_err save_positions(fsi_real **xb, fsi_idx *cap, const fsi_real *x, fs
         *xb = q;
         *cap = n;
     }
-    if (n > 0 && *xb != x) {
+    return FSI_OK;
+}
+
+/* Copy @p n points of @p dim coordinates into the grown buffer *@p xb (@p x may be *@p xb
+ * itself: then only the room is made, the values are already there). */
+static fsi_err save_positions(fsi_real **xb, fsi_idx *cap, const fsi_real *x, fsi_idx n, int dim)
+{
+    const bool same = x == *xb;
+    FSI_CALL(grow_positions(xb, cap, n, dim));
+    if (n > 0 && !same) {
         memcpy(*xb, x, sizeof(fsi_real) * (size_t)n * dim);
     }
     return FSI_OK;
@@ -299,7 +308,7 @@ static fsi_err build_lists(fsi_wcsph *w, const fsi_real *x, const fsi_real *xw)
  * pair and the rate stages, a wall particle's through the cheap extrapolation stage only (perf on
  * the 3D dam break, 177k particles: rates 45 %, pairs 38 %, walls 4.5 % of the run). 4 : 1
  * balanced its two ranks within 5 % of their busy time (3 : 1 and 6 : 1 as well, 1 : 1 only to
- * 14 %; bench/RESULTS.md). */
+ * 14 %; runs of this dam break on 2 ranks, docs/parallel.md). */
 #define WCSPH_COST_FLUID 4
 #define WCSPH_COST_WALL 1
 /* Decomposed: drop the ghosts, recut the regions when due (first call, first rebuild, then every
@@ -429,13 +438,7 @@ static fsi_err ghosts_at(fsi_wcsph *w, struct fsi_particles *ps, fsi_real **xb, 
 {
     const int dim = ps->dim;
     FSI_CALL(fsi_decomp_ghosts_at(&w->dd, ps, *xb, rl, halo));
-    const fsi_idx nt = ps->n_owned + ps->n_ghost;
-    if (nt > *cap) {
-        fsi_real *q = fsi_realloc("wcsph verlet", *xb, (size_t)nt * dim, sizeof(fsi_real));
-        FSI_CHECK(q, FSI_ERR_MEM, "cannot allocate %d Verlet positions", (int)nt);
-        *xb = q;
-        *cap = nt;
-    }
+    FSI_CALL(grow_positions(xb, cap, ps->n_owned + ps->n_ghost, dim));
     return fsi_halo_forward(*halo, *xb, dim, sizeof(fsi_real));
 }
 
@@ -815,8 +818,8 @@ fsi_err fsi_wcsph_state(fsi_wcsph *w, const char *prefix, struct fsi_state *s)
     FSI_CALL(fsi_state_mark(s, FSI_L_SAME));
     /* the owned particles' build positions (a restart's set may have been resized: room for
      * them first); on another rank count the lists are simply rebuilt (DERIVED: not read) */
-    FSI_CALL(save_positions(&w->xb_f, &w->cap_xb_f, w->xb_f, nf, dim));
-    FSI_CALL(save_positions(&w->xb_w, &w->cap_xb_w, w->xb_w, nw, dim));
+    FSI_CALL(grow_positions(&w->xb_f, &w->cap_xb_f, nf, dim));
+    FSI_CALL(grow_positions(&w->xb_w, &w->cap_xb_w, nw, dim));
     FSI_CALL(fsi_state_add(s, prefix, "verlet_fluid", FSI_S_REAL, w->xb_f, (size_t)nf * dim));
     FSI_CALL(fsi_state_mark(s, FSI_L_DERIVED));
     FSI_CALL(fsi_state_add(s, prefix, "verlet_wall", FSI_S_REAL, w->xb_w, (size_t)nw * dim));
