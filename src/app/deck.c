@@ -577,6 +577,20 @@ static fsi_err read_stabilisation(fsi_params *p, const fsi_pnode *node, struct f
     return FSI_OK;
 }
 
+/* A solid model the deck's values could not build (FSI_ERR_ARG: e.g. stress points in a body
+ * thinner than one lattice cell): a deck error at the body's geometry with the model's reason. */
+static fsi_err model_created(fsi_params *p, const fsi_pnode *node, const struct fsi_body *b,
+                             fsi_err e)
+{
+    if (e != FSI_ERR_ARG) {
+        return e;
+    }
+    char why[256];
+    snprintf(why, sizeof why, "%s", fsi_err_first());
+    fsi_err_clear();
+    return fsi_params_require(p, node, "geometry", 0, "body '%s': %s", b->name, why);
+}
+
 static fsi_err read_body(struct fsi_case *c, fsi_params *p, const fsi_pnode *node, int id)
 {
     struct fsi_body *b = &c->bodies[id];
@@ -791,12 +805,12 @@ static fsi_err read_body(struct fsi_case *c, fsi_params *p, const fsi_pnode *nod
                                     "a ul_solid's stress points run on one rank only so far "
                                     "(this run has %d ranks)",
                                     c->nranks));
-        FSI_CALL(fsi_ulsph_create(up, b->ps, &b->ul));
+        FSI_CALL(model_created(p, node, b, fsi_ulsph_create(up, b->ps, &b->ul)));
         if (c->nranks > 1) { /* its own particles (split at its geometry), ghosts per search */
             FSI_CALL(fsi_ulsph_decompose(b->ul, MPI_COMM_WORLD));
         }
     } else {
-        FSI_CALL(fsi_tlsph_create(tp, b->ps, &b->tl));
+        FSI_CALL(model_created(p, node, b, fsi_tlsph_create(tp, b->ps, &b->tl)));
         if (b->halo) {
             fsi_tlsph_set_halo(b->tl, b->halo);
         }
