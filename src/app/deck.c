@@ -555,12 +555,17 @@ static fsi_err read_wall(struct fsi_case *c, fsi_params *p, const fsi_pnode *nod
 }
 
 /* UL solids: stabilisation: {type: none | conservative_smoothing | artificial_stress |
- * corrected_gradient | stress_points, alpha, eta, n} (seed sections 3.1-3.5). */
+ * corrected_gradient | stress_points, alpha, eta, n, corrected_gradient: bool} (seed sections
+ * 3.1-3.5; the bool joins the corrected gradient to none, smoothing or artificial stress). */
 static fsi_err read_stabilisation(fsi_params *p, const fsi_pnode *node, struct fsi_ulsph_params *up)
 {
     const fsi_pnode *st;
     FSI_CALL(fsi_params_map_opt(p, node, "stabilisation", &st));
     FSI_CALL(fsi_params_enum_opt(p, st, "type", stab_names, 5, FSI_UL_NONE, &up->stab));
+    FSI_CALL(fsi_params_bool_opt(p, st, "corrected_gradient", false, &up->corrected));
+    FSI_CALL(fsi_params_require(p, st, "corrected_gradient",
+                                !up->corrected || up->stab != FSI_UL_STRESS_POINTS,
+                                "does not join type stress_points"));
     if (up->stab == FSI_UL_CONSERVATIVE_SMOOTHING) {
         FSI_CALL(fsi_params_real_opt(p, st, "alpha", 0.1, &up->cs_alpha));
         FSI_CALL(fsi_params_require(p, st, "alpha", up->cs_alpha > 0 && up->cs_alpha <= 1,

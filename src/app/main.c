@@ -131,9 +131,13 @@ static int cmd_check(struct fsi_case *c)
             bytes += fsi_tlsph_bytes(b->tl);
         }
         if (b->ul) {
-            printf(", h = %g m, stabilisation = %s, material E = %g Pa, nu = %g, rho0 = %g kg/m^3,"
+            printf(", h = %g m, stabilisation = %s%s, material E = %g Pa, nu = %g, rho0 = %g kg/m^3,"
                    " c0 = %.6g m/s",
-                   b->up.h, fsi_ulsph_stab_name(b->up.stab), b->up.mat.prm.young,
+                   b->up.h, fsi_ulsph_stab_name(b->up.stab),
+                   b->up.corrected && b->up.stab != FSI_UL_CORRECTED_GRADIENT
+                       ? " + corrected gradient"
+                       : "",
+                   b->up.mat.prm.young,
                    b->up.mat.prm.poisson, b->up.mat.prm.rho0, b->up.mat.c0);
             bytes += fsi_ulsph_bytes(b->ul);
         }

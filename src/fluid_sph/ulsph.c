@@ -33,6 +33,8 @@ static fsi_err check_params(const struct fsi_ulsph_params *p)
               FSI_ERR_ARG, "conservative smoothing alpha %g must lie in (0, 1]", p->cs_alpha);
     FSI_CHECK(p->stab != FSI_UL_ARTIFICIAL_STRESS || (p->as_eta > 0 && p->as_n > 0), FSI_ERR_ARG,
               "artificial stress needs eta > 0 and n > 0");
+    FSI_CHECK(!p->corrected || p->stab != FSI_UL_STRESS_POINTS, FSI_ERR_ARG,
+              "the corrected gradient does not join stress points");
     return FSI_OK;
 }
 
@@ -328,7 +330,7 @@ fsi_err fsi_ulsph_compute_stress(fsi_ulsph *u, fsi_real dt)
             FSI_CALL(fsi_halo_forward(u->halo, w.v, dim, sizeof(fsi_real)));
         }
     }
-    if (u->prm.stab == FSI_UL_CORRECTED_GRADIENT) {
+    if (fsi_ulsph_corrected(&u->prm)) {
         dim == 2 ? ulsph_correction_2d(&w) : ulsph_correction_3d(&w);
     }
     u->stats.n_bad = 0;

@@ -11,7 +11,8 @@
  *   pressure (EOS)     p = p0 + K (rho / rho0 - 1),  sigma = S - p I
  *   momentum           m_i a_i = sum_j m_i m_j (sigma_i B_i / rho_i^2 + sigma_j B_j / rho_j^2) g_ij
  *                                - Monaghan viscosity + artificial stress + f_ext
- * which conserves linear momentum exactly in every variant. Stabilisations (one per body):
+ * which conserves linear momentum exactly in every variant. Stabilisations (one per body, and
+ * the corrected gradient may join conservative smoothing or artificial stress):
  *   none;
  *   conservative smoothing (Wen, Hicks & Swegle; seed eq. 16): before the velocity gradient,
  *     v_i += alpha sum_j 2 m_j / (rho_i + rho_j) (v_j - v_i) W_ij   (Jacobi sweep, momentum-exact);
@@ -57,6 +58,8 @@ struct fsi_ulsph_params {
     fsi_real av_alpha;       /* Monaghan artificial viscosity, linear term (0 = off) */
     fsi_real av_beta;        /* quadratic term */
     int stab;                /* enum fsi_ulsph_stab */
+    bool corrected;          /* corrected gradient with stab (none, conservative smoothing or
+                              * artificial stress); implied by FSI_UL_CORRECTED_GRADIENT */
     fsi_real cs_alpha;       /* conservative smoothing coefficient, (0, 1] */
     fsi_real as_eta;         /* artificial stress coefficient (eta, Monaghan's epsilon) */
     fsi_real as_n;           /* artificial stress exponent n */
@@ -64,6 +67,12 @@ struct fsi_ulsph_params {
     bool track_stretch;      /* measure the largest bond stretch every step */
     fsi_real S0[9];          /* initial Cauchy stress, 3x3 [Pa] */
 };
+
+/** Whether the body's gradients are corrected (seed eq. 7): on its own or joined to another. */
+static inline bool fsi_ulsph_corrected(const struct fsi_ulsph_params *p)
+{
+    return p->stab == FSI_UL_CORRECTED_GRADIENT || p->corrected;
+}
 
 /* Same meaning as the TLSPH statistics, so probes read both alike. */
 struct fsi_ulsph_stats {

@@ -96,7 +96,7 @@ void UL_FN(ulsph_stress)(struct ulsph_view *w, fsi_real dt, struct fsi_ulsph_sta
     const struct fsi_nlist *nl = w->nl;
     const struct fsi_ulsph_params *prm = w->prm;
     const fsi_real G = prm->mat.mu, K = prm->mat.bulk, rho0 = prm->mat.prm.rho0;
-    const bool corrected = prm->stab == FSI_UL_CORRECTED_GRADIENT;
+    const bool corrected = fsi_ulsph_corrected(prm);
     for (fsi_idx i = 0; i < w->n; i++) {
         const fsi_real *B = w->B + (size_t)i * DD;
         fsi_real *L = w->L + (size_t)i * DD, drho = 0;

@@ -138,13 +138,19 @@ static void test_art_stress_tensor(void **state)
 }
 
 /* With the corrected gradient, v = A x is differentiated exactly on a jittered block: one
- * stress update from S = 0 gives S = 2 G dt dev(sym A) and rho = rho0 (1 - dt tr A). */
+ * stress update from S = 0 gives S = 2 G dt dev(sym A) and rho = rho0 (1 - dt tr A); alone
+ * (variant 0), and joined to none (1) or to artificial stress (2), which adds forces only. Without
+ * it (variant 3) the block's surface and jitter make the same update wrong by far more. */
 static void test_corrected_linear_field(void **state)
 {
     (void)state;
-    for (int dim = 2; dim <= 3; dim++) {
+    for (int run = 0; run < 8; run++) {
+        const int variant = run / 2, dim = 2 + run % 2;
         struct fsi_particles *ps = block(dim, dim == 2 ? 8 : 5, 0.1);
-        struct fsi_ulsph_params p = params(FSI_UL_CORRECTED_GRADIENT);
+        static const int stab[4] = {FSI_UL_CORRECTED_GRADIENT, FSI_UL_NONE,
+                                    FSI_UL_ARTIFICIAL_STRESS, FSI_UL_NONE};
+        struct fsi_ulsph_params p = params(stab[variant]);
+        p.corrected = variant == 1 || variant == 2;
         fsi_ulsph *u = NULL;
         assert_int_equal(fsi_ulsph_create(&p, ps, &u), FSI_OK);
         double A[9] = {0};
@@ -169,16 +175,26 @@ static void test_corrected_linear_field(void **state)
         for (int d = 0; d < dim; d++) {
             trA += A[d * dim + d];
         }
+        double worst = 0;
         for (fsi_idx i = 0; i < ps->n_owned; i++) {
             for (int a = 0; a < 3; a++) {
                 for (int b = 0; b < 3; b++) {
                     double Dab = a < dim && b < dim ? 0.5 * (A[a * dim + b] + A[b * dim + a]) : 0;
                     double ex = 2 * G * dt * (Dab - (a == b ? trA / 3 : 0));
-                    assert_close(S[i * 9 + a * 3 + b], ex, 1e-8 * 2 * G * dt * 100);
+                    double err = fabs(S[i * 9 + a * 3 + b] - ex);
+                    worst = err > worst ? err : worst;
+                    if (variant < 3) {
+                        assert_close(S[i * 9 + a * 3 + b], ex, 1e-8 * 2 * G * dt * 100);
+                    }
                 }
             }
             /* the change (~1e-4) to 1e-8 relative, plus the round-off of adding it to rho0 */
-            assert_close(rho[i], RHO0 * (1 - dt * trA), 1e-8 * RHO0 * dt * fabs(trA) + 1e-11);
+            if (variant < 3) {
+                assert_close(rho[i], RHO0 * (1 - dt * trA), 1e-8 * RHO0 * dt * fabs(trA) + 1e-11);
+            }
+        }
+        if (variant == 3) { /* uncorrected: surface particles miss a large part of the gradient */
+            assert_true(worst > 0.1 * 2 * G * dt * 100 * 0.5);
         }
         fsi_ulsph_destroy(&u);
         fsi_particles_destroy(&ps);
