@@ -1,10 +1,12 @@
 #!/usr/bin/python3
 """tools/plot_contact.py - figures of the contact benchmarks (cases/README.md, issue 4).
-usage: tools/plot_contact.py ROOT [--png-dir cases/contact]
+usage: tools/plot_contact.py ROOT [--png-dir cases/contact] [--fe FE.txt]
 ROOT holds the runs bar_wall, bar_wall_penalty, two_bars, incline, rings, sliding and the Hertz
 runs (HERTZ_RUNS) as made by cases/contact/run_all.sh; the Hertz parameters come from each run's
 resolved deck. Writes contact_bars.png, contact_friction.png, contact_rings.png,
-contact_hertz.png for the runs present."""
+contact_hertz.png for the runs present; --fe adds the finite-element impact (a series written by
+cases/contact/hertz_fe/hertz_fe.edp at the decks' speed: t, penalty force, momentum), its force
+the momentum's rate over 250 us as in tools/hertz_fe.py."""
 import argparse
 import math
 import os
@@ -33,6 +35,7 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("root")
     ap.add_argument("--png-dir", default="cases/contact")
+    ap.add_argument("--fe", default=None)
     a = ap.parse_args()
     R = lambda n: os.path.join(a.root, n)  # noqa: E731
     c = math.sqrt(2e11 / (1 - 0.09) / 7800)
@@ -141,6 +144,18 @@ def main():
         dd = np.maximum(np.array(dd), 0)
         ax[0].plot(np.array(tt) * 1e3, k * dd ** 1.5, "k--",
                    label=f"Hertz (quasi-static): {hz['F_max']:.1f} N, {tc * 1e3:.2f} ms")
+        if a.fe:
+            ft, _, fp = np.loadtxt(a.fe).T
+            nw = max(1, int(round(2.5e-4 / (ft[1] - ft[0]))))
+            tm = 0.5 * (ft[nw:] + ft[:-nw])
+            fF = (fp[nw:] - fp[:-nw]) / (ft[nw:] - ft[:-nw])
+            ax[0].plot(tm * 1e3, fF, "k-", lw=0.9,
+                       label=f"finite elements (linear elastic): {fF.max():.1f} N "
+                             f"({fF.max() / hz['F_max'] - 1:+.1%})")
+            fapp = -np.concatenate([[0], np.cumsum(0.5 * (fp[1:] + fp[:-1]) / hz["m"] * np.diff(ft))])
+            sel = (tm <= tm[np.argmax(fF)] * 2) & (fF > 0)
+            ax[1].plot(np.interp(tm[sel], ft, fapp) * 1e3, fF[sel], "k-", lw=0.9,
+                       label="finite elements")
         de = np.linspace(0, hz["delta_max"], 100)
         ax[1].plot(de * 1e3, k * de ** 1.5, "k--", label="Hertz: 4/3 E* R^0.5 delta^1.5")
         ax[0].set_xlabel("t [ms]")

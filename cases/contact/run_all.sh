@@ -19,15 +19,17 @@ run sliding cases/contact/sliding.yml
 run rings cases/contact/rings.yml --set output.snapshot_interval=0
 run hertz cases/contact/hertz.yml
 run hertz_r20 cases/contact/hertz.yml --set bodies.0.spacing=0.0025
-run hertz_shells_linear_r20 cases/contact/hertz.yml --set bodies.0.spacing=0.0025 \
-  --set bodies.0.gradient=linear
-run hertz_lattice_r20 cases/contact/hertz.yml --set bodies.0.spacing=0.0025 \
-  --set bodies.0.geometry.0.sphere.packing=lattice --set bodies.0.gradient=linear
-# R/40 (268,040 particles in shells, 268,096 on the lattice) takes 20-40 minutes each on one
-# core: HERTZ_R40=1 cases/contact/run_all.sh
+# R/40 (268,040 particles in shells) takes about 40 minutes on one core:
+# HERTZ_R40=1 cases/contact/run_all.sh
 if [ "${HERTZ_R40:-0}" = 1 ]; then
-  run hertz_r40 cases/contact/hertz.yml --set bodies.0.spacing=0.00125
-  run hertz_lattice_r40 cases/contact/hertz.yml --set bodies.0.spacing=0.00125 \
-    --set bodies.0.geometry.0.sphere.packing=lattice --set bodies.0.gradient=linear
+  run hertz_r40 cases/contact/hertz.yml --set bodies.0.spacing=0.00125 --set solver.end_time=0.0235
 fi
-/usr/bin/python3 tools/plot_contact.py "$OUT"
+# The finite-element impact at the deck's speed (FreeFem++, apt-get install freefem++), drawn with
+# the runs; tools/hertz_fe.py writes the whole sweep of cases/README.md.
+FE=()
+if command -v FreeFem++ > /dev/null; then
+  FreeFem++ -nw -v 0 cases/contact/hertz_fe/hertz_fe.edp -speed 0.2 -hc 2e-4 -out "$OUT/hertz_fe.txt" \
+    > "$OUT/hertz_fe.log" 2>&1 && FE=(--fe "$OUT/hertz_fe.txt")
+  echo "hertz_fe: exit $?"
+fi
+/usr/bin/python3 tools/plot_contact.py "$OUT" "${FE[@]}"

@@ -3,17 +3,40 @@
 Asserts the peak contact force (largest f_z of the contact probe) and the contact time
 (caselib.contact_span) each within --tol (default 10 %) of quasi-static Hertz computed from the
 resolved deck's radius, material and impact speed (caselib.hertz). Prints the rebound speed
-(momentum probe / Hertz mass) and the energy kept (energy probe).
-usage: check_hertz.py OUT [--tol 0.10]"""
+(momentum probe / Hertz mass), the energy kept (energy probe), and both numbers against the
+finite-element solution of the same impact (cases/contact/hertz_fe/hertz_fe.csv, finest mesh at
+the deck's speed, tools/hertz_fe.py) when that file has the speed and the deck its material;
+--fe-tol asserts those too.
+usage: check_hertz.py OUT [--tol 0.10] [--fe-tol T]"""
+import os
 import argparse
 
 import numpy as np
 
 import caselib as cl
 
+def fe_reference(d, hz):
+    """The finest-mesh row of hertz_fe.csv at the deck's speed, if the deck's sphere is the
+    reference's (linear elastic, same R, E, nu, rho); else None."""
+    path = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "cases", "contact",
+                        "hertz_fe", "hertz_fe.csv")
+    mat = d["bodies"][0]["material"]
+    if not os.path.exists(path) or mat.get("model") != "linear_elastic":
+        return None
+    if (hz["R"], mat["young"], mat["poisson"], mat["density"]) != (0.05, 1.0e6, 0.3, 1000):
+        return None
+    t = np.genfromtxt(path, delimiter=",", names=True, skip_header=1)
+    rows = t[np.isclose(t["speed"], hz["v"], rtol=1e-9)]
+    if rows.size == 0:
+        return None
+    r = rows[np.argmin(rows["hc"])]
+    return {k: float(r[k]) for k in t.dtype.names}
+
+
 ap = argparse.ArgumentParser()
 ap.add_argument("out")
 ap.add_argument("--tol", type=float, default=0.10)
+ap.add_argument("--fe-tol", type=float, default=None)
 a = ap.parse_args()
 d = cl.deck(a.out)
 hz = cl.hertz(d)
@@ -39,4 +62,16 @@ except OSError:
 ef, et = fmax / hz["F_max"] - 1, tc / hz["t_c"] - 1
 cl.check("F_max / Hertz - 1", ef, abs(ef) <= a.tol, f"within {a.tol:.0%}")
 cl.check("contact time / Hertz - 1", et, abs(et) <= a.tol, f"within {a.tol:.0%}")
+fe = fe_reference(d, hz)
+if fe is not None:
+    gf, gt = fmax / (fe["F_ratio"] * hz["F_max"]) - 1, tc / (fe["t_c_ratio"] * hz["t_c"]) - 1
+    print(f"info: finite elements at {fe['speed']} m/s (mesh {fe['hc'] * 1e3:.2g} mm): F_max = "
+          f"{fe['F_ratio']:.4f} x Hertz, t_c = {fe['t_c_ratio']:.4f} x Hertz; sphfsi against them: "
+          f"F_max {gf:+.2%}, t_c {gt:+.2%}")
+    if a.fe_tol is not None:
+        cl.check("F_max / finite elements - 1", gf, abs(gf) <= a.fe_tol, f"within {a.fe_tol:.0%}")
+        cl.check("contact time / finite elements - 1", gt, abs(gt) <= a.fe_tol,
+                 f"within {a.fe_tol:.0%}")
+elif a.fe_tol is not None:
+    cl.check("finite-element reference for this deck", 0, False, "a row of hertz_fe.csv")
 cl.done()
