@@ -35,7 +35,10 @@ def bar_numbers(run):
     b = d["bodies"][0]
     dp = b["spacing"]
     L = b["geometry"][0]["box"]["max"][0] - b["geometry"][0]["box"]["min"][0]
-    us = b["loads"][0]["value"][0] * (L - dp) / b["material"]["young"]
+    E = b["material"]["young"]
+    if d["dimension"] == 2:  # plane-strain strip, lateral edges free
+        E /= 1 - b["material"]["poisson"] ** 2
+    us = b["loads"][0]["value"][0] * (L - dp) / E
     tr = d["solver"]["end_time"]
     p = probes(run, "tip")
     t, u = p["t"], p["u_x"]
@@ -63,6 +66,8 @@ def label(run):
             extra = f" alpha {b['stabilisation']['alpha']}"
         if s == "artificial_stress":
             extra = f" eta {b['stabilisation']['eta']}"
+        if b.get("stabilisation", {}).get("corrected_gradient", False):
+            extra += " + corrected gradient"
         av = b.get("viscosity", {}).get("alpha", 0)
         return f"UL {s.replace('_', ' ')}{extra}" + (f", AV {av}" if av else "")
     return "TLSPH"
@@ -99,6 +104,34 @@ def main():
     fig.suptitle("seed fig. 3/4, 7: steel bar under a linear traction ramp")
     fig.tight_layout()
     fig.savefig(os.path.join(a.png_dir, "seed_fig3_bar.png"), dpi=110)
+
+    # fig. 7: conservative smoothing on the corrected-gradient UL, 3D bar and plane-strain strip
+    # at 10 across (the instability's resolution)
+    sets = [(["bar_ul_cg_fine", "bar_ul_cgcs_fine"], "3D bar, dp = 0.01 m (10 across)"),
+            (["bar_ul_none_2d", "bar_ul_cs_2d", "bar_ul_cg_2d", "bar_ul_cgcs_2d"],
+             "plane-strain strip, dp = 0.01 m (10 across)")]
+    if any(have(n) for ns, _ in sets for n in ns):
+        fig, ax = plt.subplots(1, 2, figsize=(11, 4), sharey=True)
+        for k, (names, title) in enumerate(sets):
+            for n in names:
+                if not have(n):
+                    continue
+                r = bar_numbers(R(n))
+                ax[k].plot(r["t"], r["u"], label=f"{label(R(n))}: A = {r['A']:.3f}")
+                if not any(row.startswith(f"| {n} |") for row in rows):
+                    rows.append(f"| {n} | {label(R(n))} | dp {r['dp']} | A = {r['A']:.4f}, "
+                                f"u(tr)/u_s = {r['end']:.4f}, max stretch {r['smax']:.3g}, "
+                                f"pairs > crit {r['broken']} |")
+            ax[k].plot([0, 1], [0, 1], "k--", lw=1, label="quasi-static")
+            ax[k].set_title(title)
+            ax[k].set_xlabel("t / tr")
+            ax[k].grid(alpha=0.3)
+            ax[k].legend(fontsize=8)
+        ax[0].set_ylabel("end displacement / (t0 L' / E), E' in 2D")
+        ax[0].set_ylim(0, 4)
+        fig.suptitle("seed fig. 7: conservative smoothing on the corrected-gradient UL solid")
+        fig.tight_layout()
+        fig.savefig(os.path.join(a.png_dir, "seed_fig7_bar.png"), dpi=110)
 
     # fig. 5 and 11: perturbed particle
     fig, ax = plt.subplots(figsize=(7, 4))

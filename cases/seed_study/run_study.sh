@@ -32,6 +32,16 @@ run bar_ul_sp $BAR "${COARSE[@]}" --set bodies.0.stabilisation.type=stress_point
 run bar_tlsph_fine cases/bar_traction/bar_traction.yml "${NOSNAP[@]}"
 run bar_ul_none_fine $BAR "${NOSNAP[@]}"
 run bar_ul_cs_fine $BAR "${NOSNAP[@]}" --set bodies.0.stabilisation.type=conservative_smoothing --set bodies.0.stabilisation.alpha=0.1
+# fig. 7: conservative smoothing joined to the corrected gradient (3D bar and plane-strain strip)
+CGCS=(--set bodies.0.stabilisation.type=conservative_smoothing --set bodies.0.stabilisation.alpha=0.1
+      --set bodies.0.stabilisation.corrected_gradient=true)
+STRIP=cases/seed_study/bar_traction_ul_2d.yml
+run bar_ul_cg_fine $BAR "${NOSNAP[@]}" --set bodies.0.stabilisation.type=corrected_gradient
+run bar_ul_cgcs_fine $BAR "${NOSNAP[@]}" "${CGCS[@]}"
+run bar_ul_none_2d $STRIP
+run bar_ul_cs_2d $STRIP --set bodies.0.stabilisation.type=conservative_smoothing --set bodies.0.stabilisation.alpha=0.1
+run bar_ul_cg_2d $STRIP --set bodies.0.stabilisation.type=corrected_gradient
+run bar_ul_cgcs_2d $STRIP "${CGCS[@]}"
 # fig. 5 and 11: one perturbed particle, +-3 GPa
 COMP=(--set "bodies.0.initial.stress=[-3.0e9,0,0,0,0,0]")
 run pert_ul_tension cases/seed_study/perturbed_ul.yml "${NOSNAP[@]}"

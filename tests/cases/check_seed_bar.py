@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Steel bar under a linear traction ramp in the seed study (seed fig. 3/4 and 7, BENCHMARKS.md 1).
 A = least-squares factor of the end displacement against the quasi-static u_s t/tr over the
-second half of the ramp (as check_bar_traction.py), u_s = t0 L' / E; the bonds probe counts the
+second half of the ramp (as check_bar_traction.py), u_s = t0 L' / E (E / (1 - nu^2) for a
+plane-strain strip); the bonds probe counts the
 initial neighbour pairs stretched beyond the critical stretch (numerical fracture).
 --expect depart   |A - 1| >= 0.2, ten times the TLSPH band (bar_traction: 2 %), or a fracture
 --expect within   |A - 1| <= --tol and no fracture
@@ -21,7 +22,10 @@ d = cl.deck(a.out)
 b = d["bodies"][0]
 dp = b["spacing"]
 L = b["geometry"][0]["box"]["max"][0] - b["geometry"][0]["box"]["min"][0]
-us = b["loads"][0]["value"][0] * (L - dp) / b["material"]["young"]
+E = b["material"]["young"]
+if d["dimension"] == 2:  # plane-strain strip, lateral edges free: E' = E / (1 - nu^2)
+    E /= 1 - b["material"]["poisson"] ** 2
+us = b["loads"][0]["value"][0] * (L - dp) / E
 tr = d["solver"]["end_time"]
 p = cl.probes(a.out, "tip")
 t, u = p["t"], p["u_x"]

@@ -16,6 +16,19 @@ fsi_add_case_test(seed_fig3_bar_traction_ul_corrected DECK cases/seed_study/bar_
   CHECK check_seed_bar.py SET ${_bar_coarse} bodies.0.stabilisation.type=corrected_gradient
   ARGS --expect within --tol 0.02 LABELS slow)
 
+# Fig. 7, reduced to the plane-strain strip at 10 across (cases/seed_study/bar_traction_ul_2d.yml;
+# the 3D bar at dp = 0.01 takes 7-8 minutes a run, docs/seed_study.md): the corrected gradient
+# alone departs once the tensile instability sets in (A = 2.56, 1.68 for the 3D bar), conservative
+# smoothing joined to it stays on the analytical line (A = 1.0008; 3D bar 0.9994). Release only.
+fsi_add_case_test(seed_fig7_bar_traction_ul_corrected_depart
+  DECK cases/seed_study/bar_traction_ul_2d.yml CHECK check_seed_bar.py
+  SET bodies.0.stabilisation.type=corrected_gradient ARGS --expect depart LABELS slow)
+fsi_add_case_test(seed_fig7_bar_traction_ul_cs DECK cases/seed_study/bar_traction_ul_2d.yml
+  CHECK check_seed_bar.py
+  SET bodies.0.stabilisation.type=conservative_smoothing bodies.0.stabilisation.alpha=0.1
+      bodies.0.stabilisation.corrected_gradient=true
+  ARGS --expect within --tol 0.05 LABELS slow)
+
 # Fig. 5 vs 11: one perturbed particle, UL grows in tension and stays bounded in compression;
 # TLSPH decays in both (tension: perturbed_bar_tension).
 fsi_add_case_test(seed_fig11_perturbed_ul_tension DECK cases/seed_study/perturbed_ul.yml
