@@ -6,7 +6,8 @@ plane-strain strip); the bonds probe counts the
 initial neighbour pairs stretched beyond the critical stretch (numerical fracture).
 --expect depart   |A - 1| >= 0.2, ten times the TLSPH band (bar_traction: 2 %), or a fracture
 --expect within   |A - 1| <= --tol and no fracture
-usage: check_seed_bar.py OUT --expect MODE [--tol 0.05]"""
+--min-end X       also u(tr) / u_s >= X, or a fracture (the issue's "10x at the end")
+usage: check_seed_bar.py OUT --expect MODE [--tol 0.05] [--min-end X]"""
 import argparse
 
 import numpy as np
@@ -17,6 +18,7 @@ ap = argparse.ArgumentParser()
 ap.add_argument("out")
 ap.add_argument("--expect", choices=["depart", "within"], required=True)
 ap.add_argument("--tol", type=float, default=0.05)
+ap.add_argument("--min-end", type=float, default=None)
 a = ap.parse_args()
 d = cl.deck(a.out)
 b = d["bodies"][0]
@@ -38,6 +40,9 @@ print(f"info: A = {A:.4f}, u(t = tr) / u_s = {u[-1] / us:.4f}, broken pairs {nb}
 if a.expect == "depart":
     cl.check("|A - 1| (or fracture)", abs(A - 1), abs(A - 1) >= 0.2 or nb > 0,
              ">= 0.2 = 10 x the TLSPH band, or broken pairs > 0")
+    if a.min_end is not None:
+        cl.check("u(tr) / u_s (or fracture)", u[-1] / us, u[-1] / us >= a.min_end or nb > 0,
+                 f">= {a.min_end:g}, or broken pairs > 0")
 else:
     cl.check("|A - 1|", abs(A - 1), abs(A - 1) <= a.tol, f"<= {a.tol}")
     cl.check("broken pairs", nb, nb == 0, "0")

@@ -16,6 +16,14 @@ fsi_add_case_test(seed_fig3_bar_traction_ul_corrected DECK cases/seed_study/bar_
   CHECK check_seed_bar.py SET ${_bar_coarse} bodies.0.stabilisation.type=corrected_gradient
   ARGS --expect within --tol 0.02 LABELS slow)
 
+# Fig. 3, "10x at the end": the plane-strain strip at 20 across (dp = 0.005), plain UL ends at
+# u(tr) = 15.0 u_s (5.4 at 10 across; the 3D bar 4.0 at 10 across). Release only (66 s).
+fsi_add_case_test(seed_fig3_bar_traction_ul_strip DECK cases/seed_study/bar_traction_ul_2d.yml
+  CHECK check_seed_bar.py
+  SET bodies.0.spacing=0.005 "bodies.0.regions.roller.box.max=[0.005,1]"
+      "bodies.0.regions.end.box.min=[0.995,-1]"
+  ARGS --expect depart --min-end 10 TIMEOUT 600 LABELS slow)
+
 # Fig. 7, reduced to the plane-strain strip at 10 across (cases/seed_study/bar_traction_ul_2d.yml;
 # the 3D bar at dp = 0.01 takes 7-8 minutes a run, docs/seed_study.md): the corrected gradient
 # alone departs once the tensile instability sets in (A = 2.56, 1.68 for the 3D bar), conservative
