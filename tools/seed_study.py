@@ -50,6 +50,12 @@ def bar_numbers(run):
     return dict(t=t / tr, u=u / us, A=A, end=u[-1] / us, smax=smax, broken=nb, dp=dp)
 
 
+def bar_row(name, run, r):
+    """The table row of bar run @name (folder @run, numbers @r from bar_numbers)."""
+    return (f"| {name} | {label(run)} | dp {r['dp']} | A = {r['A']:.4f}, u(tr)/u_s = "
+            f"{r['end']:.4f}, max stretch {r['smax']:.3g}, pairs > crit {r['broken']} |")
+
+
 def peaks(t, u):
     k = np.where((u[1:-1] > u[:-2]) & (u[1:-1] >= u[2:]) & (u[1:-1] > 0.1 * np.max(u)))[0] + 1
     return t[k], u[k]
@@ -91,9 +97,7 @@ def main():
                 continue
             r = bar_numbers(R(n + suffix))
             ax[k].plot(r["t"], r["u"], label=label(R(n + suffix)))
-            rows.append(f"| {n + suffix} | {label(R(n + suffix))} | dp {r['dp']} | A = {r['A']:.4f}, "
-                        f"u(tr)/u_s = {r['end']:.4f}, max stretch {r['smax']:.3g}, "
-                        f"pairs > crit {r['broken']} |")
+            rows.append(bar_row(n + suffix, R(n + suffix), r))
         ax[k].plot([0, 1], [0, 1], "k--", lw=1, label="quasi-static t0 L'/E t/tr")
         ax[k].set_title(title)
         ax[k].set_xlabel("t / tr")
@@ -119,9 +123,7 @@ def main():
                 r = bar_numbers(R(n))
                 ax[k].plot(r["t"], r["u"], label=f"{label(R(n))}: A = {r['A']:.3f}")
                 if not any(row.startswith(f"| {n} |") for row in rows):
-                    rows.append(f"| {n} | {label(R(n))} | dp {r['dp']} | A = {r['A']:.4f}, "
-                                f"u(tr)/u_s = {r['end']:.4f}, max stretch {r['smax']:.3g}, "
-                                f"pairs > crit {r['broken']} |")
+                    rows.append(bar_row(n, R(n), r))
             ax[k].plot([0, 1], [0, 1], "k--", lw=1, label="quasi-static")
             ax[k].set_title(title)
             ax[k].set_xlabel("t / tr")
