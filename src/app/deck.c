@@ -1166,6 +1166,7 @@ static fsi_err read_coupling(struct fsi_case *c, fsi_params *p, int fluid,
         *ws = c->coupling_walls;
     }
     const struct fsi_body *fb = &c->bodies[fluid];
+    memcpy(cp.gravity, fb->wp.gravity, sizeof cp.gravity);
     FSI_CALL(fsi_coupling_create(&cp, *ws, fb->rho0, fb->wp.c0, &c->coupling));
     FSI_CALL(fsi_coupling_add_fluid(c->coupling, fb->ps, fb->dp));
     c->fluid_body = fluid;

@@ -413,6 +413,7 @@ static int probe_columns(const struct fsi_case *c, const struct fsi_probe *pr, c
         snprintf(cols[n++], 16, "min_gap");
         snprintf(cols[n++], 16, "min_gap_inner");
         snprintf(cols[n++], 16, "substeps");
+        snprintf(cols[n++], 16, "balance");
         break;
     case FSI_PROBE_REACTION:
         for (int d = 0; d < dim; d++) {
@@ -455,6 +456,7 @@ static int probe_values(const struct run *r, const struct fsi_probe *pr, fsi_rea
         val[n++] = isfinite(cs->window_gap) ? cs->window_gap : -1;
         val[n++] = isfinite(cs->window_gap_interior) ? cs->window_gap_interior : -1;
         val[n++] = r->substeps;
+        val[n++] = cs->window_balance; /* the largest since the previous row */
         return n;
     }
     if (pr->kind == FSI_PROBE_CONTACT) {

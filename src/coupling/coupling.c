@@ -331,6 +331,73 @@ static void set_gaps(struct fsi_coupling_stats *st, fsi_real d2min, fsi_real d2i
     st->window_gap_interior = fmin(st->window_gap_interior, st->min_gap_interior);
 }
 
+/* The force balance of the last gather (fsi_coupling_stats.balance): the force the solids are
+ * handed plus the force of the solids on the fluid, against the sum of the magnitudes in them;
+ * summed over the ranks when decomposed. */
+static fsi_err check_balance(fsi_coupling *cp)
+{
+    struct fsi_coupling_stats *st = &cp->stats;
+    const struct fsi_particles *fl = cp->fluid;
+    if (!fl) {
+        return FSI_OK;
+    }
+    const int dim = fl->dim;
+    fsi_real sum[4] = {0, 0, 0, 0}; /* the residual's components, then S */
+    const fsi_real *mf = fsi_particles_real(fl, fl->f_m);
+    const bool pinball = cp->ct != NULL;
+    const int fa = fsi_particles_find(fl, pinball ? FSI_COUPLING_F_FORCE : FSI_WCSPH_F_ACC);
+    FSI_CHECK(fa >= 0, FSI_ERR_INTERNAL, "the fluid has no \"%s\" field",
+              pinball ? FSI_COUPLING_F_FORCE : FSI_WCSPH_F_ACC);
+    const fsi_real *af = fsi_particles_real(fl, fa);
+    for (fsi_idx i = 0; i < fl->n_owned; i++) { /* the solids' (and the tank's) force on it */
+        fsi_real f2 = 0;
+        for (int d = 0; d < dim; d++) {
+            const fsi_real a = af[(size_t)i * dim + d];
+            const fsi_real f = pinball ? a : mf[i] * (a - cp->prm.gravity[d]);
+            sum[d] += f;
+            f2 += f * f;
+        }
+        sum[3] += sqrt(f2);
+    }
+    if (!pinball) { /* the tank's share out of it, every wall's magnitude into S */
+        const struct fsi_particles *w = cp->walls;
+        const fsi_real *fw = fsi_particles_real(w, fsi_particles_find(w, FSI_WCSPH_F_WALL_FORCE));
+        const int32_t *fs = fsi_particles_int(w, cp->f_solid);
+        for (fsi_idx j = 0; j < w->n_owned; j++) {
+            fsi_real f2 = 0;
+            for (int d = 0; d < dim; d++) {
+                const fsi_real f = fw[(size_t)j * dim + d];
+                sum[d] += fs[j] > 0 ? 0 : f;
+                f2 += f * f;
+            }
+            sum[3] += sqrt(f2);
+        }
+    }
+    for (int k = 0; k < cp->n_solids; k++) { /* what the solids carry */
+        const struct solid *s = &cp->solids[k];
+        const fsi_real *f = pinball ? fsi_particles_real(
+                                          s->ps, fsi_particles_find(s->ps, FSI_COUPLING_F_FORCE))
+                                    : s->force;
+        for (fsi_idx i = 0; i < s->n; i++) {
+            fsi_real f2 = 0;
+            for (int d = 0; d < dim; d++) {
+                sum[d] += f[(size_t)i * dim + d];
+                f2 += f[(size_t)i * dim + d] * f[(size_t)i * dim + d];
+            }
+            sum[3] += pinball ? sqrt(f2) : 0; /* (wall: the mirrors' are in S already) */
+        }
+    }
+    if (cp->decomposed) {
+        FSI_CHECK(MPI_Allreduce(MPI_IN_PLACE, sum, 4, MPI_DOUBLE, MPI_SUM, cp->comm) ==
+                      MPI_SUCCESS,
+                  FSI_ERR_MPI, "MPI_Allreduce failed");
+    }
+    const fsi_real r = sqrt(sum[0] * sum[0] + sum[1] * sum[1] + sum[2] * sum[2]);
+    st->balance = sum[3] > 0 ? r / sum[3] : 0;
+    st->window_balance = fmax(st->window_balance, st->balance);
+    return FSI_OK;
+}
+
 /* Pinball: the statistics of the last constraint (its impulses are already in the solids'
  * velocities; the layer's force field holds them as forces over the step) and the gaps by a
  * search of the fluid around each solid. */
@@ -379,7 +446,7 @@ static fsi_err gather_pinball(fsi_coupling *cp, const fsi_real *xf)
         FSI_CALL(coupling_reduce_stats(cp, &d2min, &d2int, &dpmin));
     }
     set_gaps(st, d2min, d2int, dpmin);
-    return FSI_OK;
+    return check_balance(cp);
 }
 
 fsi_err fsi_coupling_gather(fsi_coupling *cp, const fsi_real *xf, const struct fsi_nlist *fw)
@@ -449,11 +516,10 @@ fsi_err fsi_coupling_gather(fsi_coupling *cp, const fsi_real *xf, const struct f
     if (cp->decomposed) {
         FSI_CALL(coupling_reduce_stats(cp, &d2min, &d2int, &dpmin));
     }
-    if (!fw || !xf) {
-        return FSI_OK;
+    if (fw && xf) {
+        set_gaps(st, d2min, d2int, dpmin);
     }
-    set_gaps(st, d2min, d2int, dpmin);
-    return FSI_OK;
+    return check_balance(cp);
 }
 
 const fsi_real *fsi_coupling_force(const fsi_coupling *cp, int id)
@@ -464,6 +530,7 @@ const fsi_real *fsi_coupling_force(const fsi_coupling *cp, int id)
 void fsi_coupling_reset_window(fsi_coupling *cp)
 {
     cp->stats.window_gap = cp->stats.window_gap_interior = INFINITY;
+    cp->stats.window_balance = 0;
 }
 
 void fsi_coupling_add_force(const fsi_coupling *cp, int id, fsi_real *fext)
@@ -550,6 +617,9 @@ fsi_err fsi_coupling_state(fsi_coupling *cp, const char *prefix, struct fsi_stat
     FSI_CALL(fsi_state_mark(s, FSI_L_SAME));
     FSI_CALL(fsi_state_add(s, prefix, "window_gap_interior", FSI_S_REAL,
                            &cp->stats.window_gap_interior, 1));
+    FSI_CALL(fsi_state_mark(s, FSI_L_SAME));
+    /* (the balance too: reduced when decomposed) */
+    FSI_CALL(fsi_state_add(s, prefix, "window_balance", FSI_S_REAL, &cp->stats.window_balance, 1));
     FSI_CALL(fsi_state_mark(s, FSI_L_SAME));
     return FSI_OK;
 }

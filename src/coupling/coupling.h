@@ -57,6 +57,8 @@ struct fsi_coupling_params {
                          * (default 1, 0 = off; see fsi_coupling_add_force) */
     bool wall_acceleration; /* the mirrors carry the solid's mean acceleration into the wall
                              * pressure (default false: see below) */
+    fsi_real gravity[3]; /* the fluid's body acceleration (its model's), for the force balance
+                          * (fsi_coupling_stats.balance); default 0 */
 };
 
 /* Statistics of the last fsi_coupling_gather call. */
@@ -70,6 +72,18 @@ struct fsi_coupling_stats {
     /* the smallest min_gap and min_gap_interior over every gather since the last
      * fsi_coupling_reset_window (so that a probe row covers every step since the previous row) */
     fsi_real window_gap, window_gap_interior;
+    /* action = reaction, measured at every gather: |F_sf + F_fs| / S, F_sf the force the solids
+     * are handed, F_fs the force of the solids on the fluid, S the sum of the magnitudes that
+     * make them up. Wall method: F_fs = sum over the fluid of m (a - g) plus the tank walls'
+     * share (sum of their "fluid_force"; the fluid's own pairs cancel), so the fluid model's
+     * pair reactions, the hand-over to the solids and, decomposed, its transfer between the
+     * ranks are all in it; S = sum of m |a - g| and of every wall's |fluid_force|. Pinball:
+     * F_fs = the multipliers' force on the fluid, S = the sum of |coupling_force| on both
+     * sides. Round-off (about 1e-15) when the exchange is exact; window_balance is the largest
+     * since fsi_coupling_reset_window. The substeps' impedance term (fsi_coupling_add_force)
+     * is not in F_sf: it is a damping about the fluid step's mean velocity whose impulses
+     * telescope (bounded by Z A times one step's change of displacement). */
+    fsi_real balance, window_balance;
 };
 
 typedef struct fsi_coupling fsi_coupling; /* opaque */

@@ -3,7 +3,9 @@
 coupling probe, that no fluid particle came within --min-gap solid spacings of an interior solid
 particle (one not on the body's surface layer) over the whole run: none got inside the body
 beyond its surface layer (a particle between the first and second layers is within about
-0.7 dp of the second); and the fluid mass is constant to 1e-12.
+0.7 dp of the second); that the fluid's force on the solids and the solids' on the fluid summed
+to zero to round-off (1e-12 of their magnitudes) at every fluid step (column balance,
+coupling/coupling.h); and the fluid mass is constant to 1e-12.
 --case plate  hydrostatic water column on a clamped elastic plate: the mean mid-span deflection
               over the second half of the run against w = q L^4 / (384 D), q = g (rho_f H +
               rho_s t), D = E t^3 / (12 (1 - nu^2)) (plane strain), within --band; the mean fluid
@@ -53,6 +55,10 @@ cl.check("closest fluid particle to an interior solid particle over the run [sol
 g0 = cp["min_gap"][1:]
 print(f"info: closest fluid particle to any solid particle {g0[g0 >= 0].min():.3f} solid dp "
       f"(surface layer; Adami walls let free-surface particles sit inside the half spacing)")
+bal = cp["balance"][1:]
+cl.check("force balance, |F(fluid on solids) + F(solids on fluid)| / the sum of their magnitudes, "
+         "largest over every fluid step", float(bal.max()), bal.max() <= 1e-12,
+         "<= 1e-12 (round-off)")
 m = cl.probes(a.out, "mass")["mass"]
 cl.check("fluid mass drift", (m.max() - m.min()) / m[0], (m.max() - m.min()) / m[0] < 1e-12,
          "< 1e-12")
