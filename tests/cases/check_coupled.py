@@ -6,9 +6,10 @@ beyond its surface layer (a particle between the first and second layers is with
 0.7 dp of the second); that the fluid's force on the solids and the solids' on the fluid summed
 to zero to round-off (1e-12 of their magnitudes) at every fluid step (column balance,
 coupling/coupling.h); and the fluid mass is constant to 1e-12.
---case plate  hydrostatic water column on a clamped elastic plate: the mean mid-span deflection
-              over the second half of the run against w = q L^4 / (384 D), q = g (rho_f H +
-              rho_s t), D = E t^3 / (12 (1 - nu^2)) (plane strain), within --band; the mean fluid
+--case plate  hydrostatic water column on a clamped elastic plate: the static mid-span deflection
+              (the mean over the second half of the run per mean load, times the static load)
+              against w = q L^4 / (384 D), q = g (rho_f H + rho_s t), D = E t^3 / (12 (1 -
+              nu^2)) (plane strain), within --band; the mean fluid
               force on the plate within 2 % of the column's weight plus the rate of change of
               its momentum over the window (a momentum probe named momentum);
               with --dry the deflection is compared instead with the same TLSPH plate run alone
@@ -123,8 +124,17 @@ elif a.case == "plate":
               f"discretisation error at {round(t / dp)} particles through the thickness)")
         print(f"info: coupled / analytic {wm / w:.4f} (reported; the band is met by the dry ratio)")
     else:
-        cl.check("mean mid-span deflection / (q L^4 / 384 D) (second half)", wm / w,
-                 abs(wm / w - 1) <= a.band, f"1 within {a.band:g}")
+        # the static deflection: the plate follows the load the column puts on it at the time
+        # (its own modes are far above the column's acoustic one), so the mean deflection per
+        # mean load over the window times the static load q L removes the column's oscillation
+        # from the estimate (the plain mean carries the window's mean excess of force)
+        ws_ = rho_s * g * t * L
+        fl_mean = -np.mean(cp["f_y"][late])
+        wst = wm * (rho_f * g * H * L + ws_) / (fl_mean + ws_)
+        cl.check("static mid-span deflection (mean deflection per mean load x q L, second half) "
+                 "/ (q L^4 / 384 D)", wst / w, abs(wst / w - 1) <= a.band, f"1 within {a.band:g}")
+        print(f"info: plain mean deflection over the second half / (q L^4 / 384 D) {wm / w:.4f}; "
+              f"mean fluid force / (rho_f g H L) {fl_mean / (rho_f * g * H * L):.4f}")
     print(f"info: mean deflection {wm:.5g} m, analytic {w:.5g} m; range over the second half "
           f"{-mid['u_y'][late].max():.4g} .. {-mid['u_y'][late].min():.4g} m")
     # the fluid's momentum balance over the window: the plate holds the weight plus the
