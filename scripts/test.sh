@@ -1,16 +1,32 @@
 #!/usr/bin/env bash
-# scripts/test.sh - set up (packages, build) and run the whole test suite: the Release build with
-# -Werror, then the same suite (without the `slow` label) under AddressSanitizer +
-# UndefinedBehaviorSanitizer, then the deck fuzzer (tests/fuzz).
-# Usage: scripts/test.sh [--no-asan] [extra ctest arguments]
+# scripts/test.sh - set up (packages, build) and run the test suite: the Release build with
+# -Werror, then tests under AddressSanitizer + UndefinedBehaviorSanitizer, then the deck fuzzer
+# (tests/fuzz). Two tiers:
+#   CI tier (the default, what .ci/run runs; about 15 minutes on the 2-core machine on a good day):
+#     Release: every test but the label `long` (long case runs that a shorter test of the same
+#     case stands for, tests/cases/CMakeLists.txt), the MPI comparisons on 2 ranks only
+#     (FSI_CHECK_RANKS=2); sanitizers: the unit tests and the short case tests labelled `asan`.
+#   --full: Release every test, MPI on 2 and 4 ranks; sanitizers every test but the label `slow`.
+# Usage: scripts/test.sh [--full] [--no-asan] [extra ctest arguments]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 asan=1
-if [ "${1:-}" = "--no-asan" ]; then asan=0; shift; fi
+full=0
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --no-asan) asan=0; shift ;;
+    --full) full=1; shift ;;
+    *) break ;;
+  esac
+done
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
 
 scripts/setup.sh
-(cd build && ctest --output-on-failure -j2 "$@")
+if [ $full = 1 ]; then
+  (cd build && ctest --output-on-failure -j2 "$@")
+else
+  (cd build && FSI_CHECK_RANKS=2 ctest --output-on-failure -j2 -LE long "$@")
+fi
 
 if [ $asan = 1 ]; then
   FSI_BUILD_DIR=build-asan scripts/setup.sh -DCMAKE_BUILD_TYPE=Debug -DFSI_SANITIZE=ON -DFSI_WERROR=ON
@@ -19,13 +35,18 @@ if [ $asan = 1 ]; then
   export OMPI_MCA_mca_base_component_disable_dlclose=1
   export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0"
   export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-  # every test but the `slow` label (cantilever_3d: three resolutions of a 3D beam, ~100 s in
-  # Release, > 10 min under the sanitizers); the Release pass above runs it
-  (cd build-asan && ctest --output-on-failure -j2 -LE slow "$@")
+  # --full: every test but the `slow` label (several minutes each under the sanitizers; the
+  # Release pass above runs them); the CI tier: the unit tests and the `asan` case tests
+  if [ $full = 1 ]; then
+    (cd build-asan && ctest --output-on-failure -j2 -LE slow "$@")
+  else
+    (cd build-asan && FSI_CHECK_RANKS=2 ctest --output-on-failure -j2 -L "unit|asan" -LE "slow|long" "$@")
+  fi
 
   # the deck reader under libFuzzer (clang, ASan + UBSan): a fixed-seed bounded run from the
   # decks of cases/ and tests/bad_decks/; any crash, leak, UB or unlocated refusal fails
-  CC=clang FSI_BUILD_DIR=build-fuzz scripts/setup.sh -DCMAKE_BUILD_TYPE=Debug -DFSI_FUZZ=ON
+  CC=clang FSI_BUILD_DIR=build-fuzz FSI_BUILD_TARGET=fuzz_deck scripts/setup.sh \
+    -DCMAKE_BUILD_TYPE=Debug -DFSI_FUZZ=ON
   (cd build-fuzz && ctest --output-on-failure -L fuzz)
 fi
 echo "test.sh: all tests passed"

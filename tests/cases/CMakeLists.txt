@@ -26,3 +26,22 @@ file(GLOB FSI_CASE_LISTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cmake)
 foreach(f ${FSI_CASE_LISTS})
   include(${f})
 endforeach()
+
+# Test tiers (scripts/test.sh). Label `long`: case tests whose run is long (55-200 s each in
+# Release on this 2-core machine); scripts/test.sh leaves them out of its CI tier (which must fit
+# 30 minutes on a slow day) and runs them with --full. A shorter test of the same case runs in the
+# CI tier for most: elastic_gate_2d for elastic_gate_2d_full, hydrostatic_plate_2d_pinball_short
+# for its full twin, elastic_gate_2d_mri_short for the MRIStep run, mpi_column_plate_3d for the 3D
+# column's run, seed_fig3_bar_traction_ul for plain UL's departure. Asserted in --full only: the
+# strip's 10x at the end (seed_fig3_bar_traction_ul_strip), the 3D cantilever's large deflection
+# (cantilever_3d), the pinball plate's compliance and the 3D column's invariants over its whole run.
+# Label `asan`: the short case tests, one or more per module, that the sanitizer pass runs with
+# the unit tests in the CI tier.
+set_property(TEST cantilever_3d seed_fig3_bar_traction_ul_strip column_plate_3d
+             elastic_gate_2d_full hydrostatic_plate_2d_pinball elastic_gate_2d_mri
+             APPEND PROPERTY LABELS long)
+set_property(TEST contact_bar_wall contact_bar_wall_pcg contact_two_bars free_body
+             free_body_gravity perturbed_bar_tension hydrostatic_tank_2d dam_break_2d
+             elastic_gate_2d_mri_short hydrostatic_plate_2d_short hydrostatic_plate_2d_pinball_short
+             seed_fig5_perturbed_tlsph_compression seed_fig10_plate_large_ul
+             seed_fig11_perturbed_ul_tension APPEND PROPERTY LABELS asan)

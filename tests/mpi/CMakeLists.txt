@@ -176,3 +176,6 @@ fsi_add_mpi_test(mpi_seed_plate_large_ul DECK cases/seed_study/plate_ul.yml
 fsi_add_mpi_refusal(mpi_refuse_ul_stress_points DECK cases/seed_study/plate_ul.yml
   SET bodies.0.stabilisation.type=stress_points
   MATCH "stabilisation.type.: a ul_solid.s stress points run on one rank only")
+
+# Tiers (tests/cases/CMakeLists.txt): the refusals run under the sanitizers in the CI tier.
+set_property(TEST mpi_refuse_pinball_coupling mpi_refuse_ul_stress_points APPEND PROPERTY LABELS asan)

@@ -44,6 +44,12 @@ def main():
     ap.add_argument("--mpirun", default="mpirun")
     ap.add_argument("--set", action="append", default=[])
     a = ap.parse_args()
+    # FSI_CHECK_RANKS="2": the rank counts to compare with one rank, of those the test names
+    # (scripts/test.sh's CI tier compares 2 ranks only; the 4-rank runs oversubscribe 2 cores)
+    only = os.environ.get("FSI_CHECK_RANKS")
+    if only:
+        keep = [n for n in a.ranks if str(n) in only.split()]
+        a.ranks = keep or a.ranks[:1]
     env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
     shutil.rmtree(a.work, ignore_errors=True)
     os.makedirs(a.work)

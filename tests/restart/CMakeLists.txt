@@ -122,3 +122,8 @@ fsi_add_restart_test(restart_plate_ul_np2_kill DECK cases/seed_study/plate_ul.ym
 fsi_add_restart_test(restart_plate_ul_np2_to_np1 DECK cases/seed_study/plate_ul.yml MODE kill
   EVERY 100 NP 2 RESTART_NP 1 SET solver.end_time=0.02
   bodies.0.stabilisation.type=conservative_smoothing output.snapshot_interval=0 LABELS "mpi;slow")
+
+# Tiers (tests/cases/CMakeLists.txt): the rings' kill-restart is long (54 s), the notched strip's
+# kill-restarts stand for it in the CI tier; the SIGTERM gate runs under the sanitizers.
+set_property(TEST restart_rings_kill APPEND PROPERTY LABELS long)
+set_property(TEST restart_gate_term APPEND PROPERTY LABELS asan)
