@@ -2,7 +2,8 @@
 # scripts/test.sh - set up (packages, build) and run the test suite: the Release build with
 # -Werror, then tests under AddressSanitizer + UndefinedBehaviorSanitizer, then the deck fuzzer
 # (tests/fuzz). Two tiers:
-#   CI tier (the default, what .ci/run runs; about 15 minutes on the 2-core machine on a good day):
+#   CI tier (the default, what .ci/run runs; it must fit 30 minutes on this 2-core machine on a
+#   slow day - 2026-12-20 it ran the tests 2.3x slower than on 2026-12-12):
 #     Release: every test but the label `long` (long case runs that a shorter test of the same
 #     case stands for, tests/cases/CMakeLists.txt), the MPI comparisons on 2 ranks only
 #     (FSI_CHECK_RANKS=2); sanitizers: the unit tests and the short case tests labelled `asan`.

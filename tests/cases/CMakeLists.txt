@@ -33,15 +33,15 @@ endforeach()
 # CI tier for most: elastic_gate_2d for elastic_gate_2d_full, hydrostatic_plate_2d_pinball_short
 # for its full twin, elastic_gate_2d_mri_short for the MRIStep run, mpi_column_plate_3d for the 3D
 # column's run, seed_fig3_bar_traction_ul for plain UL's departure. Asserted in --full only: the
-# strip's 10x at the end (seed_fig3_bar_traction_ul_strip), the 3D cantilever's large deflection
+# strip's 10x at the end (seed_fig3_bar_traction_ul_strip), corrected-gradient UL within 2 % on the
+# 3D bar (seed_fig3_bar_traction_ul_corrected), the 3D cantilever's large deflection
 # (cantilever_3d), the pinball plate's compliance and the 3D column's invariants over its whole run.
 # Label `asan`: the short case tests, one or more per module, that the sanitizer pass runs with
 # the unit tests in the CI tier.
 set_property(TEST cantilever_3d seed_fig3_bar_traction_ul_strip column_plate_3d
              elastic_gate_2d_full hydrostatic_plate_2d_pinball elastic_gate_2d_mri
-             APPEND PROPERTY LABELS long)
-set_property(TEST contact_bar_wall contact_bar_wall_pcg contact_two_bars free_body
-             free_body_gravity perturbed_bar_tension hydrostatic_tank_2d dam_break_2d
-             elastic_gate_2d_mri_short hydrostatic_plate_2d_short hydrostatic_plate_2d_pinball_short
-             seed_fig5_perturbed_tlsph_compression seed_fig10_plate_large_ul
-             seed_fig11_perturbed_ul_tension APPEND PROPERTY LABELS asan)
+             seed_fig3_bar_traction_ul_corrected APPEND PROPERTY LABELS long)
+# (30-50 s each under the sanitizers here; --full runs every test but `slow` there)
+set_property(TEST contact_bar_wall free_body hydrostatic_tank_2d hydrostatic_plate_2d_short
+             hydrostatic_plate_2d_pinball_short seed_fig10_plate_large_ul
+             APPEND PROPERTY LABELS asan)

@@ -179,3 +179,12 @@ fsi_add_mpi_refusal(mpi_refuse_ul_stress_points DECK cases/seed_study/plate_ul.y
 
 # Tiers (tests/cases/CMakeLists.txt): the refusals run under the sanitizers in the CI tier.
 set_property(TEST mpi_refuse_pinball_coupling mpi_refuse_ul_stress_points APPEND PROPERTY LABELS asan)
+# Label `long` (scripts/test.sh --full only; each runs alone): MPI comparisons a cheaper one of the
+# same module stands for in the CI tier - the 3D dam break (mpi_hydrostatic_tank_3d), the fracture
+# with self-contact (mpi_notched_strip, restart_contact_fragments_np2_to_np1), the 3D coupled column
+# (mpi_hydrostatic_plate_2d, mpi_elastic_gate_2d), the UL bar (mpi_seed_plate_ul_cs), the 3D bar
+# under traction (mpi_oscillating_plate), the PCG solves (mpi_contact_two_bars_pcg,
+# mpi_contact_bar_wall_pcg).
+set_property(TEST mpi_spheric_test2 mpi_contact_fragments mpi_column_plate_3d
+             mpi_seed_bar_traction_ul mpi_bar_traction mpi_contact_redundant_pcg
+             mpi_contact_rings_pcg APPEND PROPERTY LABELS long)

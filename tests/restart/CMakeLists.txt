@@ -123,7 +123,12 @@ fsi_add_restart_test(restart_plate_ul_np2_to_np1 DECK cases/seed_study/plate_ul.
   EVERY 100 NP 2 RESTART_NP 1 SET solver.end_time=0.02
   bodies.0.stabilisation.type=conservative_smoothing output.snapshot_interval=0 LABELS "mpi;slow")
 
-# Tiers (tests/cases/CMakeLists.txt): the rings' kill-restart is long (54 s), the notched strip's
-# kill-restarts stand for it in the CI tier; the SIGTERM gate runs under the sanitizers.
-set_property(TEST restart_rings_kill APPEND PROPERTY LABELS long)
+# Tiers (tests/cases/CMakeLists.txt): label `long` (--full only) for the rings' kill-restart
+# (54 s; the notched strip's and the gate's kill-restarts stand for it in the CI tier), the
+# notched strip's one-rank kill, SIGTERM on 2 ranks and 1 -> 4 ranks (its 2-rank kill and
+# 2 -> 1 stand for them), the dam break's SIGTERM on 2 ranks (its 2-rank kill); the SIGTERM
+# gate runs under the sanitizers.
+set_property(TEST restart_rings_kill restart_notched_strip_kill restart_notched_strip_np2_term
+             restart_notched_strip_np1_to_np4 restart_dam_break_np2_term
+             APPEND PROPERTY LABELS long)
 set_property(TEST restart_gate_term APPEND PROPERTY LABELS asan)
