@@ -102,6 +102,7 @@ def plate(runs, labels, png):
     # the continuum (plane strain, face-clamped, cases/hydrostatic_plate/plate_fe.edp)
     ax[0].axhline(1.0300 * w * 1e6, color="tab:gray", ls=":", label="finite elements (1.030)")
     ax[0].set_ylabel("mid-span deflection [um]")
+    ax[0].set_ylim(0.7 * w * 1e6, 1.4 * w * 1e6)  # (the first ringing, from rest, goes beyond)
     ax[1].axhline(1, color="k", ls="--", label="column weight")
     ax[1].set_ylabel("fluid force on the plate / fluid weight")
     for a in ax:

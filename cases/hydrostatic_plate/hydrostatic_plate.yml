@@ -7,8 +7,9 @@
 # the free span is L. The plate is the tank's floor and enters
 # the fluid as moving wall particles (coupling method wall); the water starts from its
 # hydrostatic density, so the plate is loaded from t = 0 and oscillates about its static
-# deflection, which the mean of the mid-span displacement over the second half of the run
-# estimates. Static solution (clamped-clamped strip, cylindrical bending, self-weight included):
+# deflection, which the mean of the mid-span displacement over the second half of the run, per
+# mean fluid load and times the static load, estimates (tests/cases/check_coupled.py).
+# Static solution (clamped-clamped strip, cylindrical bending, self-weight included):
 #   w = q L^4 / (384 D),  q = g (rho_f H + rho_s t) = 20944.35 Pa,
 #   D = E t^3 / (12 (1 - nu^2)) = 795030.5 N m  ->  w = 6.8604e-5 m  (nu = 0.34).
 title: hydrostatic water column on an elastic plate
