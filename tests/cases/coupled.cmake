@@ -76,6 +76,13 @@ fsi_add_case_test(column_plate_3d DECK cases/column_plate_3d/column_plate_3d.yml
   CHECK check_coupled.py LABELS "coupled;slow"
   SET solver.end_time=0.35 output.snapshot_interval=0
   ARGS --case column3d)
+# Its first 0.16 s (the column falling, the surge reaching the plate at about 0.12 s) in the CI
+# tier, where the full run is label long: the invariants only (no fluid inside the plate, action =
+# reaction at every fluid step, the fluid's mass).
+fsi_add_case_test(column_plate_3d_short DECK cases/column_plate_3d/column_plate_3d.yml
+  CHECK check_coupled.py LABELS "coupled;slow"
+  SET solver.end_time=0.16 output.snapshot_interval=0
+  ARGS --case invariants)
 # The second multirate path, ARKODE MRIStep (fluid slow, gate fast; docs/coupling.md), on the
 # reduced gate: the same bands as elastic_gate_2d (slow: 3x the own substepping's cost), and a
 # short run of it in every pass (sanitizers included) for the invariants only.
