@@ -7,7 +7,7 @@
 #     Release: every test but the label `long` (long case runs that a shorter test of the same
 #     case stands for, tests/cases/CMakeLists.txt), the MPI comparisons on 2 ranks only
 #     (FSI_CHECK_RANKS=2); sanitizers: the unit tests and the short case tests labelled `asan`;
-#     the fuzzer: 10,000 inputs.
+#     the fuzzer: 5,000 inputs (136 s for 10,000 on 2026-12-20).
 #   --full: Release every test, MPI on 2 and 4 ranks; sanitizers every test but the label `slow`;
 #     the fuzzer: 20,000 inputs.
 # Usage: scripts/test.sh [--full] [--no-asan] [extra ctest arguments]
@@ -48,8 +48,8 @@ if [ $asan = 1 ]; then
 
   # the deck reader under libFuzzer (clang, ASan + UBSan): a fixed-seed bounded run from the
   # decks of cases/ and tests/bad_decks/; any crash, leak, UB or unlocated refusal fails
-  # (the CI tier: 10,000 inputs of the fixed seed, --full 20,000)
-  runs=10000
+  # (the CI tier: 5,000 inputs of the fixed seed, every seed deck among them; --full 20,000)
+  runs=5000
   [ $full = 1 ] && runs=20000
   CC=clang FSI_BUILD_DIR=build-fuzz FSI_BUILD_TARGET=fuzz_deck scripts/setup.sh \
     -DCMAKE_BUILD_TYPE=Debug -DFSI_FUZZ=ON -DFSI_FUZZ_RUNS=$runs
