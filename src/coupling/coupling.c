@@ -331,6 +331,18 @@ static void set_gaps(struct fsi_coupling_stats *st, fsi_real d2min, fsi_real d2i
     st->window_gap_interior = fmin(st->window_gap_interior, st->min_gap_interior);
 }
 
+/* One force @p f into the balance's sums: its components into sum[0..dim) (if @p resid), its
+ * magnitude into sum[3] (if @p mag). */
+static void add_force(const fsi_real *f, int dim, bool resid, bool mag, fsi_real sum[4])
+{
+    fsi_real f2 = 0;
+    for (int d = 0; d < dim; d++) {
+        sum[d] += resid ? f[d] : 0;
+        f2 += f[d] * f[d];
+    }
+    sum[3] += mag ? sqrt(f2) : 0;
+}
+
 /* The force balance of the last gather (fsi_coupling_stats.balance): the force the solids are
  * handed plus the force of the solids on the fluid, against the sum of the magnitudes in them;
  * summed over the ranks when decomposed. */
@@ -350,27 +362,19 @@ static fsi_err check_balance(fsi_coupling *cp)
               pinball ? FSI_COUPLING_F_FORCE : FSI_WCSPH_F_ACC);
     const fsi_real *af = fsi_particles_real(fl, fa);
     for (fsi_idx i = 0; i < fl->n_owned; i++) { /* the solids' (and the tank's) force on it */
-        fsi_real f2 = 0;
+        fsi_real f[3];
         for (int d = 0; d < dim; d++) {
             const fsi_real a = af[(size_t)i * dim + d];
-            const fsi_real f = pinball ? a : mf[i] * (a - cp->prm.gravity[d]);
-            sum[d] += f;
-            f2 += f * f;
+            f[d] = pinball ? a : mf[i] * (a - cp->prm.gravity[d]);
         }
-        sum[3] += sqrt(f2);
+        add_force(f, dim, true, true, sum);
     }
     if (!pinball) { /* the tank's share out of it, every wall's magnitude into S */
         const struct fsi_particles *w = cp->walls;
         const fsi_real *fw = fsi_particles_real(w, fsi_particles_find(w, FSI_WCSPH_F_WALL_FORCE));
         const int32_t *fs = fsi_particles_int(w, cp->f_solid);
         for (fsi_idx j = 0; j < w->n_owned; j++) {
-            fsi_real f2 = 0;
-            for (int d = 0; d < dim; d++) {
-                const fsi_real f = fw[(size_t)j * dim + d];
-                sum[d] += fs[j] > 0 ? 0 : f;
-                f2 += f * f;
-            }
-            sum[3] += sqrt(f2);
+            add_force(fw + (size_t)j * dim, dim, fs[j] == 0, true, sum);
         }
     }
     for (int k = 0; k < cp->n_solids; k++) { /* what the solids carry */
@@ -378,13 +382,8 @@ static fsi_err check_balance(fsi_coupling *cp)
         const fsi_real *f = pinball ? fsi_particles_real(
                                           s->ps, fsi_particles_find(s->ps, FSI_COUPLING_F_FORCE))
                                     : s->force;
-        for (fsi_idx i = 0; i < s->n; i++) {
-            fsi_real f2 = 0;
-            for (int d = 0; d < dim; d++) {
-                sum[d] += f[(size_t)i * dim + d];
-                f2 += f[(size_t)i * dim + d] * f[(size_t)i * dim + d];
-            }
-            sum[3] += pinball ? sqrt(f2) : 0; /* (wall: the mirrors' are in S already) */
+        for (fsi_idx i = 0; i < s->n; i++) { /* (wall: the mirrors' are in S already) */
+            add_force(f + (size_t)i * dim, dim, true, pinball, sum);
         }
     }
     if (cp->decomposed) {
