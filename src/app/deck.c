@@ -804,6 +804,7 @@ static fsi_err read_body(struct fsi_case *c, fsi_params *p, const fsi_pnode *nod
         up->av_alpha = tp->av_alpha;
         up->av_beta = tp->av_beta;
         up->crit_stretch = tp->crit_stretch;
+        up->skin = FSI_ULSPH_SKIN;
         memcpy(up->S0, tp->S0, sizeof up->S0);
         FSI_CALL(fsi_params_require(p, fsi_pnode_child(node, "stabilisation"), "type",
                                     c->nranks == 1 || up->stab != FSI_UL_STRESS_POINTS,

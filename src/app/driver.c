@@ -1073,6 +1073,7 @@ static fsi_err read_checkpoint(struct run *r, const char *path, int64_t **probe_
         FSI_CALL_GOTO(fsi_contact_restored(c->contact), e, out);
     }
     for (int k = 0; k < c->n_bodies; k++) {
+        fsi_ulsph_invalidate_lists(c->bodies[k].ul); /* NULL-safe; its rows are in gid order */
         if (c->bodies[k].wc) {
             FSI_CALL_GOTO(fsi_wcsph_restore_lists(c->bodies[k].wc, fsi_checkpoint_redistributed(ck)),
                           e, out);

@@ -24,6 +24,7 @@ static fsi_err check_params(const struct fsi_ulsph_params *p)
     FSI_CHECK(p->kernel == FSI_KERNEL_CUBIC || p->kernel == FSI_KERNEL_WENDLAND_C2, FSI_ERR_ARG,
               "unknown kernel %d", p->kernel);
     FSI_CHECK(p->dp > 0 && isfinite(p->dp), FSI_ERR_ARG, "spacing %g must be > 0", p->dp);
+    FSI_CHECK(p->skin >= 0 && p->skin <= 10, FSI_ERR_ARG, "skin %g must lie in [0, 10]", p->skin);
     FSI_CHECK(p->h >= 0.5 * p->dp && isfinite(p->h), FSI_ERR_ARG,
               "smoothing length %g must be >= dp/2", p->h);
     FSI_CHECK(p->mat.c0 > 0 && p->mat.mu > 0, FSI_ERR_ARG, "material not initialised");
@@ -67,14 +68,19 @@ static struct ulsph_view view_of(fsi_ulsph *u)
         .R = u->R,
         .dv = u->dv,
         .L = u->L,
+        .V = u->V,
         .drho = u->drho,
         .nl = &u->nl,
+        .order = u->order,
         .ker = fsi_kernel_make(u->prm.kernel, ps->dim, u->prm.h),
         .prm = &u->prm,
         .p0 = u->p0,
         .q = u->sp.n > 0 ? u->sp.q : NULL,
     };
     w.w_dp = fsi_kernel_w(&w.ker, u->prm.dp);
+    w.rc2 = FSI_KERNEL_SUPPORT * u->prm.h * FSI_KERNEL_SUPPORT * u->prm.h;
+    w.inv_h = 1 / u->prm.h;
+    w.gnorm = w.ker.norm / (u->prm.h * u->prm.h);
     return w;
 }
 
@@ -88,6 +94,9 @@ static fsi_err grow_scratch(fsi_ulsph *u, fsi_idx nt)
     fsi_real *g = fsi_realloc("ulsph scratch", u->G, c * dd, sizeof(fsi_real));
     FSI_CHECK(g, FSI_ERR_MEM, "cannot allocate the UL scratch");
     u->G = g;
+    fsi_real *vv = fsi_realloc("ulsph scratch", u->V, c, sizeof(fsi_real));
+    FSI_CHECK(vv, FSI_ERR_MEM, "cannot allocate the UL scratch");
+    u->V = vv;
     if (u->R) {
         fsi_real *r = fsi_realloc("ulsph scratch", u->R, c * dd, sizeof(fsi_real));
         FSI_CHECK(r, FSI_ERR_MEM, "cannot allocate the UL scratch");
@@ -97,20 +106,105 @@ static fsi_err grow_scratch(fsi_ulsph *u, fsi_idx nt)
     return FSI_OK;
 }
 
-static fsi_err search(fsi_ulsph *u)
+/* Every row of the lists in the neighbours' gid order: the sums then run in one order whatever
+ * the build (positions, cell grid, ghost numbering), so lists kept between builds, a restart
+ * and the rank count leave the result unchanged (the entries beyond 2h are skipped). */
+void ulsph_sort_rows(struct fsi_nlist *nl, const fsi_gid *gid, fsi_idx n)
+{
+    for (fsi_idx i = 0; i < n; i++) {
+        fsi_idx *row = nl->nbr + nl->offset[i];
+        const fsi_idx len = nl->offset[i + 1] - nl->offset[i];
+        for (fsi_idx a = 1; a < len; a++) { /* insertion: rows are short, builds rare */
+            const fsi_idx j = row[a];
+            const fsi_gid g = gid[j];
+            fsi_idx b = a;
+            for (; b > 0 && gid[row[b - 1]] > g; b--) {
+                row[b] = row[b - 1];
+            }
+            row[b] = j;
+        }
+    }
+}
+
+/* Verlet lists: the pairs within rl = 2h + s (s = skin h) at the build positions. While every
+ * owned particle stays within s/2 of its build position (decomposed: on every rank), a pair
+ * closer than 2h now was closer than 2h + s then, so the lists still hold every interacting
+ * pair. Between builds the ghosts keep their slots and get their owners' x and v; at a build
+ * they are chosen afresh (within rl of the other ranks' particles) with all their fields. */
+static fsi_err search(fsi_ulsph *u, bool force)
 {
     struct fsi_particles *ps = u->ps;
-    const fsi_real rc = FSI_KERNEL_SUPPORT * u->prm.h;
-    if (u->decomposed) { /* the other ranks' particles within the support of this one's */
-        FSI_CALL(fsi_decomp_ghosts_boxes(u->comm, ps, rc, &u->halo));
+    const int dim = ps->dim;
+    const fsi_idx n = ps->n_owned;
+    const fsi_real rc = FSI_KERNEL_SUPPORT * u->prm.h, s = u->prm.skin * u->prm.h;
+    const fsi_real rl = rc + s;
+    int build = force || !u->built;
+    if (!build) {
+        const fsi_real *x = fsi_particles_real(ps, ps->f_x);
+        fsi_real d2 = 0;
+        for (fsi_idx i = 0; i < n; i++) {
+            fsi_real r2 = 0;
+            for (int d = 0; d < dim; d++) {
+                const fsi_real dx = x[(size_t)i * dim + d] - u->xb[(size_t)i * dim + d];
+                r2 += dx * dx;
+            }
+            d2 = r2 > d2 || !(r2 == r2) ? r2 : d2;
+        }
+        /* rebuild when 2 max|dx| > s; the factor keeps round-off on the safe side */
+        build = 4.0 * d2 > s * s * (1.0 - 1e-9) || !(d2 == d2);
+    }
+    if (u->decomposed) { /* the ranks rebuild together (the ghosts change with the lists) */
+        FSI_CHECK(MPI_Allreduce(MPI_IN_PLACE, &build, 1, MPI_INT, MPI_MAX, u->comm) ==
+                      MPI_SUCCESS,
+                  FSI_ERR_MPI, "MPI_Allreduce failed");
+    }
+    if (!build) {
+        if (u->decomposed) {
+            FSI_CALL(fsi_halo_forward(u->halo, fsi_particles_real(ps, ps->f_x), dim,
+                                      sizeof(fsi_real)));
+            FSI_CALL(fsi_halo_forward(u->halo, fsi_particles_real(ps, ps->f_v), dim,
+                                      sizeof(fsi_real)));
+        }
+        return FSI_OK;
+    }
+    if (u->decomposed) { /* the other ranks' particles within rl of this one's */
+        FSI_CALL(fsi_decomp_ghosts_boxes(u->comm, ps, rl, &u->halo));
         FSI_CALL(grow_scratch(u, ps->n_owned + ps->n_ghost));
     }
     const fsi_real *x = fsi_particles_real(ps, ps->f_x);
-    FSI_CALL(fsi_cellgrid_build(&u->grid, ps->dim, x, ps->n_owned + ps->n_ghost, rc));
-    FSI_CALL(fsi_nlist_build(&u->nl, &u->grid, x, ps->n_owned, x, rc, true));
-    u->stats.mean_neighbours =
-        ps->n_owned > 0 ? (fsi_real)u->nl.offset[ps->n_owned] / ps->n_owned : 0;
+    FSI_CALL(fsi_cellgrid_build(&u->grid, dim, x, ps->n_owned + ps->n_ghost, rl));
+    FSI_CALL(fsi_nlist_build(&u->nl, &u->grid, x, n, x, rl, true));
+    ulsph_sort_rows(&u->nl, fsi_particles_gid(ps, ps->f_gid), n);
+    fsi_idx no = 0; /* the owned particles as the grid sorted them */
+    for (fsi_idx c = 0; c < ps->n_owned + ps->n_ghost; c++) {
+        if (u->grid.idx[c] < n) {
+            u->order[no++] = u->grid.idx[c];
+        }
+    }
+    memcpy(u->xb, x, (size_t)n * dim * sizeof(fsi_real));
+    int64_t nn = 0; /* neighbours within 2h, not list entries */
+    for (fsi_idx i = 0; i < n; i++) {
+        for (fsi_idx k = u->nl.offset[i]; k < u->nl.offset[i + 1]; k++) {
+            const fsi_idx j = u->nl.nbr[k];
+            fsi_real r2 = 0;
+            for (int d = 0; d < dim; d++) {
+                const fsi_real dx = x[(size_t)i * dim + d] - x[(size_t)j * dim + d];
+                r2 += dx * dx;
+            }
+            nn += r2 < rc * rc;
+        }
+    }
+    u->stats.mean_neighbours = n > 0 ? (fsi_real)nn / n : 0;
+    u->built = true;
+    u->stats.n_builds++;
     return FSI_OK;
+}
+
+void fsi_ulsph_invalidate_lists(fsi_ulsph *u)
+{
+    if (u) {
+        u->built = false;
+    }
 }
 
 /* The watched pairs: every neighbour pair of the last search once (one rank: i < j; decomposed:
@@ -122,7 +216,8 @@ static fsi_err take_pairs(fsi_ulsph *u)
     const bool by_gid = u->decomposed;
     const fsi_real *x = fsi_particles_real(ps, ps->f_x);
     const fsi_gid *gid = fsi_particles_gid(ps, ps->f_gid);
-    int64_t np = 0;
+    const fsi_real rc = FSI_KERNEL_SUPPORT * u->prm.h;
+    int64_t np = 0; /* an upper bound: the list entries (within 2h + skin) */
     for (fsi_idx i = 0; i < ps->n_owned; i++) {
         for (fsi_idx k = u->nl.offset[i]; k < u->nl.offset[i + 1]; k++) {
             const fsi_idx j = u->nl.nbr[k];
@@ -148,6 +243,9 @@ static fsi_err take_pairs(fsi_ulsph *u)
             for (int d = 0; d < dim; d++) {
                 const fsi_real dx = x[(size_t)j * dim + d] - x[(size_t)i * dim + d];
                 r2 += dx * dx;
+            }
+            if (!(r2 < rc * rc)) {
+                continue;
             }
             u->pair[2 * u->n_pairs] = i;
             u->pair[2 * u->n_pairs + 1] = by_gid ? -1 : j;
@@ -185,14 +283,17 @@ fsi_err fsi_ulsph_create(const struct fsi_ulsph_params *prm, struct fsi_particle
     FSI_CALL_GOTO(reg(ps, FSI_TLSPH_F_VM, 1, "Pa", FSI_F_OUTPUT, &u->f_vm), e, fail);
     u->B = fsi_malloc("ulsph scratch", (size_t)n * dd + 1, sizeof(fsi_real));
     u->G = fsi_malloc("ulsph scratch", (size_t)n * dd + 1, sizeof(fsi_real));
+    u->V = fsi_malloc("ulsph scratch", (size_t)n + 1, sizeof(fsi_real));
     u->dv = fsi_malloc("ulsph scratch", (size_t)n * dim + 1, sizeof(fsi_real));
+    u->xb = fsi_malloc("ulsph lists", (size_t)n * dim + 1, sizeof(fsi_real));
+    u->order = fsi_malloc("ulsph lists", (size_t)n + 1, sizeof(fsi_idx));
     u->L = fsi_malloc("ulsph scratch", (size_t)n * dd + 1, sizeof(fsi_real));
     u->drho = fsi_malloc("ulsph scratch", (size_t)n + 1, sizeof(fsi_real));
     if (prm->stab == FSI_UL_ARTIFICIAL_STRESS) {
         u->R = fsi_malloc("ulsph scratch", (size_t)n * dd + 1, sizeof(fsi_real));
         FSI_CHECK_GOTO(u->R, e, FSI_ERR_MEM, fail, "cannot allocate the artificial stress");
     }
-    FSI_CHECK_GOTO(u->B && u->G && u->dv && u->L && u->drho, e, FSI_ERR_MEM, fail, "cannot allocate scratch");
+    FSI_CHECK_GOTO(u->B && u->G && u->V && u->dv && u->xb && u->order && u->L && u->drho, e, FSI_ERR_MEM, fail, "cannot allocate scratch");
     u->cap_scr = n;
     for (fsi_idx i = 0; i < n; i++) {
         fsi_mat_identity(dim, u->B + (size_t)i * dd);
@@ -210,7 +311,7 @@ fsi_err fsi_ulsph_create(const struct fsi_ulsph_params *prm, struct fsi_particle
         }
     }
     /* watched pairs: the initial neighbours, i < j */
-    FSI_CALL_GOTO(search(u), e, fail);
+    FSI_CALL_GOTO(search(u, true), e, fail);
     if (prm->stab == FSI_UL_STRESS_POINTS) {
         FSI_CALL_GOTO(ulsph_sp_create(u), e, fail);
     }
@@ -234,8 +335,11 @@ void fsi_ulsph_destroy(fsi_ulsph **up)
     ulsph_sp_destroy(&u->sp);
     fsi_free(u->B);
     fsi_free(u->G);
+    fsi_free(u->V);
     fsi_free(u->R);
     fsi_free(u->dv);
+    fsi_free(u->xb);
+    fsi_free(u->order);
     fsi_free(u->L);
     fsi_free(u->drho);
     fsi_free(u->pair);
@@ -314,7 +418,7 @@ fsi_err fsi_ulsph_decompose(fsi_ulsph *u, MPI_Comm comm)
     u->comm = comm;
     /* the watched pairs again, across ranks: every initial neighbour pair once over all ranks,
      * kept by the owner of the lower gid, its partner by gid */
-    FSI_CALL(search(u));
+    FSI_CALL(search(u, true));
     return take_pairs(u);
 }
 
@@ -322,13 +426,17 @@ fsi_err fsi_ulsph_compute_stress(fsi_ulsph *u, fsi_real dt)
 {
     FSI_CHECK(u && dt >= 0, FSI_ERR_ARG, "bad arguments");
     const int dim = u->ps->dim;
-    FSI_CALL(search(u));
+    FSI_CALL(search(u, false));
     struct ulsph_view w = view_of(u);
     if (u->prm.stab == FSI_UL_CONSERVATIVE_SMOOTHING && dt > 0) {
         dim == 2 ? ulsph_smooth_2d(&w) : ulsph_smooth_3d(&w);
         if (u->decomposed) { /* the ghosts' smoothed velocities, for L */
             FSI_CALL(fsi_halo_forward(u->halo, w.v, dim, sizeof(fsi_real)));
         }
+    }
+    const fsi_idx nt = u->ps->n_owned + u->ps->n_ghost;
+    for (fsi_idx i = 0; i < nt; i++) { /* the neighbours' volumes, once per particle */
+        w.V[i] = w.m[i] / w.rho[i];
     }
     if (fsi_ulsph_corrected(&u->prm)) {
         dim == 2 ? ulsph_correction_2d(&w) : ulsph_correction_3d(&w);
@@ -460,7 +568,7 @@ void fsi_ulsph_set_track_stretch(fsi_ulsph *u, bool on)
 size_t fsi_ulsph_bytes(const fsi_ulsph *u)
 {
     const size_t n = u->ps->n_owned, dim = u->ps->dim, dd = dim * dim;
-    return sizeof(fsi_real) * n * (3 * dd + dim + 1 + (u->R ? dd : 0)) +
+    return sizeof(fsi_real) * n * (3 * dd + 2 * dim + 2 + (u->R ? dd : 0)) + sizeof(fsi_idx) * n +
            (size_t)u->n_pairs * (2 * sizeof(fsi_idx) + sizeof(fsi_real)) +
            sizeof(fsi_idx) * ((size_t)u->nl.cap_n + 1 + u->nl.cap_nbr) +
            sizeof(fsi_idx) * ((size_t)u->grid.cap_cells + 1 + u->grid.cap_pts);

@@ -66,7 +66,13 @@ struct fsi_ulsph_params {
     fsi_real crit_stretch;   /* bonds beyond this stretch count as numerically fractured */
     bool track_stretch;      /* measure the largest bond stretch every step */
     fsi_real S0[9];          /* initial Cauchy stress, 3x3 [Pa] */
+    fsi_real skin;           /* Verlet skin in units of h, >= 0: the lists hold the pairs within
+                              * (2 + skin) h and are rebuilt once a particle has moved more than
+                              * skin h / 2 since their build (0: at every step) */
 };
+
+/** The decks' Verlet skin [h] (bench/RESULTS.md, "UL neighbour lists"). */
+#define FSI_ULSPH_SKIN 0.2
 
 /** Whether the body's gradients are corrected (seed eq. 7): on its own or joined to another. */
 static inline bool fsi_ulsph_corrected(const struct fsi_ulsph_params *p)
@@ -80,7 +86,8 @@ struct fsi_ulsph_stats {
     fsi_idx first_bad;      /* index of the first (-1 if none) */
     int64_t n_broken_total; /* watched pairs now beyond the critical stretch (each once) */
     fsi_real max_stretch;   /* largest stretch of the watched pairs */
-    fsi_real mean_neighbours;
+    fsi_real mean_neighbours; /* within 2h, at the last build */
+    int64_t n_builds;         /* neighbour-list builds so far */
 };
 
 struct fsi_ulsph_energy {
@@ -95,7 +102,10 @@ fsi_err fsi_ulsph_create(const struct fsi_ulsph_params *prm, struct fsi_particle
                          fsi_ulsph **out);
 void fsi_ulsph_destroy(fsi_ulsph **u); /**< NULL-safe; sets *u = NULL. */
 
-/** Neighbour search at the current x; conservative smoothing of v (if selected); velocity
+/** The next compute_stress rebuilds the lists (after the caller replaced the particles' state,
+ *  e.g. from a checkpoint). */
+void fsi_ulsph_invalidate_lists(fsi_ulsph *u);
+/** Neighbour search at the current x (when due); conservative smoothing of v (if selected); velocity
  *  gradient; advance rho and S by @p dt (0: just evaluate); pressure and stress. */
 fsi_err fsi_ulsph_compute_stress(fsi_ulsph *u, fsi_real dt);
 /** Accelerations into "acceleration" from the stress of the last compute_stress, including the

@@ -21,8 +21,12 @@ struct ulsph_view {
     fsi_real *R;  /* [n dd] artificial stress tensor (NULL unless selected) */
     fsi_real *dv; /* [n dim] conservative-smoothing increment */
     fsi_real *L;  /* [n dd] velocity gradient */
+    fsi_real *V;  /* [owned + ghost] volume m / rho at the step start */
     fsi_real *drho; /* [n] density rate */
-    const struct fsi_nlist *nl;
+    const struct fsi_nlist *nl; /* pairs within (2 + skin) h at the build, rows in gid order */
+    const fsi_idx *order;       /* [n] the owned particles in cell order (of the build) */
+    fsi_real rc2;               /* (2h)^2: the entries beyond it are skipped */
+    fsi_real inv_h, gnorm;      /* 1 / h and the kernel's norm / h^2 */
     struct fsi_kernel ker;
     const struct fsi_ulsph_params *prm;
     fsi_real p0;    /* initial pressure -tr(S0)/3 [Pa] */
@@ -149,8 +153,12 @@ struct fsi_ulsph {
     struct fsi_ulsph_params prm;
     struct fsi_particles *ps;
     struct fsi_cellgrid grid;
-    struct fsi_nlist nl;
+    struct fsi_nlist nl; /* Verlet lists: pairs within (2 + skin) h of the build positions xb */
+    fsi_real *xb;        /* [n_owned dim] owned positions at the last build */
+    fsi_idx *order;      /* [n_owned] owned particles in the build's cell order */
+    bool built;          /* lists valid (false: rebuild at the next search) */
     fsi_real *B, *G, *R, *dv, *L, *drho; /* scratch per particle */
+    fsi_real *V;                         /* owned + ghost, as G and R */
     fsi_real p0;
     /* watched pairs (initial neighbours, i < j) */
     int64_t n_pairs;
@@ -169,6 +177,8 @@ struct fsi_ulsph {
     struct ulsph_spoints sp; /* n = 0 without stress points */
 };
 
+/* Every row of @p nl (n rows) in the gid order of its entries (ulsph.c). */
+void ulsph_sort_rows(struct fsi_nlist *nl, const fsi_gid *gid, fsi_idx n);
 fsi_err ulsph_sp_create(fsi_ulsph *u);
 void ulsph_sp_destroy(struct ulsph_spoints *sp);
 fsi_err ulsph_sp_update(fsi_ulsph *u, fsi_real dt);

@@ -138,12 +138,14 @@ fsi_err ulsph_sp_update(fsi_ulsph *u, fsi_real dt)
     const fsi_real *x = fsi_particles_real(ps, ps->f_x), *v = fsi_particles_real(ps, ps->f_v);
     const fsi_real *m = fsi_particles_real(ps, ps->f_m);
     const fsi_real *rho = fsi_particles_real(ps, u->f_rho);
+    const fsi_gid *gid = fsi_particles_gid(ps, ps->f_gid);
     const fsi_real rc = FSI_KERNEL_SUPPORT * u->prm.h;
     const fsi_real G = u->prm.mat.mu, K = u->prm.mat.bulk, rho0 = u->prm.mat.prm.rho0;
     fsi_real phi[4096];
     /* move the points with the interpolated velocity */
     if (dt > 0) {
         FSI_CALL(fsi_nlist_build(&sp->nl, &u->grid, sp->x, sp->n, x, rc, false));
+        ulsph_sort_rows(&sp->nl, gid, sp->n); /* one order whatever the grid's build */
         for (fsi_idx s = 0; s < sp->n; s++) {
             const fsi_idx k0 = sp->nl.offset[s], k1 = sp->nl.offset[s + 1];
             FSI_CHECK(k1 - k0 <= 4096, FSI_ERR_ARG, "stress point with %d neighbours",
@@ -157,6 +159,7 @@ fsi_err ulsph_sp_update(fsi_ulsph *u, fsi_real dt)
         }
     }
     FSI_CALL(fsi_nlist_build(&sp->nl, &u->grid, sp->x, sp->n, x, rc, false));
+    ulsph_sort_rows(&sp->nl, gid, sp->n);
     const fsi_idx nb = sp->nl.offset[sp->n];
     if (nb > sp->cap_G) {
         fsi_free(sp->G);

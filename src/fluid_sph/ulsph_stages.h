@@ -1,8 +1,11 @@
 /* SPDX-License-Identifier: MIT
  * fluid_sph/ulsph_stages.h - UL solid stage kernels, included once per dimension with FSI_DIM
  * and UL_FN(name) defined (ulsph_stages2.c, ulsph_stages3.c). Loops over owned particles and
- * their current neighbours (full lists: each pair seen from both sides, writes to i only). */
+ * their current neighbours (full lists: each pair seen from both sides, writes to i only). The
+ * pair loops take the particles in cell order (w->order), so that consecutive particles read
+ * the same neighbours from cache; each particle's sum is the same in any order. */
 #include <math.h>
+#include <stdbool.h>
 #include <string.h>
 
 #include "core/tensor.h"
@@ -11,21 +14,33 @@
 #define D FSI_DIM
 #define DD (FSI_DIM * FSI_DIM)
 
-/* x_i - x_j, its length and g_ij = grad_i W. */
-static inline fsi_real UL_FN(pair)(const struct ulsph_view *w, fsi_idx i, fsi_idx j,
-                                   fsi_real *xij, fsi_real *g)
+/* x_i - x_j, its length *r and g_ij = grad_i W; false for a list entry beyond the support (the
+ * lists hold the pairs within 2h + skin at their build). dW/dr / r comes without a division for
+ * Wendland C2 (dW/dq / q = -5 (1 - q/2)^3): the pair loops are bound by their divisions. */
+static inline bool UL_FN(pair)(const struct ulsph_view *w, fsi_idx i, fsi_idx j, fsi_real *xij,
+                               fsi_real *g, fsi_real *rout)
 {
     fsi_real r2 = 0;
     for (int d = 0; d < D; d++) {
         xij[d] = w->x[(size_t)i * D + d] - w->x[(size_t)j * D + d];
         r2 += xij[d] * xij[d];
     }
-    const fsi_real r = sqrt(r2);
-    const fsi_real f = r > 0 ? fsi_kernel_dwdr(&w->ker, r) / r : 0;
+    if (!(r2 < w->rc2)) {
+        return false;
+    }
+    const fsi_real r = sqrt(r2), q = r * w->inv_h;
+    fsi_real f;
+    if (w->ker.kind == FSI_KERNEL_WENDLAND_C2) {
+        const fsi_real t = 1.0 - 0.5 * q;
+        f = w->gnorm * (-5.0 * t * t * t);
+    } else {
+        f = q > 0 ? w->gnorm * fsi_cubic_dwdq(q) / q : 0;
+    }
     for (int d = 0; d < D; d++) {
         g[d] = f * xij[d];
     }
-    return r;
+    *rout = r;
+    return true;
 }
 
 /* B_i = M_i^-T, M_i = sum_j V_j (x_j - x_i) (x) g_ij; identity where M_i is near singular (a
@@ -33,13 +48,16 @@ static inline fsi_real UL_FN(pair)(const struct ulsph_view *w, fsi_idx i, fsi_id
 void UL_FN(ulsph_correction)(struct ulsph_view *w)
 {
     const struct fsi_nlist *nl = w->nl;
-    for (fsi_idx i = 0; i < w->n; i++) {
+    for (fsi_idx ii = 0; ii < w->n; ii++) {
+        const fsi_idx i = w->order[ii];
         fsi_real M[DD] = {0};
         for (fsi_idx k = nl->offset[i]; k < nl->offset[i + 1]; k++) {
             const fsi_idx j = nl->nbr[k];
-            fsi_real xij[D], g[D];
-            UL_FN(pair)(w, i, j, xij, g);
-            const fsi_real vj = w->m[j] / w->rho[j];
+            fsi_real xij[D], g[D], r;
+            if (!UL_FN(pair)(w, i, j, xij, g, &r)) {
+                continue;
+            }
+            const fsi_real vj = w->V[j];
             for (int a = 0; a < D; a++) {
                 for (int b = 0; b < D; b++) {
                     M[a * D + b] -= vj * xij[a] * g[b];
@@ -66,7 +84,8 @@ void UL_FN(ulsph_smooth)(struct ulsph_view *w)
 {
     const struct fsi_nlist *nl = w->nl;
     const fsi_real alpha = w->prm->cs_alpha;
-    for (fsi_idx i = 0; i < w->n; i++) {
+    for (fsi_idx ii = 0; ii < w->n; ii++) {
+        const fsi_idx i = w->order[ii];
         fsi_real s[D] = {0};
         for (fsi_idx k = nl->offset[i]; k < nl->offset[i + 1]; k++) {
             const fsi_idx j = nl->nbr[k];
@@ -74,6 +93,9 @@ void UL_FN(ulsph_smooth)(struct ulsph_view *w)
             for (int d = 0; d < D; d++) {
                 const fsi_real dx = w->x[(size_t)i * D + d] - w->x[(size_t)j * D + d];
                 r2 += dx * dx;
+            }
+            if (!(r2 < w->rc2)) {
+                continue;
             }
             const fsi_real c = 2 * w->m[j] / (w->rho[i] + w->rho[j]) * fsi_kernel_w(&w->ker, sqrt(r2));
             for (int d = 0; d < D; d++) {
@@ -97,15 +119,17 @@ void UL_FN(ulsph_stress)(struct ulsph_view *w, fsi_real dt, struct fsi_ulsph_sta
     const struct fsi_ulsph_params *prm = w->prm;
     const fsi_real G = prm->mat.mu, K = prm->mat.bulk, rho0 = prm->mat.prm.rho0;
     const bool corrected = fsi_ulsph_corrected(prm);
-    for (fsi_idx i = 0; i < w->n; i++) {
+    for (fsi_idx ii = 0; ii < w->n; ii++) {
+        const fsi_idx i = w->order[ii];
         const fsi_real *B = w->B + (size_t)i * DD;
-        fsi_real *L = w->L + (size_t)i * DD, drho = 0;
-        memset(L, 0, DD * sizeof(fsi_real));
+        fsi_real L[DD] = {0}, drho = 0; /* in registers: w->L may alias the inputs */
         const fsi_real *vi = w->v + (size_t)i * D;
         for (fsi_idx k = nl->offset[i]; k < nl->offset[i + 1]; k++) {
             const fsi_idx j = nl->nbr[k];
-            fsi_real xij[D], g[D], gt[D];
-            UL_FN(pair)(w, i, j, xij, g);
+            fsi_real xij[D], g[D], gt[D], r;
+            if (!UL_FN(pair)(w, i, j, xij, g, &r)) {
+                continue;
+            }
             const fsi_real *vj = w->v + (size_t)j * D;
             fsi_real vji[D];
             for (int d = 0; d < D; d++) {
@@ -117,13 +141,14 @@ void UL_FN(ulsph_stress)(struct ulsph_view *w, fsi_real dt, struct fsi_ulsph_sta
             } else {
                 memcpy(gt, g, sizeof gt);
             }
-            const fsi_real vol = w->m[j] / w->rho[j];
+            const fsi_real vol = w->V[j];
             for (int a = 0; a < D; a++) {
                 for (int b = 0; b < D; b++) {
                     L[a * D + b] += vol * vji[a] * gt[b];
                 }
             }
         }
+        memcpy(w->L + (size_t)i * DD, L, sizeof L);
         w->drho[i] = corrected ? -w->rho[i] * fsi_mat_trace(D, L) : drho;
     }
     for (fsi_idx i = 0; i < w->n; i++) {
@@ -175,15 +200,18 @@ fsi_real UL_FN(ulsph_forces)(struct ulsph_view *w)
     const fsi_real alpha = prm->av_alpha, beta = prm->av_beta, c0 = prm->mat.c0;
     const fsi_real h = w->ker.h, eps = 0.01 * h * h, as_n = prm->as_n;
     fsi_real amax2 = 0;
-    for (fsi_idx i = 0; i < w->n; i++) {
+    for (fsi_idx ii = 0; ii < w->n; ii++) {
+        const fsi_idx i = w->order[ii];
         const fsi_real *Gi = w->G + (size_t)i * DD;
         const fsi_real *Ri = w->R ? w->R + (size_t)i * DD : NULL;
         const fsi_real *vi = w->v + (size_t)i * D;
         fsi_real a[D] = {0};
         for (fsi_idx k = nl->offset[i]; k < nl->offset[i + 1]; k++) {
             const fsi_idx j = nl->nbr[k];
-            fsi_real xij[D], g[D];
-            const fsi_real r = UL_FN(pair)(w, i, j, xij, g);
+            fsi_real xij[D], g[D], r;
+            if (!UL_FN(pair)(w, i, j, xij, g, &r)) {
+                continue;
+            }
             const fsi_real *Gj = w->G + (size_t)j * DD;
             fsi_real T[DD];
             for (int q = 0; q < DD; q++) {

@@ -78,7 +78,9 @@ static struct fsi_particles *block(int dim, int n, double jitter)
     assert_int_equal(fsi_particles_create(dim, np, &ps), FSI_OK);
     assert_int_equal(fsi_particles_add(ps, np, NULL), FSI_OK);
     fsi_real *px = fsi_particles_real(ps, ps->f_x), *m = fsi_particles_real(ps, ps->f_m);
+    fsi_gid *gid = fsi_particles_gid(ps, ps->f_gid);
     for (fsi_idx i = 0; i < np; i++) {
+        gid[i] = i;
         for (int d = 0; d < dim; d++) {
             px[i * dim + d] = x[i * dim + d] + jitter * DP * srand1();
         }
@@ -201,6 +203,56 @@ static void test_corrected_linear_field(void **state)
     }
 }
 
+/* The uncorrected density rate -sum_j m_j (v_j - v_i) . grad_i W_ij of every particle of a
+ * jittered block with random velocities equals the direct O(N^2) sum with fsi_kernel_dwdr, for
+ * both kernels (the stages evaluate dW/dr / r their own way). */
+static void test_kernel_gradient(void **state)
+{
+    (void)state;
+    for (int run = 0; run < 4; run++) {
+        const int dim = 2 + run % 2;
+        struct fsi_particles *ps = block(dim, dim == 2 ? 8 : 5, 0.15);
+        struct fsi_ulsph_params p = params(FSI_UL_NONE);
+        p.kernel = run < 2 ? FSI_KERNEL_WENDLAND_C2 : FSI_KERNEL_CUBIC;
+        fsi_ulsph *u = NULL;
+        assert_int_equal(fsi_ulsph_create(&p, ps, &u), FSI_OK);
+        const fsi_idx n = ps->n_owned;
+        const fsi_real *x = fsi_particles_real(ps, ps->f_x), *m = fsi_particles_real(ps, ps->f_m);
+        fsi_real *v = fsi_particles_real(ps, ps->f_v);
+        for (size_t q = 0; q < (size_t)n * dim; q++) {
+            v[q] = 10 * srand1();
+        }
+        const struct fsi_kernel k = fsi_kernel_make(p.kernel, dim, p.h);
+        const double dt = 1e-9;
+        assert_int_equal(fsi_ulsph_compute_stress(u, dt), FSI_OK);
+        const fsi_real *rho = fsi_particles_real(ps, fsi_particles_find(ps, FSI_TLSPH_F_RHO));
+        for (fsi_idx i = 0; i < n; i++) {
+            double drho = 0, scale = 0;
+            for (fsi_idx j = 0; j < n; j++) {
+                double xij[3], r2 = 0;
+                for (int d = 0; d < dim; d++) {
+                    xij[d] = x[i * dim + d] - x[j * dim + d];
+                    r2 += xij[d] * xij[d];
+                }
+                const double r = sqrt(r2);
+                if (j == i || r >= 2 * p.h) {
+                    continue;
+                }
+                const double f = fsi_kernel_dwdr(&k, r) / r;
+                for (int d = 0; d < dim; d++) {
+                    const double t = m[j] * (v[j * dim + d] - v[i * dim + d]) * f * xij[d];
+                    drho -= t;
+                    scale += fabs(t);
+                }
+            }
+            assert_true(scale > 0);
+            assert_close((rho[i] - RHO0) / dt, drho, 1e-9 * scale + 1e-12 * RHO0 / dt);
+        }
+        fsi_ulsph_destroy(&u);
+        fsi_particles_destroy(&ps);
+    }
+}
+
 /* sum_i m_i a_i = 0 for a random state in every variant; smoothing keeps sum m v. */
 static void test_momentum(void **state)
 {
@@ -290,6 +342,67 @@ static void test_smoothing(void **state)
     fsi_particles_destroy(&ps);
 }
 
+/* Verlet lists: a body whose lists are kept while no particle has moved skin h / 2 runs bitwise
+ * as one whose lists are built at every step (the rows are in gid order, the entries beyond 2h
+ * skipped), with fewer builds: particles drifting 0.7 h over 200 steps, every variant but
+ * stress points (their own lists). */
+static void test_verlet_lists(void **state)
+{
+    (void)state;
+    for (int dim = 2; dim <= 3; dim++) {
+        for (int stab = 0; stab < FSI_UL_STRESS_POINTS; stab++) {
+            struct fsi_particles *ps[2];
+            fsi_ulsph *u[2];
+            for (int c = 0; c < 2; c++) {
+                rng_state = 88172645463325252ull; /* the same state in both */
+                ps[c] = block(dim, dim == 2 ? 9 : 5, 0.1);
+                struct fsi_ulsph_params p = params(stab);
+                p.av_alpha = 1;
+                p.skin = c == 0 ? 0 : 0.4;
+                assert_int_equal(fsi_ulsph_create(&p, ps[c], &u[c]), FSI_OK);
+                fsi_real *v = fsi_particles_real(ps[c], ps[c]->f_v);
+                for (size_t q = 0; q < (size_t)ps[c]->n_owned * dim; q++) {
+                    v[q] = (q % dim == 0 ? 90 : 0) + 2 * srand1(); /* a drift and a stir */
+                }
+            }
+            const fsi_idx n = ps[0]->n_owned;
+            const double dt = 5e-7; /* 200 steps (below the CFL step) at 90 m/s: 9 mm = 0.7 h */
+            for (int step = 0; step < 200; step++) {
+                for (int c = 0; c < 2; c++) {
+                    assert_int_equal(fsi_ulsph_compute_stress(u[c], step ? dt : 0), FSI_OK);
+                    assert_int_equal(fsi_ulsph_compute_accel(u[c]), FSI_OK);
+                    fsi_real *x = fsi_particles_real(ps[c], ps[c]->f_x);
+                    fsi_real *v = fsi_particles_real(ps[c], ps[c]->f_v);
+                    const fsi_real *a =
+                        fsi_particles_real(ps[c], fsi_particles_find(ps[c], FSI_TLSPH_F_ACC));
+                    for (size_t q = 0; q < (size_t)n * dim; q++) {
+                        v[q] += dt * a[q];
+                        x[q] += dt * v[q];
+                    }
+                }
+                const int fa = fsi_particles_find(ps[0], FSI_TLSPH_F_ACC);
+                const int fS = fsi_particles_find(ps[0], FSI_ULSPH_F_DEV);
+                assert_memory_equal(fsi_particles_real(ps[0], fa), fsi_particles_real(ps[1], fa),
+                                    (size_t)n * dim * sizeof(fsi_real));
+                assert_memory_equal(fsi_particles_real(ps[0], fS), fsi_particles_real(ps[1], fS),
+                                    (size_t)n * 9 * sizeof(fsi_real));
+            }
+            const int64_t b0 = fsi_ulsph_get_stats(u[0])->n_builds;
+            const int64_t b1 = fsi_ulsph_get_stats(u[1])->n_builds;
+            assert_true(b0 == 200); /* create + 199 steps that moved */
+            if (!(b1 >= 2 && b1 <= 10)) {
+                fail_msg("dim %d, stab %d: %lld builds with the skin", dim, stab, (long long)b1);
+            }
+            assert_true(fsi_ulsph_get_stats(u[0])->mean_neighbours ==
+                        fsi_ulsph_get_stats(u[1])->mean_neighbours || b1 < b0);
+            for (int c = 0; c < 2; c++) {
+                fsi_ulsph_destroy(&u[c]);
+                fsi_particles_destroy(&ps[c]);
+            }
+        }
+    }
+}
+
 static void test_energy_dt_and_args(void **state)
 {
     (void)state;
@@ -318,6 +431,9 @@ static void test_energy_dt_and_args(void **state)
     bad.as_n = 0;
     assert_int_equal(fsi_ulsph_create(&bad, ps, &u), FSI_ERR_ARG);
     bad = params(FSI_UL_NONE);
+    bad.skin = -0.1;
+    assert_int_equal(fsi_ulsph_create(&bad, ps, &u), FSI_ERR_ARG);
+    bad = params(FSI_UL_NONE);
     bad.h = 0.1 * DP;
     assert_int_equal(fsi_ulsph_create(&bad, ps, &u), FSI_ERR_ARG);
     assert_null(u);
@@ -332,6 +448,8 @@ int main(void)
         cmocka_unit_test(test_corrected_linear_field),
         cmocka_unit_test(test_momentum),
         cmocka_unit_test(test_smoothing),
+        cmocka_unit_test(test_kernel_gradient),
+        cmocka_unit_test(test_verlet_lists),
         cmocka_unit_test(test_energy_dt_and_args),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
