@@ -233,6 +233,7 @@ static fsi_err take_pairs(fsi_ulsph *u)
     FSI_CHECK(u->pair && u->len0 && (!by_gid || u->pair_gid), FSI_ERR_MEM,
               "cannot allocate pairs");
     u->n_pairs = 0;
+    u->partners_build = -1; /* decomposed: partners found at the next measure */
     for (fsi_idx i = 0; i < ps->n_owned; i++) {
         for (fsi_idx k = u->nl.offset[i]; k < u->nl.offset[i + 1]; k++) {
             const fsi_idx j = u->nl.nbr[k];
@@ -361,39 +362,48 @@ static int cmp_slot(const void *a, const void *b)
     return (p > q) - (p < q);
 }
 
-/* The watched pairs' largest stretch and the count beyond crit_stretch. Decomposed, each pair's
- * partner is found by gid among this rank's owned and ghost particles; a partner that is not
- * among them is beyond the kernel support of this rank's particles, so the pair counts as broken
- * (with crit_stretch) and is left out of the largest stretch. */
+/* Decomposed: each watched pair's partner as a local index (owned or ghost; -1 where it is not
+ * among them), found by gid once per list build (the ghosts keep their slots in between). */
+static fsi_err resolve_partners(fsi_ulsph *u)
+{
+    const struct fsi_particles *ps = u->ps;
+    const fsi_idx nt = ps->n_owned + ps->n_ghost;
+    const fsi_gid *gid = fsi_particles_gid(ps, ps->f_gid);
+    struct gid_slot *map = fsi_malloc("ulsph pairs", (size_t)nt + 1, sizeof(*map));
+    FSI_CHECK(map, FSI_ERR_MEM, "cannot allocate the pair map");
+    for (fsi_idx i = 0; i < nt; i++) {
+        map[i] = (struct gid_slot){gid[i], i};
+    }
+    qsort(map, (size_t)nt, sizeof(*map), cmp_slot);
+    for (int64_t k = 0; k < u->n_pairs; k++) {
+        const struct gid_slot key = {u->pair_gid[k], 0};
+        const struct gid_slot *hit = bsearch(&key, map, (size_t)nt, sizeof(*map), cmp_slot);
+        u->pair[2 * k + 1] = hit ? hit->idx : -1;
+    }
+    fsi_free(map);
+    u->partners_build = u->stats.n_builds;
+    return FSI_OK;
+}
+
+/* The watched pairs' largest stretch and the count beyond crit_stretch. Decomposed, a partner
+ * that is not among this rank's owned and ghost particles is beyond the list radius of this
+ * rank's particles, so the pair counts as broken (with crit_stretch) and is left out of the
+ * largest stretch. */
 static fsi_err measure_pairs(fsi_ulsph *u)
 {
     const struct fsi_particles *ps = u->ps;
     const int dim = ps->dim;
-    const fsi_idx nt = ps->n_owned + ps->n_ghost;
     const fsi_real *x = fsi_particles_real(ps, ps->f_x);
-    struct gid_slot *map = NULL;
-    if (u->decomposed) {
-        const fsi_gid *gid = fsi_particles_gid(ps, ps->f_gid);
-        map = fsi_malloc("ulsph pairs", (size_t)nt + 1, sizeof(*map));
-        FSI_CHECK(map, FSI_ERR_MEM, "cannot allocate the pair map");
-        for (fsi_idx i = 0; i < nt; i++) {
-            map[i] = (struct gid_slot){gid[i], i};
-        }
-        qsort(map, (size_t)nt, sizeof(*map), cmp_slot);
+    if (u->decomposed && u->partners_build != u->stats.n_builds) {
+        FSI_CALL(resolve_partners(u));
     }
     fsi_real smax = 0;
     int64_t nb = 0;
     for (int64_t k = 0; k < u->n_pairs; k++) {
-        const fsi_idx i = u->pair[2 * k];
-        fsi_idx j = u->pair[2 * k + 1];
-        if (map) {
-            const struct gid_slot key = {u->pair_gid[k], 0};
-            const struct gid_slot *hit = bsearch(&key, map, (size_t)nt, sizeof(*map), cmp_slot);
-            if (!hit) {
-                nb += u->prm.crit_stretch > 0;
-                continue;
-            }
-            j = hit->idx;
+        const fsi_idx i = u->pair[2 * k], j = u->pair[2 * k + 1];
+        if (j < 0) {
+            nb += u->prm.crit_stretch > 0;
+            continue;
         }
         fsi_real r2 = 0;
         for (int d = 0; d < dim; d++) {
@@ -404,7 +414,6 @@ static fsi_err measure_pairs(fsi_ulsph *u)
         smax = fmax(smax, s);
         nb += u->prm.crit_stretch > 0 && s > u->prm.crit_stretch;
     }
-    fsi_free(map);
     u->stats.max_stretch = smax;
     u->stats.n_broken_total = nb;
     return FSI_OK;

@@ -164,7 +164,9 @@ struct fsi_ulsph {
     int64_t n_pairs;
     fsi_idx *pair;  /* [2 n_pairs] */
     fsi_real *len0; /* [n_pairs] */
-    fsi_gid *pair_gid; /* decomposed: the partner's gid (pair[2k + 1] unused) */
+    fsi_gid *pair_gid; /* decomposed: the partner's gid (pair[2k + 1] its local index, found
+                        * again after each list build) */
+    int64_t partners_build; /* the build the local partner indices belong to */
     fsi_real amax;  /* largest |a| of the last accel call */
     /* decomposed (fsi_ulsph_decompose): ghosts within the support of this rank's particles,
      * chosen again at every search, and their exchange plan */
