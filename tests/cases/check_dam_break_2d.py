@@ -3,10 +3,12 @@
 Asserts what holds: mass constant to 1e-12; the front never outruns the shallow-water (Ritter)
 bound dZ/dT <= 2 (averaged over 0.25 in T); the front reaches the far wall (Z >= 3.9 by the
 end); no fluid particle reaches the first wall layer (penetration behind the wall surface
-< dp/2, reported). Reports (does not assert) the deviation from Martin &
-Moyce (a = 2.25 in) and Koshizuka & Oka at Z = 1.5, 2, 2.5, 3: sphfsi's front runs ahead of both
-experiments (see cases/README.md, where the missed 5% band is recorded).
-usage: check_dam_break_2d.py OUT [--png FILE]"""
+< dp/2, reported); the arrival times at Z = 1.5, 2, 2.5, 3 within --band (default 5 %) of
+Koshizuka & Oka's MPS computation of the same collapse (incompressible, instantaneous release).
+Reports (does not assert) the deviation from the experiments, Martin & Moyce (a = 2.25 in) and
+Koshizuka & Oka: the computed fronts (sphfsi, MPS, PySPH) all run ahead of them (see
+cases/README.md, where the missed 5 % band against Martin & Moyce is recorded).
+usage: check_dam_break_2d.py OUT [--png FILE] [--band FRACTION]"""
 import argparse
 import glob
 import os
@@ -19,6 +21,7 @@ import caselib as cl
 ap = argparse.ArgumentParser()
 ap.add_argument("out")
 ap.add_argument("--png")
+ap.add_argument("--band", type=float, default=0.05)
 a = ap.parse_args()
 d = cl.deck(a.out)
 fl = [b for b in d["bodies"] if b.get("kind") == "fluid"][0]
@@ -46,9 +49,16 @@ cl.check("deepest penetration behind a wall surface [dp]", pen, pen < 0.5,
 ref = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "cases", "dam_break_2d", "reference")
 mm = np.loadtxt(os.path.join(ref, "pysph_martin_moyce_1952_n2_a2.25in.csv"),
                 delimiter=",", skiprows=1)
+mps = np.loadtxt(os.path.join(ref, "pysph_koshizuka_oka_1996_mps.csv"), delimiter=",", skiprows=1)
+worst = 0.0
 for Zq in [1.5, 2.0, 2.5, 3.0]:
     ts, tm = np.interp(Zq, Z, T), np.interp(Zq, mm[:, 1], mm[:, 0])
-    print(f"info: Z = {Zq}: T_sphfsi = {ts:.3f}, T_Martin-Moyce = {tm:.3f} ({100 * (ts / tm - 1):+.1f}%)")
+    tc = np.interp(Zq, mps[:, 1], mps[:, 0])
+    worst = max(worst, abs(ts / tc - 1))
+    print(f"info: Z = {Zq}: T_sphfsi = {ts:.3f}, T_MPS = {tc:.3f} ({100 * (ts / tc - 1):+.1f}%), "
+          f"T_Martin-Moyce = {tm:.3f} ({100 * (ts / tm - 1):+.1f}%)")
+cl.check("largest |T / T_MPS - 1| at Z = 1.5 .. 3 (Koshizuka & Oka's MPS)", worst, worst <= a.band,
+         f"<= {a.band:g}")
 if a.png:
     import matplotlib
     matplotlib.use("Agg")
@@ -62,7 +72,8 @@ if a.png:
     kop = os.path.join(ref, "pysph_koshizuka_oka_1996_exp.csv")
     if os.path.exists(kop):
         k = np.loadtxt(kop, delimiter=",", skiprows=1)
-        ax.plot(k[:, 0], k[:, 1], "rx", label="Koshizuka & Oka 1996 (PySPH table)")
+        ax.plot(k[:, 0], k[:, 1], "rx", label="Koshizuka & Oka 1996, experiment (PySPH table)")
+    ax.plot(mps[:, 0], mps[:, 1], "g--", lw=1.2, label="Koshizuka & Oka 1996, MPS computation")
     ax.plot([0, 1.5], [1, 4], "k:", lw=1, label="Ritter bound dZ/dT = 2")
     ax.set_xlim(0, 3.5)
     ax.set_ylim(1, 4.2)
