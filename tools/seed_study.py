@@ -109,6 +109,27 @@ def main():
     fig.tight_layout()
     fig.savefig(os.path.join(a.png_dir, "seed_fig3_bar.png"), dpi=110)
 
+    # fig. 3 at 20 across: plain UL on the 3D bar, dp = 0.005 (80,000 particles, 2 ranks)
+    if have("bar_ul_none_xfine"):
+        r = bar_numbers(R("bar_ul_none_xfine"))
+        fig, ax = plt.subplots(1, 2, figsize=(11, 4))
+        ax[0].plot(r["t"], r["u"], label=f"UL none, dp 0.005: u(tr)/u_s = {r['end']:.1f}")
+        ax[0].plot([0, 1], [0, 1], "k--", lw=1, label="quasi-static t0 L'/E t/tr")
+        ax[0].set_ylabel("end displacement / (t0 L' / E)")
+        bo = probes(R("bar_ul_none_xfine"), "bonds")
+        tr = deck(R("bar_ul_none_xfine"))["solver"]["end_time"]
+        ax[1].plot(bo["t"] / tr, bo["max_stretch"], label="largest stretch of the initial pairs")
+        ax[1].axhline(0.5, color="r", lw=1, ls=":", label="fracture threshold 0.5")
+        ax[1].set_ylabel("stretch")
+        for k in range(2):
+            ax[k].set_xlabel("t / tr")
+            ax[k].grid(alpha=0.3)
+            ax[k].legend(fontsize=8)
+        fig.suptitle("seed fig. 3: 3D steel bar, plain UL at 20 particles across")
+        fig.tight_layout()
+        fig.savefig(os.path.join(a.png_dir, "seed_fig3_bar_20across.png"), dpi=110)
+        rows.append(bar_row("bar_ul_none_xfine", R("bar_ul_none_xfine"), r))
+
     # fig. 7: conservative smoothing on the corrected-gradient UL, 3D bar and plane-strain strip
     # at 10 across (the instability's resolution)
     sets = [(["bar_ul_cg_fine", "bar_ul_cgcs_fine"], "3D bar, dp = 0.01 m (10 across)"),

@@ -14,7 +14,7 @@ run() { # name deck sets...  (a run with a .done marker is kept: delete OUT to r
   local name=$1 deck=$2; shift 2
   [ -e "$OUT/$name.done" ] && return 0
   local t0=$SECONDS
-  "$SPHFSI" run "$deck" --out "$OUT/$name" --quiet "$@" > "$OUT/$name.log" 2>&1
+  $SPHFSI run "$deck" --out "$OUT/$name" --quiet "$@" > "$OUT/$name.log" 2>&1
   echo "$name: exit $? in $((SECONDS - t0)) s" | tee -a "$OUT/runs.txt"
   touch "$OUT/$name.done"
 }
@@ -32,6 +32,13 @@ run bar_ul_sp $BAR "${COARSE[@]}" --set bodies.0.stabilisation.type=stress_point
 run bar_tlsph_fine cases/bar_traction/bar_traction.yml "${NOSNAP[@]}"
 run bar_ul_none_fine $BAR "${NOSNAP[@]}"
 run bar_ul_cs_fine $BAR "${NOSNAP[@]}" --set bodies.0.stabilisation.type=conservative_smoothing --set bodies.0.stabilisation.alpha=0.1
+# fig. 3 at dp = 0.005 (20 across, 80,000 particles): plain UL on 2 ranks, about 80 minutes
+XFINE=(--set bodies.0.spacing=0.005 --set "bodies.0.regions.roller.box.max=[0.005,1,1]"
+       --set "bodies.0.regions.end.box.min=[0.995,-1,-1]" "${NOSNAP[@]}")
+SPHFSI_SERIAL=$SPHFSI
+SPHFSI="mpirun -np 2 $SPHFSI_SERIAL"
+run bar_ul_none_xfine $BAR "${XFINE[@]}"
+SPHFSI=$SPHFSI_SERIAL
 # fig. 7: conservative smoothing joined to the corrected gradient (3D bar and plane-strain strip)
 CGCS=(--set bodies.0.stabilisation.type=conservative_smoothing --set bodies.0.stabilisation.alpha=0.1
       --set bodies.0.stabilisation.corrected_gradient=true)
