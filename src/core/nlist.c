@@ -199,6 +199,21 @@ fsi_err fsi_nlist_build(struct fsi_nlist *nl, const struct fsi_cellgrid *g, cons
     return FSI_OK;
 }
 
+fsi_real fsi_max_disp2(const fsi_real *restrict x, const fsi_real *restrict xb, fsi_idx n,
+                       int dim)
+{
+    fsi_real m = 0;
+    for (fsi_idx i = 0; i < n; i++) {
+        fsi_real d2 = 0;
+        for (int d = 0; d < dim; d++) {
+            const fsi_real dx = x[(size_t)i * dim + d] - xb[(size_t)i * dim + d];
+            d2 += dx * dx;
+        }
+        m = d2 > m ? d2 : m;
+    }
+    return m;
+}
+
 void fsi_nlist_finalize(struct fsi_nlist *nl)
 {
     if (!nl) {

@@ -44,4 +44,9 @@ fsi_err fsi_nlist_build(struct fsi_nlist *nl, const struct fsi_cellgrid *g, cons
 /** Free the list's arrays (the struct itself is caller-owned). */
 void fsi_nlist_finalize(struct fsi_nlist *nl);
 
+/** Largest squared displacement of the @p n points @p x from @p xb (a Verlet list's build
+ *  positions). */
+fsi_real fsi_max_disp2(const fsi_real *restrict x, const fsi_real *restrict xb, fsi_idx n,
+                       int dim);
+
 #endif /* FSI_NLIST_H */

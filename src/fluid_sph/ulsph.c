@@ -71,7 +71,6 @@ static struct ulsph_view view_of(fsi_ulsph *u)
         .V = u->V,
         .drho = u->drho,
         .nl = &u->nl,
-        .order = u->order,
         .ker = fsi_kernel_make(u->prm.kernel, ps->dim, u->prm.h),
         .prm = &u->prm,
         .p0 = u->p0,
@@ -140,16 +139,7 @@ static fsi_err search(fsi_ulsph *u, bool force)
     const fsi_real rl = rc + s;
     int build = force || !u->built;
     if (!build) {
-        const fsi_real *x = fsi_particles_real(ps, ps->f_x);
-        fsi_real d2 = 0;
-        for (fsi_idx i = 0; i < n; i++) {
-            fsi_real r2 = 0;
-            for (int d = 0; d < dim; d++) {
-                const fsi_real dx = x[(size_t)i * dim + d] - u->xb[(size_t)i * dim + d];
-                r2 += dx * dx;
-            }
-            d2 = r2 > d2 || !(r2 == r2) ? r2 : d2;
-        }
+        const fsi_real d2 = fsi_max_disp2(fsi_particles_real(ps, ps->f_x), u->xb, n, dim);
         /* rebuild when 2 max|dx| > s; the factor keeps round-off on the safe side */
         build = 4.0 * d2 > s * s * (1.0 - 1e-9) || !(d2 == d2);
     }
@@ -175,12 +165,6 @@ static fsi_err search(fsi_ulsph *u, bool force)
     FSI_CALL(fsi_cellgrid_build(&u->grid, dim, x, ps->n_owned + ps->n_ghost, rl));
     FSI_CALL(fsi_nlist_build(&u->nl, &u->grid, x, n, x, rl, true));
     ulsph_sort_rows(&u->nl, fsi_particles_gid(ps, ps->f_gid), n);
-    fsi_idx no = 0; /* the owned particles as the grid sorted them */
-    for (fsi_idx c = 0; c < ps->n_owned + ps->n_ghost; c++) {
-        if (u->grid.idx[c] < n) {
-            u->order[no++] = u->grid.idx[c];
-        }
-    }
     memcpy(u->xb, x, (size_t)n * dim * sizeof(fsi_real));
     int64_t nn = 0; /* neighbours within 2h, not list entries */
     for (fsi_idx i = 0; i < n; i++) {
@@ -287,14 +271,13 @@ fsi_err fsi_ulsph_create(const struct fsi_ulsph_params *prm, struct fsi_particle
     u->V = fsi_malloc("ulsph scratch", (size_t)n + 1, sizeof(fsi_real));
     u->dv = fsi_malloc("ulsph scratch", (size_t)n * dim + 1, sizeof(fsi_real));
     u->xb = fsi_malloc("ulsph lists", (size_t)n * dim + 1, sizeof(fsi_real));
-    u->order = fsi_malloc("ulsph lists", (size_t)n + 1, sizeof(fsi_idx));
     u->L = fsi_malloc("ulsph scratch", (size_t)n * dd + 1, sizeof(fsi_real));
     u->drho = fsi_malloc("ulsph scratch", (size_t)n + 1, sizeof(fsi_real));
     if (prm->stab == FSI_UL_ARTIFICIAL_STRESS) {
         u->R = fsi_malloc("ulsph scratch", (size_t)n * dd + 1, sizeof(fsi_real));
         FSI_CHECK_GOTO(u->R, e, FSI_ERR_MEM, fail, "cannot allocate the artificial stress");
     }
-    FSI_CHECK_GOTO(u->B && u->G && u->V && u->dv && u->xb && u->order && u->L && u->drho, e, FSI_ERR_MEM, fail, "cannot allocate scratch");
+    FSI_CHECK_GOTO(u->B && u->G && u->V && u->dv && u->xb && u->L && u->drho, e, FSI_ERR_MEM, fail, "cannot allocate scratch");
     u->cap_scr = n;
     for (fsi_idx i = 0; i < n; i++) {
         fsi_mat_identity(dim, u->B + (size_t)i * dd);
@@ -340,7 +323,6 @@ void fsi_ulsph_destroy(fsi_ulsph **up)
     fsi_free(u->R);
     fsi_free(u->dv);
     fsi_free(u->xb);
-    fsi_free(u->order);
     fsi_free(u->L);
     fsi_free(u->drho);
     fsi_free(u->pair);
@@ -577,7 +559,7 @@ void fsi_ulsph_set_track_stretch(fsi_ulsph *u, bool on)
 size_t fsi_ulsph_bytes(const fsi_ulsph *u)
 {
     const size_t n = u->ps->n_owned, dim = u->ps->dim, dd = dim * dim;
-    return sizeof(fsi_real) * n * (3 * dd + 2 * dim + 2 + (u->R ? dd : 0)) + sizeof(fsi_idx) * n +
+    return sizeof(fsi_real) * n * (3 * dd + 2 * dim + 2 + (u->R ? dd : 0)) +
            (size_t)u->n_pairs * (2 * sizeof(fsi_idx) + sizeof(fsi_real)) +
            sizeof(fsi_idx) * ((size_t)u->nl.cap_n + 1 + u->nl.cap_nbr) +
            sizeof(fsi_idx) * ((size_t)u->grid.cap_cells + 1 + u->grid.cap_pts);

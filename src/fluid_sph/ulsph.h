@@ -4,7 +4,8 @@
  *
  * Kernels live in the current configuration: the neighbours are those within 2h of the current
  * positions x (Verlet lists: the pairs within (2 + skin) h, built again once a particle has moved
- * skin h / 2, each row in gid order so that the sums do not depend on the build), and with V_j = m_j / rho_j and g_ij = grad_i W(x_i - x_j):
+ * skin h / 2, each row in gid order so that the sums do not depend on the build), and with
+ * V_j = m_j / rho_j and g_ij = grad_i W(x_i - x_j):
  *   velocity gradient  L_i = sum_j V_j (v_j - v_i) (x) B_i g_ij        (B_i = I uncorrected)
  *   continuity         drho_i/dt = sum_j m_j (v_i - v_j) . g_ij        (seed eq. 8)
  *                      (corrected gradient: -rho_i tr L_i)

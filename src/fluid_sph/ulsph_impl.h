@@ -24,7 +24,6 @@ struct ulsph_view {
     fsi_real *V;  /* [owned + ghost] volume m / rho at the step start */
     fsi_real *drho; /* [n] density rate */
     const struct fsi_nlist *nl; /* pairs within (2 + skin) h at the build, rows in gid order */
-    const fsi_idx *order;       /* [n] the owned particles in cell order (of the build) */
     fsi_real rc2;               /* (2h)^2: the entries beyond it are skipped */
     fsi_real inv_h, gnorm;      /* 1 / h and the kernel's norm / h^2 */
     struct fsi_kernel ker;
@@ -155,7 +154,6 @@ struct fsi_ulsph {
     struct fsi_cellgrid grid;
     struct fsi_nlist nl; /* Verlet lists: pairs within (2 + skin) h of the build positions xb */
     fsi_real *xb;        /* [n_owned dim] owned positions at the last build */
-    fsi_idx *order;      /* [n_owned] owned particles in the build's cell order */
     bool built;          /* lists valid (false: rebuild at the next search) */
     fsi_real *B, *G, *R, *dv, *L, *drho; /* scratch per particle */
     fsi_real *V;                         /* owned + ghost, as G and R */

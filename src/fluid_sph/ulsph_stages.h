@@ -1,9 +1,7 @@
 /* SPDX-License-Identifier: MIT
  * fluid_sph/ulsph_stages.h - UL solid stage kernels, included once per dimension with FSI_DIM
  * and UL_FN(name) defined (ulsph_stages2.c, ulsph_stages3.c). Loops over owned particles and
- * their current neighbours (full lists: each pair seen from both sides, writes to i only). The
- * pair loops take the particles in cell order (w->order), so that consecutive particles read
- * the same neighbours from cache; each particle's sum is the same in any order. */
+ * their current neighbours (full lists: each pair seen from both sides, writes to i only). */
 #include <math.h>
 #include <stdbool.h>
 #include <string.h>
@@ -48,8 +46,7 @@ static inline bool UL_FN(pair)(const struct ulsph_view *w, fsi_idx i, fsi_idx j,
 void UL_FN(ulsph_correction)(struct ulsph_view *w)
 {
     const struct fsi_nlist *nl = w->nl;
-    for (fsi_idx ii = 0; ii < w->n; ii++) {
-        const fsi_idx i = w->order[ii];
+    for (fsi_idx i = 0; i < w->n; i++) {
         fsi_real M[DD] = {0};
         for (fsi_idx k = nl->offset[i]; k < nl->offset[i + 1]; k++) {
             const fsi_idx j = nl->nbr[k];
@@ -84,8 +81,7 @@ void UL_FN(ulsph_smooth)(struct ulsph_view *w)
 {
     const struct fsi_nlist *nl = w->nl;
     const fsi_real alpha = w->prm->cs_alpha;
-    for (fsi_idx ii = 0; ii < w->n; ii++) {
-        const fsi_idx i = w->order[ii];
+    for (fsi_idx i = 0; i < w->n; i++) {
         fsi_real s[D] = {0};
         for (fsi_idx k = nl->offset[i]; k < nl->offset[i + 1]; k++) {
             const fsi_idx j = nl->nbr[k];
@@ -119,8 +115,7 @@ void UL_FN(ulsph_stress)(struct ulsph_view *w, fsi_real dt, struct fsi_ulsph_sta
     const struct fsi_ulsph_params *prm = w->prm;
     const fsi_real G = prm->mat.mu, K = prm->mat.bulk, rho0 = prm->mat.prm.rho0;
     const bool corrected = fsi_ulsph_corrected(prm);
-    for (fsi_idx ii = 0; ii < w->n; ii++) {
-        const fsi_idx i = w->order[ii];
+    for (fsi_idx i = 0; i < w->n; i++) {
         const fsi_real *B = w->B + (size_t)i * DD;
         fsi_real L[DD] = {0}, drho = 0; /* in registers: w->L may alias the inputs */
         const fsi_real *vi = w->v + (size_t)i * D;
@@ -200,8 +195,7 @@ fsi_real UL_FN(ulsph_forces)(struct ulsph_view *w)
     const fsi_real alpha = prm->av_alpha, beta = prm->av_beta, c0 = prm->mat.c0;
     const fsi_real h = w->ker.h, eps = 0.01 * h * h, as_n = prm->as_n;
     fsi_real amax2 = 0;
-    for (fsi_idx ii = 0; ii < w->n; ii++) {
-        const fsi_idx i = w->order[ii];
+    for (fsi_idx i = 0; i < w->n; i++) {
         const fsi_real *Gi = w->G + (size_t)i * DD;
         const fsi_real *Ri = w->R ? w->R + (size_t)i * DD : NULL;
         const fsi_real *vi = w->v + (size_t)i * D;

@@ -235,22 +235,6 @@ static fsi_err save_positions(fsi_real **xb, fsi_idx *cap, const fsi_real *x, fs
     return FSI_OK;
 }
 
-/* Largest squared displacement of the @p n points @p x from their build positions @p xb. */
-static fsi_real max_disp2(const fsi_real *restrict x, const fsi_real *restrict xb, fsi_idx n,
-                          int dim)
-{
-    fsi_real m = 0;
-    for (fsi_idx i = 0; i < n; i++) {
-        fsi_real d2 = 0;
-        for (int d = 0; d < dim; d++) {
-            const fsi_real dx = x[(size_t)i * dim + d] - xb[(size_t)i * dim + d];
-            d2 += dx * dx;
-        }
-        m = d2 > m ? d2 : m;
-    }
-    return m;
-}
-
 /* The half list: the entries j > i of the fluid-fluid list @p ff (self excluded, so every pair
  * of owned particles appears once, and every owned-ghost pair once as ghosts come last). */
 static fsi_err build_half(struct fsi_nlist *hf, const struct fsi_nlist *ff)
@@ -382,9 +366,9 @@ static fsi_err refresh_lists(fsi_wcsph *w, bool *rebuilt)
                  nwt != w->built_nwt;
     if (!build) {
         /* decomposed, the ghosts still sit where they were sent: their owners test them */
-        fsi_real d2 = max_disp2(x, w->xb_f, w->decomposed ? nf : nft, dim);
+        fsi_real d2 = fsi_max_disp2(x, w->xb_f, w->decomposed ? nf : nft, dim);
         if (wl) {
-            const fsi_real d2w = max_disp2(xw, w->xb_w, w->decomposed ? nw : nwt, dim);
+            const fsi_real d2w = fsi_max_disp2(xw, w->xb_w, w->decomposed ? nw : nwt, dim);
             d2 = d2w > d2 ? d2w : d2;
         }
         /* rebuild when 2 max|dx| > s; the factor keeps round-off on the safe side */
