@@ -11,7 +11,7 @@
 #include "coupling/coupling.h"
 #include "core/particles.h"
 #include "io/params.h"
-#include "fluid_sph/ulsph.h"
+#include "solid_ulsph/ulsph.h"
 #include "fluid_sph/wcsph.h"
 #include "solid_tlsph/tlsph.h"
 

@@ -14,12 +14,9 @@
 #include "core/mem.h"
 #include "core/nlist.h"
 #include "core/particles.h"
-#include "fluid_sph/wcsph.h"
+#include "core/fields.h"
 
 #define FSI_COUPLING_MAX_SOLIDS 16
-/* The solid's acceleration field (solid_tlsph/tlsph.h FSI_TLSPH_F_ACC; the UL solid uses it too). */
-#define SOLID_ACC "acceleration"
-
 struct solid {
     struct fsi_particles *ps;
     fsi_idx first, n;  /* mirrors [first, first + n) of the wall set */
@@ -97,9 +94,9 @@ fsi_err fsi_coupling_create(const struct fsi_coupling_params *prm, struct fsi_pa
               FSI_ERR_ARG, "fluid density %g, sound speed %g", rho0_fluid, c0_fluid);
     FSI_CHECK(prm->impedance >= 0 && isfinite(prm->impedance), FSI_ERR_ARG,
               "impedance factor %g (must be >= 0)", prm->impedance);
-    if (fsi_particles_find(walls, FSI_WCSPH_F_WALL_ACC) < 0) { /* the fluid model keeps it */
+    if (fsi_particles_find(walls, FSI_FLD_ACC) < 0) { /* the fluid model keeps it */
         int id;
-        FSI_CALL(fsi_particles_register(walls, FSI_WCSPH_F_WALL_ACC, FSI_T_REAL, walls->dim,
+        FSI_CALL(fsi_particles_register(walls, FSI_FLD_ACC, FSI_T_REAL, walls->dim,
                                         "m/s^2", FSI_F_RESTART | FSI_F_HALO, &id));
     }
     int f_solid = fsi_particles_find(walls, FSI_COUPLING_F_SOLID);
@@ -190,8 +187,8 @@ fsi_err fsi_coupling_add_solid(fsi_coupling *cp, struct fsi_particles *solid, fs
               solid->dim, cp->walls->dim);
     FSI_CHECK(rho0_solid > 0 && dp > 0, FSI_ERR_ARG, "solid density %g, spacing %g", rho0_solid,
               dp);
-    FSI_CHECK(fsi_particles_find(solid, SOLID_ACC) >= 0, FSI_ERR_ARG,
-              "the solid set has no '%s' field", SOLID_ACC);
+    FSI_CHECK(fsi_particles_find(solid, FSI_FLD_ACC) >= 0, FSI_ERR_ARG,
+              "the solid set has no '%s' field", FSI_FLD_ACC);
     FSI_CHECK(!cp->ct || cp->fluid, FSI_ERR_ARG, "a pinball coupling needs its fluid first");
     const int dim = solid->dim;
     const fsi_idx n = solid->n_owned;
@@ -281,7 +278,7 @@ fsi_err fsi_coupling_sync(fsi_coupling *cp, fsi_real dt, fsi_real frac)
     struct fsi_particles *w = cp->walls;
     const int dim = w->dim;
     fsi_real *xw = fsi_particles_real(w, w->f_x), *vw = fsi_particles_real(w, w->f_v);
-    fsi_real *aw = fsi_particles_real(w, fsi_particles_find(w, FSI_WCSPH_F_WALL_ACC));
+    fsi_real *aw = fsi_particles_real(w, fsi_particles_find(w, FSI_FLD_ACC));
     for (int k = 0; k < cp->n_solids; k++) {
         const struct solid *s = &cp->solids[k];
         const size_t nd = (size_t)s->n * dim, o = (size_t)s->first * dim;
@@ -357,9 +354,9 @@ static fsi_err check_balance(fsi_coupling *cp)
     fsi_real sum[4] = {0, 0, 0, 0}; /* the residual's components, then S */
     const fsi_real *mf = fsi_particles_real(fl, fl->f_m);
     const bool pinball = cp->ct != NULL;
-    const int fa = fsi_particles_find(fl, pinball ? FSI_COUPLING_F_FORCE : FSI_WCSPH_F_ACC);
+    const int fa = fsi_particles_find(fl, pinball ? FSI_COUPLING_F_FORCE : FSI_FLD_ACC);
     FSI_CHECK(fa >= 0, FSI_ERR_INTERNAL, "the fluid has no \"%s\" field",
-              pinball ? FSI_COUPLING_F_FORCE : FSI_WCSPH_F_ACC);
+              pinball ? FSI_COUPLING_F_FORCE : FSI_FLD_ACC);
     const fsi_real *af = fsi_particles_real(fl, fa);
     for (fsi_idx i = 0; i < fl->n_owned; i++) { /* the solids' (and the tank's) force on it */
         fsi_real f[3];
@@ -371,7 +368,7 @@ static fsi_err check_balance(fsi_coupling *cp)
     }
     if (!pinball) { /* the tank's share out of it, every wall's magnitude into S */
         const struct fsi_particles *w = cp->walls;
-        const fsi_real *fw = fsi_particles_real(w, fsi_particles_find(w, FSI_WCSPH_F_WALL_FORCE));
+        const fsi_real *fw = fsi_particles_real(w, fsi_particles_find(w, FSI_FLD_FLUID_FORCE));
         const int32_t *fs = fsi_particles_int(w, cp->f_solid);
         for (fsi_idx j = 0; j < w->n_owned; j++) {
             add_force(fw + (size_t)j * dim, dim, fs[j] == 0, true, sum);
@@ -455,9 +452,9 @@ fsi_err fsi_coupling_gather(fsi_coupling *cp, const fsi_real *xf, const struct f
     }
     struct fsi_particles *w = cp->walls;
     const int dim = w->dim;
-    const fsi_real *fwall = fsi_particles_real(w, fsi_particles_find(w, FSI_WCSPH_F_WALL_FORCE));
+    const fsi_real *fwall = fsi_particles_real(w, fsi_particles_find(w, FSI_FLD_FLUID_FORCE));
     const fsi_real *xw = fsi_particles_real(w, w->f_x), *vw = fsi_particles_real(w, w->f_v);
-    const fsi_real *pw = fsi_particles_real(w, fsi_particles_find(w, FSI_WCSPH_F_WALL_P));
+    const fsi_real *pw = fsi_particles_real(w, fsi_particles_find(w, FSI_FLD_PRESSURE));
     const fsi_real zfac = cp->prm.impedance * cp->rho0_f * cp->c0_f;
     struct fsi_coupling_stats *st = &cp->stats;
     memset(st->force, 0, sizeof st->force);
@@ -742,7 +739,7 @@ static fsi_err coupling_sync_mirrors(fsi_coupling *cp, fsi_real dt, fsi_real fra
     struct fsi_particles *w = cp->walls;
     const int dim = w->dim, nc = 4 * dim;
     fsi_real *xw = fsi_particles_real(w, w->f_x), *vw = fsi_particles_real(w, w->f_v);
-    fsi_real *aw = fsi_particles_real(w, fsi_particles_find(w, FSI_WCSPH_F_WALL_ACC));
+    fsi_real *aw = fsi_particles_real(w, fsi_particles_find(w, FSI_FLD_ACC));
     const fsi_real inv = dt > 0 ? 1.0 / dt : 0.0;
     const fsi_real ainv = cp->prm.wall_acceleration ? inv : 0.0;
     for (int k = 0; k < cp->n_solids; k++) {

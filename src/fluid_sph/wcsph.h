@@ -18,6 +18,7 @@
 #ifndef FSI_WCSPH_H
 #define FSI_WCSPH_H
 #include "core/err.h"
+#include "core/fields.h"
 #include "core/types.h"
 #include "core/state.h"
 #include <mpi.h>
@@ -159,19 +160,19 @@ fsi_err fsi_wcsph_state(fsi_wcsph *w, const char *prefix, struct fsi_state *s);
 fsi_err fsi_wcsph_restore_lists(fsi_wcsph *w, bool redistributed);
 
 /* Fields registered on the fluid set by fsi_wcsph_create (besides gid, x, v, m). */
-#define FSI_WCSPH_F_RHO "density"              /* rho [kg/m^3], state */
-#define FSI_WCSPH_F_P "pressure"               /* p [Pa], from the EOS in compute_rates */
-#define FSI_WCSPH_F_ACC "acceleration"         /* dv/dt [m/s^2], dim */
+#define FSI_WCSPH_F_RHO FSI_FLD_DENSITY         /* rho [kg/m^3], state */
+#define FSI_WCSPH_F_P FSI_FLD_PRESSURE          /* p [Pa], from the EOS in compute_rates */
+#define FSI_WCSPH_F_ACC FSI_FLD_ACC             /* dv/dt [m/s^2], dim */
 #define FSI_WCSPH_F_DRHO "density_rate"        /* drho/dt [kg/m^3/s] */
 #define FSI_WCSPH_F_GRADRHO "density_gradient" /* renormalised grad rho (delta-SPH), dim */
 /* Fields registered on the wall set (besides gid, x, v = wall velocity, m = rho0 V_w). */
-#define FSI_WCSPH_F_WALL_P "pressure"                 /* extrapolated p_w [Pa] */
-#define FSI_WCSPH_F_WALL_RHO "density"                /* rho_w = EOS^-1(p_w) [kg/m^3] */
-#define FSI_WCSPH_F_WALL_ACC "acceleration"           /* a_w, caller-set [m/s^2], dim */
+#define FSI_WCSPH_F_WALL_P FSI_FLD_PRESSURE           /* extrapolated p_w [Pa] */
+#define FSI_WCSPH_F_WALL_RHO FSI_FLD_DENSITY          /* rho_w = EOS^-1(p_w) [kg/m^3] */
+#define FSI_WCSPH_F_WALL_ACC FSI_FLD_ACC              /* a_w, caller-set [m/s^2], dim */
 #define FSI_WCSPH_F_WALL_VEXT "velocity_extrapolated" /* 2 v_w - v~_f [m/s], dim */
 /* Force the fluid exerts on each owned wall particle [N, or N/m in 2D], dim: minus the sum of the
  * fluid-wall pair forces m_i m*_w F_iw of the momentum equation, so that summed over the walls it
  * is exactly the reaction of the wall force on the fluid (written by compute_rates). */
-#define FSI_WCSPH_F_WALL_FORCE "fluid_force"
+#define FSI_WCSPH_F_WALL_FORCE FSI_FLD_FLUID_FORCE
 
 #endif /* FSI_WCSPH_H */

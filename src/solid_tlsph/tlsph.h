@@ -11,6 +11,7 @@
 #ifndef FSI_TLSPH_H
 #define FSI_TLSPH_H
 #include "core/err.h"
+#include "core/fields.h"
 #include "core/types.h"
 #include "core/halo.h"
 #include "core/state.h"
@@ -96,18 +97,18 @@ size_t fsi_tlsph_bytes(const fsi_tlsph *t);
  *  bond lists) breaks the same bonds; failed flags and corrections move with their particles. */
 fsi_err fsi_tlsph_state(fsi_tlsph *t, const char *prefix, const char *set, struct fsi_state *s);
 
-/* Field names registered by fsi_tlsph_create (besides the core ones). */
-#define FSI_TLSPH_F_REF "reference"        /* X, dim */
-#define FSI_TLSPH_F_ACC "acceleration"     /* dim */
-#define FSI_TLSPH_F_FEXT "fext"            /* external force, dim */
+/* Field names registered by fsi_tlsph_create (besides the core ones; shared names in core/fields.h). */
+#define FSI_TLSPH_F_REF FSI_FLD_REF        /* X, dim */
+#define FSI_TLSPH_F_ACC FSI_FLD_ACC        /* dim */
+#define FSI_TLSPH_F_FEXT FSI_FLD_FEXT      /* external force, dim */
 #define FSI_TLSPH_F_VOL "volume0"          /* V0 */
 #define FSI_TLSPH_F_DEFGRAD "defgrad"      /* F, dim*dim */
 #define FSI_TLSPH_F_PK1 "pk1"              /* P in-plane, dim*dim */
 #define FSI_TLSPH_F_HIST "plastic_history" /* FSI_MAT_NHIST */
-#define FSI_TLSPH_F_DISP "displacement"    /* dim, output */
-#define FSI_TLSPH_F_STRESS "stress"        /* Cauchy 3x3, output */
-#define FSI_TLSPH_F_VM "von_mises"         /* output */
-#define FSI_TLSPH_F_RHO "density"          /* output */
+#define FSI_TLSPH_F_DISP FSI_FLD_DISP      /* dim, output */
+#define FSI_TLSPH_F_STRESS FSI_FLD_STRESS  /* Cauchy 3x3, output */
+#define FSI_TLSPH_F_VM FSI_FLD_VM          /* output */
+#define FSI_TLSPH_F_RHO FSI_FLD_DENSITY    /* output */
 #define FSI_TLSPH_F_DAMAGE "damage"        /* output */
 
 #endif /* FSI_TLSPH_H */

@@ -154,7 +154,7 @@ fsi_add_mpi_test(mpi_elastic_obstacle_2d DECK cases/elastic_obstacle/elastic_obs
 fsi_add_mpi_test(mpi_column_plate_3d DECK cases/column_plate_3d/column_plate_3d.yml
   SET solver.end_time=0.05 output.snapshot_interval=0)
 
-# The classic UL solid (fluid_sph/ulsph.h fsi_ulsph_decompose: owners fixed by the bisection,
+# The classic UL solid (solid_ulsph/ulsph.h fsi_ulsph_decompose: owners fixed by the bisection,
 # ghosts within the support chosen again at every search, watched pairs across ranks by gid):
 # the seed study's UL cases, shortened. Measured worst against one rank: 1.1e-11 (bar, plain UL,
 # 4761 steps), 4.4e-12 (plate with conservative smoothing), 7.6e-14 (artificial stress), 3.9e-13

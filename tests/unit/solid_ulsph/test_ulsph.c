@@ -1,5 +1,5 @@
 /* SPDX-License-Identifier: MIT
- * tests/unit/ulsph/test_ulsph.c - the classic UL SPH solid (fluid_sph/ulsph.h).
+ * tests/unit/ulsph/test_ulsph.c - the classic UL SPH solid (solid_ulsph/ulsph.h).
  *
  * Exact checks: the artificial-stress tensor against a tensor built from known principal axes;
  * the corrected gradient reproduces a linear velocity field on a perturbed lattice (so one
@@ -23,8 +23,8 @@
 #include "core/geometry.h"
 #include "core/mem.h"
 #include "core/particles.h"
-#include "fluid_sph/ulsph.h"
-#include "fluid_sph/ulsph_impl.h" /* ulsph_art_stress */
+#include "solid_ulsph/ulsph.h"
+#include "solid_ulsph/ulsph_impl.h" /* ulsph_art_stress */
 #include "materials/material.h"
 #include "solid_tlsph/tlsph.h"    /* field names */
 

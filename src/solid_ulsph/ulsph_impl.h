@@ -1,5 +1,5 @@
 /* SPDX-License-Identifier: MIT
- * fluid_sph/ulsph_impl.h - private: the UL solid's struct, the view passed to its stage kernels
+ * solid_ulsph/ulsph_impl.h - private: the UL solid's struct, the view passed to its stage kernels
  * and the per-dimension stages (ulsph_stages.h compiled once per dimension). */
 #ifndef FSI_ULSPH_IMPL_H
 #define FSI_ULSPH_IMPL_H
@@ -9,7 +9,7 @@
 #include "core/kernel.h"
 #include "core/nlist.h"
 #include "core/halo.h"
-#include "fluid_sph/ulsph.h"
+#include "solid_ulsph/ulsph.h"
 
 /* Borrowed pointers for one stage call; kernels write only to [0, n). */
 struct ulsph_view {

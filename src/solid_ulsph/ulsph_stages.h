@@ -1,5 +1,5 @@
 /* SPDX-License-Identifier: MIT
- * fluid_sph/ulsph_stages.h - UL solid stage kernels, included once per dimension with FSI_DIM
+ * solid_ulsph/ulsph_stages.h - UL solid stage kernels, included once per dimension with FSI_DIM
  * and UL_FN(name) defined (ulsph_stages2.c, ulsph_stages3.c). Loops over owned particles and
  * their current neighbours (full lists: each pair seen from both sides, writes to i only). */
 #include <math.h>
@@ -7,7 +7,7 @@
 #include <string.h>
 
 #include "core/tensor.h"
-#include "fluid_sph/ulsph_impl.h"
+#include "solid_ulsph/ulsph_impl.h"
 
 #define D FSI_DIM
 #define DD (FSI_DIM * FSI_DIM)

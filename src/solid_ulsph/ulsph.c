@@ -1,5 +1,5 @@
 /* SPDX-License-Identifier: MIT
- * fluid_sph/ulsph.c - UL solid lifecycle, neighbour search, stage dispatch, watched pairs. */
+ * solid_ulsph/ulsph.c - UL solid lifecycle, neighbour search, stage dispatch, watched pairs. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -8,8 +8,8 @@
 #include "core/mem.h"
 #include "core/particles.h"
 #include "core/tensor.h"
-#include "fluid_sph/ulsph_impl.h"
-#include "solid_tlsph/tlsph.h" /* the shared field names */
+#include "solid_ulsph/ulsph_impl.h"
+#include "core/fields.h"
 
 static const char *const stab_names[FSI_UL_STAB_COUNT] = {
     "none", "conservative_smoothing", "artificial_stress", "corrected_gradient", "stress_points"};
@@ -256,16 +256,16 @@ fsi_err fsi_ulsph_create(const struct fsi_ulsph_params *prm, struct fsi_particle
     u->ps = ps;
     fsi_err e = FSI_OK;
     const int io = FSI_F_OUTPUT | FSI_F_RESTART;
-    FSI_CALL_GOTO(reg(ps, FSI_TLSPH_F_REF, dim, "m", FSI_F_HALO | FSI_F_RESTART, &u->f_ref), e,
+    FSI_CALL_GOTO(reg(ps, FSI_FLD_REF, dim, "m", FSI_F_HALO | FSI_F_RESTART, &u->f_ref), e,
                   fail);
-    FSI_CALL_GOTO(reg(ps, FSI_TLSPH_F_ACC, dim, "m/s^2", FSI_F_RESTART, &u->f_acc), e, fail);
-    FSI_CALL_GOTO(reg(ps, FSI_TLSPH_F_FEXT, dim, "N", 0, &u->f_fext), e, fail);
-    FSI_CALL_GOTO(reg(ps, FSI_TLSPH_F_RHO, 1, "kg/m^3", io | FSI_F_HALO, &u->f_rho), e, fail);
+    FSI_CALL_GOTO(reg(ps, FSI_FLD_ACC, dim, "m/s^2", FSI_F_RESTART, &u->f_acc), e, fail);
+    FSI_CALL_GOTO(reg(ps, FSI_FLD_FEXT, dim, "N", 0, &u->f_fext), e, fail);
+    FSI_CALL_GOTO(reg(ps, FSI_FLD_DENSITY, 1, "kg/m^3", io | FSI_F_HALO, &u->f_rho), e, fail);
     FSI_CALL_GOTO(reg(ps, FSI_ULSPH_F_DEV, 9, "Pa", FSI_F_RESTART | FSI_F_HALO, &u->f_S), e, fail);
     FSI_CALL_GOTO(reg(ps, FSI_ULSPH_F_PRESSURE, 1, "Pa", FSI_F_OUTPUT, &u->f_p), e, fail);
-    FSI_CALL_GOTO(reg(ps, FSI_TLSPH_F_DISP, dim, "m", FSI_F_OUTPUT, &u->f_disp), e, fail);
-    FSI_CALL_GOTO(reg(ps, FSI_TLSPH_F_STRESS, 9, "Pa", FSI_F_OUTPUT, &u->f_stress), e, fail);
-    FSI_CALL_GOTO(reg(ps, FSI_TLSPH_F_VM, 1, "Pa", FSI_F_OUTPUT, &u->f_vm), e, fail);
+    FSI_CALL_GOTO(reg(ps, FSI_FLD_DISP, dim, "m", FSI_F_OUTPUT, &u->f_disp), e, fail);
+    FSI_CALL_GOTO(reg(ps, FSI_FLD_STRESS, 9, "Pa", FSI_F_OUTPUT, &u->f_stress), e, fail);
+    FSI_CALL_GOTO(reg(ps, FSI_FLD_VM, 1, "Pa", FSI_F_OUTPUT, &u->f_vm), e, fail);
     u->B = fsi_malloc("ulsph scratch", (size_t)n * dd + 1, sizeof(fsi_real));
     u->G = fsi_malloc("ulsph scratch", (size_t)n * dd + 1, sizeof(fsi_real));
     u->V = fsi_malloc("ulsph scratch", (size_t)n + 1, sizeof(fsi_real));

@@ -1,5 +1,5 @@
 /* SPDX-License-Identifier: MIT
- * fluid_sph/ulsph_spoints.c - stress points for the classic UL solid (Dyka & Ingel 1995; seed
+ * solid_ulsph/ulsph_spoints.c - stress points for the classic UL solid (Dyka & Ingel 1995; seed
  * section 3.4), in the same two-point quadrature as the TLSPH ones (solid_tlsph/tlsph_impl.h).
  *
  * A second set of points starts at the centres of the full lattice cells and moves with the
@@ -19,7 +19,7 @@
 #include "core/mem.h"
 #include "core/particles.h"
 #include "core/tensor.h"
-#include "fluid_sph/ulsph_impl.h"
+#include "solid_ulsph/ulsph_impl.h"
 
 #define UL_SP_ALPHA 0.5
 

@@ -1,5 +1,5 @@
 /* SPDX-License-Identifier: MIT
- * fluid_sph/ulsph.h - the classic updated-Lagrangian (Eulerian-kernel) SPH solid whose
+ * solid_ulsph/ulsph.h - the classic updated-Lagrangian (Eulerian-kernel) SPH solid whose
  * instabilities the seed paper dissects, with each stabilisation it reviews.
  *
  * Kernels live in the current configuration: the neighbours are those within 2h of the current
