@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: MIT
- * app/driver.h - the time loop: leapfrog (kick-drift-kick) or SUNDIALS ARKODE ERKStep, loads,
- * constraints, probes, snapshots, progress and the NaN guard. */
+ * app/driver.h - running a case: the integrator the deck chose (app/integrator.h) from the
+ * initial state or a checkpoint, with its probes, snapshots, checkpoints and progress line. */
 #ifndef FSI_DRIVER_H
 #define FSI_DRIVER_H
 #include "app/case.h"
@@ -10,10 +10,10 @@
 #define FSI_RUN_PATH 4200 /* longest checkpoint path */
 
 struct fsi_run_opts {
-    const char *outdir;   /* created by the caller; NULL: a dry timing run with no output */
-    long max_steps;       /* > 0: stop after this many steps (estimates, benchmarks) */
-    bool quiet;           /* no progress lines */
-    const char *restart;  /* continue from this checkpoint (NULL: start at t = 0) */
+    const char *outdir;  /* created by the caller; NULL: a dry timing run with no output */
+    long max_steps;      /* > 0: stop after this many steps (estimates, benchmarks) */
+    bool quiet;          /* no progress lines */
+    const char *restart; /* continue from this checkpoint (NULL: start at t = 0) */
     /* set asynchronously (by a SIGTERM or SIGINT handler) to the signal's number: the run
      * writes a checkpoint at the end of the step and stops with FSI_ERR_INTERRUPTED. NULL: not
      * watched. */
@@ -24,8 +24,8 @@ struct fsi_run_stats {
     long steps;
     fsi_real t_end;
     double wall, particle_steps_per_s;
-    long rhs_evals;        /* force evaluations (ARKODE: stages) */
-    long t0_step;          /* the step the run started from (0, or the checkpoint's) */
+    long rhs_evals;                /* force evaluations (ARKODE: stages) */
+    long t0_step;                  /* the step the run started from (0, or the checkpoint's) */
     char checkpoint[FSI_RUN_PATH]; /* the last checkpoint written ("" if none) */
 };
 

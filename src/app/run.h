@@ -1,0 +1,102 @@
+/* SPDX-License-Identifier: MIT
+ * app/run.h - a run in progress, shared by the driver's files: the driver (driver.c: force
+ * stages, the solids' leapfrog step, fsi_run), the integrators (int_*.c), probes (probes.c),
+ * output (output.c) and checkpoints (run_checkpoint.c). */
+#ifndef FSI_RUN_H
+#define FSI_RUN_H
+#include "app/driver.h"
+#include "io/probe.h"
+#include "io/snapshot.h"
+
+/* The progress line (a TTY: rewritten in place; otherwise a line every 10 s). */
+struct fsi_progress {
+    bool tty, quiet;
+    double t0, last;
+    fsi_idx np;
+    long step0; /* the step the timing started from */
+};
+
+struct fsi_run_ctx {
+    struct fsi_case *c;
+    const char *outdir;
+    fsi_snapshot *snap;
+    fsi_probe_file **probes;
+    long step;
+    fsi_real t;
+    long rhs_evals;
+    long last_snap;   /* step of the last snapshot written (-1: none) */
+    long solid_steps; /* solid (sub)steps taken */
+    int substeps;     /* solid substeps in the last fluid step */
+    /* a multirate integrator (MRIStep) hands the solids the fluid's force as a forcing of its
+     * own instead of the coupling's held force: added to fext when set */
+    bool multirate;
+    void (*forcing)(void *ctx, const struct fsi_body *b, fsi_real t, fsi_real *f);
+    void *forcing_ctx;
+    const struct fsi_run_opts *o;
+    struct fsi_progress *pg;
+    fsi_real next_probe, next_snap; /* when the next probe row and snapshot are due */
+    fsi_real dt0;                   /* the first step (the collapse test's reference) */
+    /* snapshots written so far (a restart lists them again in the XDMF index) */
+    int n_snaps, cap_snaps;
+    long *snap_steps;
+    double *snap_times;
+    /* checkpoints */
+    double ck_wall; /* wall clock of the last checkpoint (or of the start) */
+    char ck_kept[16]
+                [FSI_RUN_PATH]; /* written by this run, oldest first (ring of checkpoint_keep) */
+    int n_kept;
+    char ck_last[FSI_RUN_PATH];
+};
+
+/* Which bodies a force evaluation covers: both partitions, the slow one (fluids' rates) or the
+ * fast one (solids' forces). */
+enum { FSI_FORCES_ALL = 0, FSI_FORCES_SLOW = 1, FSI_FORCES_FAST = 2 };
+
+/* driver.c */
+/** Forces at time t for the bodies @p which covers, in body order; @p dt the step just taken. */
+fsi_err fsi_run_forces(struct fsi_run_ctx *r, fsi_real t, fsi_real dt, int which);
+/** Decomposed bodies: the ghosts' positions and velocities, or (@p all) every halo field. */
+fsi_err fsi_run_halo(struct fsi_case *c, bool all);
+/** One leapfrog step of length h of the fast partition from time t: kick, contact, drift,
+ *  forces at t + h, kick (the fluid's coupling force held). */
+fsi_err fsi_run_solid_step(struct fsi_run_ctx *r, fsi_real t, fsi_real h);
+/** The coupling force of the fluid's last rate evaluation, handed to the solids. */
+fsi_err fsi_run_coupling_gather(struct fsi_case *c);
+/** Whether any body is in the fast partition (solids), the slow one (fluids). */
+bool fsi_run_has_fast(const struct fsi_case *c);
+bool fsi_run_has_slow(const struct fsi_case *c);
+/* The SUNDIALS state of every body, one layout (struct fsi_body_state, in body order). */
+size_t fsi_run_state_len(const struct fsi_body *b);
+size_t fsi_run_state_total(const struct fsi_case *c);
+/** Copy the bodies' state into y (@p to_particles false) or y into the bodies (true). */
+void fsi_run_state_copy(struct fsi_case *c, fsi_real *y, bool to_particles);
+/** The rates of body @p b's state into yd (its block). */
+void fsi_run_state_rates(const struct fsi_body *b, fsi_real *yd);
+
+/* probes.c */
+/** A probe's column names (at most 16) and, for the run's current state, its values (each
+ *  rank's share): one entry per probe kind in the probe table. */
+int fsi_probe_columns(const struct fsi_case *c, const struct fsi_probe *pr, char (*cols)[16]);
+int fsi_probe_values(const struct fsi_run_ctx *r, const struct fsi_probe *pr, fsi_real *val);
+fsi_err fsi_run_open_probes(struct fsi_run_ctx *r, const int64_t *probe_bytes);
+fsi_err fsi_run_write_probes(struct fsi_run_ctx *r);
+
+/* output.c */
+fsi_err fsi_run_open_output(struct fsi_run_ctx *r, const int64_t *probe_bytes);
+fsi_err fsi_run_snapshot(struct fsi_run_ctx *r);
+/** Every rank's owned particles finite, else an error naming body, particle and step. */
+fsi_err fsi_run_guard_finite(struct fsi_run_ctx *r);
+void fsi_run_progress(struct fsi_run_ctx *r, fsi_real dt, bool final);
+/** The stable step collapsed: an error naming the particle with the largest acceleration. */
+fsi_err fsi_run_dt_collapse(struct fsi_run_ctx *r, fsi_real dt, fsi_real dt0);
+/** Probes and snapshots due at r->t (the last step dt long), and when they are next due. */
+fsi_err fsi_run_step_output(struct fsi_run_ctx *r, fsi_real *next_probe, fsi_real *next_snap,
+                            fsi_real dt);
+
+/* run_checkpoint.c */
+fsi_err fsi_run_read_checkpoint(struct fsi_run_ctx *r, const char *path, int64_t **probe_bytes);
+/** End of a step: a checkpoint when one is due or a signal arrived, then stop after a signal.
+ *  @p can_write: false for integrators that cannot restart. */
+fsi_err fsi_run_step_checkpoint(struct fsi_run_ctx *r, bool can_write);
+
+#endif /* FSI_RUN_H */
