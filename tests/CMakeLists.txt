@@ -6,11 +6,16 @@ endif()
 # Test registration. Unit tests are cmocka programs under tests/unit/<module>/ (label `unit`);
 # case tests run `sphfsi` on a reduced-resolution deck and check a number (label `case`).
 #
-# fsi_add_unit_test(NAME SOURCES... LIBS...) builds tests/unit/<module>/<name>.c into a program.
+# fsi_add_unit_test(NAME SOURCES... LIBS...) builds tests/unit/<module>/<name>.c into a program,
+# linked with the shared helpers of tests/unit/testutil.h (library fsi_testutil). tests/README.md
+# says how to add one.
+add_library(fsi_testutil STATIC ${CMAKE_CURRENT_SOURCE_DIR}/unit/testutil.c)
+target_include_directories(fsi_testutil PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/unit)
+target_link_libraries(fsi_testutil PUBLIC fsi_core PkgConfig::CMOCKA)
 function(fsi_add_unit_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
-  target_link_libraries(${name} PRIVATE ${T_LIBS} PkgConfig::CMOCKA)
+  target_link_libraries(${name} PRIVATE ${T_LIBS} fsi_testutil PkgConfig::CMOCKA)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES LABELS unit TIMEOUT 120)
