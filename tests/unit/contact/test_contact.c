@@ -21,33 +21,22 @@
 
 #include "contact/contact.h"
 #include "core/particles.h"
-
-static void check_close(double a, double b, double tol, const char *file, int line)
-{
-    if (!(fabs(a - b) <= tol)) {
-        fail_msg("%s:%d: %.17g differs from %.17g by more than %.3g", file, line, a, b, tol);
-    }
-}
-#define assert_close(a, b, tol) check_close((a), (b), (tol), __FILE__, __LINE__)
+#include "testutil.h"
 
 /* A set of n particles at x (interleaved), mass m, velocity v (same for all). */
 static struct fsi_particles *make_set(int dim, fsi_idx n, const double *x, double m,
                                       const double *v)
 {
-    struct fsi_particles *ps = NULL;
-    assert_int_equal(fsi_particles_create(dim, n, &ps), FSI_OK);
-    assert_int_equal(fsi_particles_add(ps, n, NULL), FSI_OK);
+    struct fsi_particles *ps = tu_particle_set(dim, n, x, m, TU_NO_GID);
     int f_ref;
     assert_int_equal(fsi_particles_register(ps, "reference", FSI_T_REAL, dim, "m", 0, &f_ref),
                      FSI_OK);
-    fsi_real *px = fsi_particles_real(ps, ps->f_x), *X = fsi_particles_real(ps, f_ref);
-    fsi_real *pv = fsi_particles_real(ps, ps->f_v), *pm = fsi_particles_real(ps, ps->f_m);
+    fsi_real *X = fsi_particles_real(ps, f_ref), *pv = fsi_particles_real(ps, ps->f_v);
     for (fsi_idx i = 0; i < n; i++) {
         for (int d = 0; d < dim; d++) {
-            px[i * dim + d] = X[i * dim + d] = x[i * dim + d];
+            X[i * dim + d] = x[i * dim + d];
             pv[i * dim + d] = v ? v[d] : 0;
         }
-        pm[i] = m;
     }
     return ps;
 }

@@ -20,27 +20,11 @@
 #include "core/particles.h"
 #include "coupling/coupling.h"
 #include "fluid_sph/wcsph.h"
+#include "testutil.h"
 
 #define DP 0.01
 #define RHO_F 1000.0
 #define RHO_S 2500.0
-
-static uint64_t rng_state = 88172645463325252ull;
-
-static double srand1(void) /* xorshift64, uniform in [-1, 1) */
-{
-    rng_state ^= rng_state << 13;
-    rng_state ^= rng_state >> 7;
-    rng_state ^= rng_state << 17;
-    return 2.0 * (double)(rng_state >> 11) * (1.0 / 9007199254740992.0) - 1.0;
-}
-
-static fsi_real *fld(const struct fsi_particles *ps, const char *name)
-{
-    const int f = fsi_particles_find(ps, name);
-    assert_true(f >= 0);
-    return fsi_particles_real(ps, f);
-}
 
 /* A lattice block of nx x ny (x nz) points at spacing DP from corner @p lo, mass rho DP^dim,
  * gids from gid0; positions and velocities perturbed by @p jitter (fractions of DP, m/s). */
@@ -49,23 +33,18 @@ static struct fsi_particles *block(int dim, const int *nn, const fsi_real *lo, f
 {
     const int nz = dim == 3 ? nn[2] : 1;
     const fsi_idx n = (fsi_idx)nn[0] * nn[1] * nz;
-    struct fsi_particles *ps = NULL;
-    assert_int_equal(fsi_particles_create(dim, n, &ps), FSI_OK);
-    assert_int_equal(fsi_particles_add(ps, n, NULL), FSI_OK);
+    struct fsi_particles *ps =
+        tu_particle_set(dim, n, NULL, rho * (dim == 2 ? DP * DP : DP * DP * DP), gid0);
     fsi_real *x = fsi_particles_real(ps, ps->f_x), *v = fsi_particles_real(ps, ps->f_v);
-    fsi_real *m = fsi_particles_real(ps, ps->f_m);
-    fsi_gid *g = fsi_particles_gid(ps, ps->f_gid);
     fsi_idx i = 0;
     for (int k = 0; k < nz; k++) {
         for (int b = 0; b < nn[1]; b++) {
             for (int a = 0; a < nn[0]; a++, i++) {
                 const int ijk[3] = {a, b, k};
                 for (int d = 0; d < dim; d++) {
-                    x[i * dim + d] = lo[d] + (ijk[d] + 0.5 + jitter * srand1()) * DP;
-                    v[i * dim + d] = vj * srand1();
+                    x[i * dim + d] = lo[d] + (ijk[d] + 0.5 + jitter * tu_srand1()) * DP;
+                    v[i * dim + d] = vj * tu_srand1();
                 }
-                m[i] = rho * (dim == 2 ? DP * DP : DP * DP * DP);
-                g[i] = gid0 + i;
             }
         }
     }
@@ -96,7 +75,7 @@ static void rig_make(struct rig *r, int dim, int substeps, bool wall_acc)
                      FSI_OK);
     fsi_real *a = fsi_particles_real(r->solid, f);
     for (fsi_idx q = 0; q < r->solid->n_owned * dim; q++) {
-        a[q] = 3.0 * srand1();
+        a[q] = 3.0 * tu_srand1();
     }
     /* densities above rho0 (positive pressures) differing from particle to particle */
     assert_int_equal(fsi_particles_register(r->fl, FSI_WCSPH_F_RHO, FSI_T_REAL, 1, "kg/m^3", 0,
@@ -104,7 +83,7 @@ static void rig_make(struct rig *r, int dim, int substeps, bool wall_acc)
                      FSI_OK);
     fsi_real *rho = fsi_particles_real(r->fl, f);
     for (fsi_idx i = 0; i < r->fl->n_owned; i++) {
-        rho[i] = RHO_F * (1.01 + 0.005 * srand1());
+        rho[i] = RHO_F * (1.01 + 0.005 * tu_srand1());
     }
     struct fsi_coupling_params cpp;
     fsi_coupling_params_default(&cpp);
@@ -161,7 +140,7 @@ static void test_mirrors(void **state)
         fsi_coupling_begin(r.cp);
         fsi_real *x = fsi_particles_real(r.solid, r.solid->f_x);
         fsi_real *v = fsi_particles_real(r.solid, r.solid->f_v);
-        const fsi_real *a = fld(r.solid, "acceleration");
+        const fsi_real *a = tu_field(r.solid, "acceleration");
         const size_t nd = (size_t)n * dim;
         fsi_real x0[nd], v0[nd];
         memcpy(x0, x, sizeof x0);
@@ -175,7 +154,7 @@ static void test_mirrors(void **state)
             fsi_coupling_sync(r.cp, dt, fr[s]);
             const fsi_real *xw = fsi_particles_real(r.walls, r.walls->f_x) + (size_t)first * dim;
             const fsi_real *vw = fsi_particles_real(r.walls, r.walls->f_v) + (size_t)first * dim;
-            const fsi_real *aw = fld(r.walls, FSI_WCSPH_F_WALL_ACC) + (size_t)first * dim;
+            const fsi_real *aw = tu_field(r.walls, FSI_WCSPH_F_WALL_ACC) + (size_t)first * dim;
             for (size_t q = 0; q < nd; q++) {
                 assert_true(fabs(xw[q] - (x0[q] + fr[s] * (x[q] - x0[q]))) <= 1e-15);
                 /* mean velocity v0 + dt a/2, mean acceleration a (exact for this motion) */
@@ -206,8 +185,9 @@ static void test_action_reaction(void **state)
         fsi_coupling_gather(r.cp, fsi_particles_real(r.fl, r.fl->f_x),
                             fsi_wcsph_get_nlist(r.wc, FSI_WCSPH_LIST_FW));
         const struct fsi_coupling_stats *st = fsi_coupling_get_stats(r.cp);
-        const fsi_real *acc = fld(r.fl, FSI_WCSPH_F_ACC), *m = fsi_particles_real(r.fl, r.fl->f_m);
-        const fsi_real *fw = fld(r.walls, FSI_WCSPH_F_WALL_FORCE);
+        const fsi_real *acc = tu_field(r.fl, FSI_WCSPH_F_ACC),
+                       *m = fsi_particles_real(r.fl, r.fl->f_m);
+        const fsi_real *fw = tu_field(r.walls, FSI_WCSPH_F_WALL_FORCE);
         const fsi_real g[3] = {0, -9.81, 0};
         fsi_idx first, n;
         fsi_coupling_mirrors(r.cp, r.id, &first, &n);
@@ -303,7 +283,8 @@ static void test_pinball(void **state)
         assert_int_equal(fsi_coupling_constrain(cp, dt), FSI_OK);
         const fsi_real *mf = fsi_particles_real(fl, fl->f_m), *ms = fsi_particles_real(so, so->f_m);
         const fsi_real *xf = fsi_particles_real(fl, fl->f_x), *xs = fsi_particles_real(so, so->f_x);
-        const fsi_real *ff = fld(fl, FSI_COUPLING_F_FORCE), *fs = fld(so, FSI_COUPLING_F_FORCE);
+        const fsi_real *ff = tu_field(fl, FSI_COUPLING_F_FORCE),
+                       *fs = tu_field(so, FSI_COUPLING_F_FORCE);
         fsi_real P[3] = {0, 0, 0}, J = 0, F[3] = {0, 0, 0}, Fs[3] = {0, 0, 0};
         for (size_t q = 0; q < nfd; q++) {
             P[q % dim] += mf[q / dim] * (vf[q] - vf0[q]);

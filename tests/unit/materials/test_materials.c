@@ -16,6 +16,7 @@
 #include <string.h>
 
 #include "materials/material.h"
+#include "testutil.h"
 
 #define E_STEEL 2.0e11
 #define NU_STEEL 0.3
@@ -25,30 +26,6 @@
 #define PI 3.14159265358979323846
 
 /* ---- checking helpers ------------------------------------------------------------------- */
-
-static void check_close(double got, double want, double tol, const char *expr, const char *file,
-                        int line)
-{
-    if (!(fabs(got - want) <= tol)) {
-        print_error("%s = %.17g, expected %.17g (|diff| %.3g > tol %.3g)\n", expr, got, want,
-                    fabs(got - want), tol);
-        _fail(file, line);
-    }
-}
-#define CLOSE(got, want, tol) check_close((got), (want), (tol), #got, __FILE__, __LINE__)
-
-static void check_mat_close(const double *got, const double *want, double tol, const char *expr,
-                            const char *file, int line)
-{
-    for (int k = 0; k < 9; k++) {
-        if (!(fabs(got[k] - want[k]) <= tol)) {
-            print_error("%s[%d][%d] = %.17g, expected %.17g (tol %.3g)\n", expr, k / 3, k % 3,
-                        got[k], want[k], tol);
-            _fail(file, line);
-        }
-    }
-}
-#define MAT_CLOSE(got, want, tol) check_mat_close((got), (want), (tol), #got, __FILE__, __LINE__)
 
 static const double ZERO9[9] = {0};
 static const double I9[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
@@ -149,11 +126,11 @@ static void test_init_steel(void **state)
     for (int m = 0; m < FSI_MAT_COUNT; m++) {
         struct fsi_material mat = make_steel(m);
         assert_int_equal(mat.prm.model, m);
-        CLOSE(mat.lambda, 1.1538461538461538e11, 1e-12 * E_STEEL);
-        CLOSE(mat.mu, 7.6923076923076923e10, 1e-12 * E_STEEL);
-        CLOSE(mat.bulk, 1.6666666666666667e11, 1e-12 * E_STEEL);
-        CLOSE(mat.c0, 5875.10, 1e-4 * 5875.10);
-        CLOSE(mat.prm.young, E_STEEL, 0);
+        assert_close(mat.lambda, 1.1538461538461538e11, 1e-12 * E_STEEL);
+        assert_close(mat.mu, 7.6923076923076923e10, 1e-12 * E_STEEL);
+        assert_close(mat.bulk, 1.6666666666666667e11, 1e-12 * E_STEEL);
+        assert_close(mat.c0, 5875.10, 1e-4 * 5875.10);
+        assert_close(mat.prm.young, E_STEEL, 0);
     }
     /* Near the admissible bounds of nu, and elastic models ignore yield/hardening. */
     struct fsi_material_params prm = {FSI_MAT_NEOHOOKE, 1000.0, 1e6, 0.499, 0.0, -1.0};
@@ -161,7 +138,7 @@ static void test_init_steel(void **state)
     assert_int_equal(fsi_material_init(&prm, &mat), FSI_OK);
     prm.poisson = -0.99;
     assert_int_equal(fsi_material_init(&prm, &mat), FSI_OK);
-    CLOSE(mat.c0, sqrt((mat.bulk + 4.0 * mat.mu / 3.0) / 1000.0), 1e-12 * mat.c0);
+    assert_close(mat.c0, sqrt((mat.bulk + 4.0 * mat.mu / 3.0) / 1000.0), 1e-12 * mat.c0);
     /* Perfect plasticity (H = 0) is allowed. */
     make(FSI_MAT_J2, E_STEEL, NU_STEEL, YIELD_STEEL, 0.0);
 }
@@ -233,10 +210,10 @@ static void test_identity_zero_stress(void **state)
         struct fsi_material mat = make_steel(m);
         double hist[FSI_MAT_NHIST] = {0}, P[9];
         assert_int_equal(fsi_material_pk1(&mat, I9, hist, P), 0);
-        MAT_CLOSE(P, ZERO9, 1e-12 * E_STEEL);
-        CLOSE(fsi_material_energy(&mat, I9, hist), 0.0, 1e-12 * E_STEEL);
+        assert_close_n(P, ZERO9, 9, 1e-12 * E_STEEL);
+        assert_close(fsi_material_energy(&mat, I9, hist), 0.0, 1e-12 * E_STEEL);
         for (int k = 0; k < FSI_MAT_NHIST; k++) {
-            CLOSE(hist[k], 0.0, 0.0);
+            assert_close(hist[k], 0.0, 0.0);
         }
     }
 }
@@ -264,11 +241,11 @@ static void test_invalid_deformation(void **state)
                 sig[k] = 123.0;
             }
             assert_int_equal(fsi_material_pk1(&mat, bad[b], hist, P), -1);
-            MAT_CLOSE(P, ZERO9, 0.0);
+            assert_close_n(P, ZERO9, 9, 0.0);
             assert_memory_equal(hist, hist0, sizeof hist);
             assert_true(isnan(fsi_material_energy(&mat, bad[b], hist)));
             fsi_material_cauchy(bad[b], I9, sig);
-            MAT_CLOSE(sig, ZERO9, 0.0);
+            assert_close_n(sig, ZERO9, 9, 0.0);
         }
     }
 }
@@ -286,14 +263,14 @@ static void test_linear_uniaxial(void **state)
     diag(1 + e, 1, 1, F);
     assert_int_equal(fsi_material_pk1(&mat, F, NULL, P), 0);
     diag((LAM_STEEL + 2 * MU_STEEL) * e, LAM_STEEL * e, LAM_STEEL * e, want);
-    MAT_CLOSE(P, want, tol);
-    CLOSE(fsi_material_energy(&mat, F, NULL), 0.5 * (LAM_STEEL + 2 * MU_STEEL) * e * e,
-          1e-10 * E_STEEL * e * e);
+    assert_close_n(P, want, 9, tol);
+    assert_close(fsi_material_energy(&mat, F, NULL), 0.5 * (LAM_STEEL + 2 * MU_STEEL) * e * e,
+                 1e-10 * E_STEEL * e * e);
 
     diag(1 + e, 1 - NU_STEEL * e, 1 - NU_STEEL * e, F);
     assert_int_equal(fsi_material_pk1(&mat, F, NULL, P), 0);
     diag(E_STEEL * e, 0, 0, want);
-    MAT_CLOSE(P, want, tol);
+    assert_close_n(P, want, 9, tol);
 }
 
 /* Simple shear F = I + g e1 (x) e2: P12 = P21 = mu g, everything else zero. */
@@ -307,7 +284,7 @@ static void test_linear_simple_shear(void **state)
     F[1] = g;
     assert_int_equal(fsi_material_pk1(&mat, F, NULL, P), 0);
     want[1] = want[3] = MU_STEEL * g;
-    MAT_CLOSE(P, want, 1e-10 * MU_STEEL * g);
+    assert_close_n(P, want, 9, 1e-10 * MU_STEEL * g);
 }
 
 /* Documents that the small-strain law is NOT objective: a 30 degree rigid rotation about z has
@@ -323,7 +300,7 @@ static void test_linear_rotation_not_objective(void **state)
     assert_int_equal(fsi_material_pk1(&mat, R, NULL, P), 0);
     diag(2 * (LAM_STEEL + MU_STEEL) * (c - 1), 2 * (LAM_STEEL + MU_STEEL) * (c - 1),
          2 * LAM_STEEL * (c - 1), want);
-    MAT_CLOSE(P, want, 1e-10 * E_STEEL);
+    assert_close_n(P, want, 9, 1e-10 * E_STEEL);
     assert_true(maxabs(P) > 0.1 * E_STEEL);
 }
 
@@ -344,16 +321,16 @@ static void test_svk_uniaxial_stress(void **state)
         diag(lam, lt, lt, F);
         assert_int_equal(fsi_material_pk1(&mat, F, NULL, P), 0);
         diag(E_STEEL * lam * (lam * lam - 1) / 2, 0, 0, want);
-        MAT_CLOSE(P, want, 1e-10 * E_STEEL);
+        assert_close_n(P, want, 9, 1e-10 * E_STEEL);
         const double E11 = (lam * lam - 1) / 2;
-        CLOSE(fsi_material_energy(&mat, F, NULL), 0.5 * E_STEEL * E11 * E11,
-              1e-10 * E_STEEL * E11 * E11);
+        assert_close(fsi_material_energy(&mat, F, NULL), 0.5 * E_STEEL * E11 * E11,
+                     1e-10 * E_STEEL * E11 * E11);
     }
     double F[9], P[9];
     const double lam = 1.0 / sqrt(3.0), lt = sqrt(1 - NU_STEEL * (lam * lam - 1));
     diag(lam, lt, lt, F);
     assert_int_equal(fsi_material_pk1(&mat, F, NULL, P), 0);
-    CLOSE(P[0], -E_STEEL / (3 * sqrt(3.0)), 1e-10 * E_STEEL);
+    assert_close(P[0], -E_STEEL / (3 * sqrt(3.0)), 1e-10 * E_STEEL);
 }
 
 /* Hydrostatic F = l I: E = e I, e = (l^2 - 1)/2, S = 3 K e I, P = l S, W = 9 K e^2 / 2.
@@ -370,14 +347,15 @@ static void test_svk_hydrostatic_equibiaxial(void **state)
         assert_int_equal(fsi_material_pk1(&mat, F, NULL, P), 0);
         const double s = 3 * K_STEEL * e;
         diag(l * s, l * s, l * s, want);
-        MAT_CLOSE(P, want, 1e-10 * E_STEEL);
-        CLOSE(fsi_material_energy(&mat, F, NULL), 4.5 * K_STEEL * e * e, 1e-10 * E_STEEL * e * e);
+        assert_close_n(P, want, 9, 1e-10 * E_STEEL);
+        assert_close(fsi_material_energy(&mat, F, NULL), 4.5 * K_STEEL * e * e,
+                     1e-10 * E_STEEL * e * e);
 
         diag(l, l, 1, F);
         assert_int_equal(fsi_material_pk1(&mat, F, NULL, P), 0);
         diag(l * 2 * (LAM_STEEL + MU_STEEL) * e, l * 2 * (LAM_STEEL + MU_STEEL) * e,
              2 * LAM_STEEL * e, want);
-        MAT_CLOSE(P, want, 1e-10 * E_STEEL);
+        assert_close_n(P, want, 9, 1e-10 * E_STEEL);
     }
 }
 
@@ -392,17 +370,17 @@ static void test_plane_strain(void **state)
     struct fsi_material svk = make_steel(FSI_MAT_SVK), nh = make_steel(FSI_MAT_NEOHOOKE);
     double P[9];
     assert_int_equal(fsi_material_pk1(&svk, F, NULL, P), 0);
-    CLOSE(P[8], LAM_STEEL * (E11 + E22), 1e-10 * E_STEEL);
-    CLOSE(P[2], 0, 0);
-    CLOSE(P[5], 0, 0);
-    CLOSE(P[6], 0, 0);
-    CLOSE(P[7], 0, 0);
+    assert_close(P[8], LAM_STEEL * (E11 + E22), 1e-10 * E_STEEL);
+    assert_close(P[2], 0, 0);
+    assert_close(P[5], 0, 0);
+    assert_close(P[6], 0, 0);
+    assert_close(P[7], 0, 0);
     assert_int_equal(fsi_material_pk1(&nh, F, NULL, P), 0);
-    CLOSE(P[8], LAM_STEEL * log(J), 1e-10 * E_STEEL);
-    CLOSE(P[2], 0, 1e-14 * E_STEEL);
-    CLOSE(P[5], 0, 1e-14 * E_STEEL);
-    CLOSE(P[6], 0, 1e-14 * E_STEEL);
-    CLOSE(P[7], 0, 1e-14 * E_STEEL);
+    assert_close(P[8], LAM_STEEL * log(J), 1e-10 * E_STEEL);
+    assert_close(P[2], 0, 1e-14 * E_STEEL);
+    assert_close(P[5], 0, 1e-14 * E_STEEL);
+    assert_close(P[6], 0, 1e-14 * E_STEEL);
+    assert_close(P[7], 0, 1e-14 * E_STEEL);
 }
 
 /* ---- Neo-Hookean ------------------------------------------------------------------------ */
@@ -424,22 +402,22 @@ static void test_neohooke_uniaxial(void **state)
         diag(l, 1, 1, F);
         assert_int_equal(fsi_material_pk1(&mat, F, NULL, P), 0);
         diag(mu * (l - 1 / l) + lam * log(l) / l, lam * log(l), lam * log(l), want);
-        MAT_CLOSE(P, want, 1e-10 * young);
-        CLOSE(fsi_material_energy(&mat, F, NULL),
-              mu / 2 * (l * l - 1) - mu * log(l) + lam / 2 * log(l) * log(l), 1e-10 * young);
+        assert_close_n(P, want, 9, 1e-10 * young);
+        assert_close(fsi_material_energy(&mat, F, NULL),
+                     mu / 2 * (l * l - 1) - mu * log(l) + lam / 2 * log(l) * log(l), 1e-10 * young);
 
         diag(l, l, l, F);
         assert_int_equal(fsi_material_pk1(&mat, F, NULL, P), 0);
         const double p = mu * (l - 1 / l) + 3 * lam * log(l) / l;
         diag(p, p, p, want);
-        MAT_CLOSE(P, want, 1e-10 * young);
+        assert_close_n(P, want, 9, 1e-10 * young);
     }
     const double e = 1e-6;
     double F[9], P[9];
     diag(1 + e, 1, 1, F);
     assert_int_equal(fsi_material_pk1(&mat, F, NULL, P), 0);
-    CLOSE(P[0], (lam + 2 * mu) * e, 1e-5 * (lam + 2 * mu) * e);
-    CLOSE(P[4], lam * e, 1e-5 * lam * e);
+    assert_close(P[0], (lam + 2 * mu) * e, 1e-5 * (lam + 2 * mu) * e);
+    assert_close(P[4], lam * e, 1e-5 * lam * e);
 }
 
 /* ---- objectivity ------------------------------------------------------------------------ */
@@ -459,11 +437,11 @@ static void test_rotation_objectivity(void **state)
         for (int r = 0; r < 2; r++) {
             double hist[FSI_MAT_NHIST] = {0}, P[9];
             assert_int_equal(fsi_material_pk1(&mat, R[r], hist, P), 0);
-            MAT_CLOSE(P, ZERO9, 1e-12 * E_STEEL);
+            assert_close_n(P, ZERO9, 9, 1e-12 * E_STEEL);
             for (int k = 0; k < FSI_MAT_NHIST; k++) {
-                CLOSE(hist[k], 0.0, 0.0);
+                assert_close(hist[k], 0.0, 0.0);
             }
-            CLOSE(fsi_material_energy(&mat, R[r], hist), 0.0, 1e-12 * E_STEEL);
+            assert_close(fsi_material_energy(&mat, R[r], hist), 0.0, 1e-12 * E_STEEL);
             if (models[m] == FSI_MAT_J2) {
                 continue; /* plastic objectivity: test_j2_objectivity */
             }
@@ -472,9 +450,9 @@ static void test_rotation_objectivity(void **state)
             assert_int_equal(fsi_material_pk1(&mat, U, NULL, PU), 0);
             assert_int_equal(fsi_material_pk1(&mat, RU, NULL, PRU), 0);
             mul(R[r], PU, RPU);
-            MAT_CLOSE(PRU, RPU, 1e-12 * E_STEEL);
-            CLOSE(fsi_material_energy(&mat, RU, NULL), fsi_material_energy(&mat, U, NULL),
-                  1e-12 * E_STEEL);
+            assert_close_n(PRU, RPU, 9, 1e-12 * E_STEEL);
+            assert_close(fsi_material_energy(&mat, RU, NULL), fsi_material_energy(&mat, U, NULL),
+                         1e-12 * E_STEEL);
         }
     }
 }
@@ -497,9 +475,9 @@ static void test_j2_objectivity(void **state)
         assert_int_equal(fsi_material_pk1(&mat, U, ha, PU), 0);
         assert_int_equal(fsi_material_pk1(&mat, RU, hb, PRU), 0);
         mul(R, PU, RPU);
-        MAT_CLOSE(PRU, RPU, 1e-9 * maxabs(PU));
+        assert_close_n(PRU, RPU, 9, 1e-9 * maxabs(PU));
         for (int k = 0; k < FSI_MAT_NHIST; k++) {
-            CLOSE(hb[k], ha[k], 1e-13);
+            assert_close(hb[k], ha[k], 1e-13);
         }
         assert_true(ha[6] > 0); /* both steps yield */
     }
@@ -547,21 +525,21 @@ static void test_j2_shear_path(void **state)
         const double alpha = fmax(0.0, (2 * s3 * mu * e - sy) / (3 * mu + H));
         const double tau = 2 * mu * (e - s3 * alpha / 2);
         const double want[9] = {0, tau, 0, tau, 0, 0, 0, 0, 0};
-        MAT_CLOSE(S, want, fmax(stol, 1e-10 * tau));
-        CLOSE(hist[6], alpha, 1e-12 + 1e-9 * alpha);
-        CLOSE(hist[5], s3 * alpha / 2, 1e-12 + 1e-9 * alpha);
+        assert_close_n(S, want, 9, fmax(stol, 1e-10 * tau));
+        assert_close(hist[6], alpha, 1e-12 + 1e-9 * alpha);
+        assert_close(hist[5], s3 * alpha / 2, 1e-12 + 1e-9 * alpha);
         for (int v = 0; v < 5; v++) {
-            CLOSE(hist[v], 0.0, 1e-15);
+            assert_close(hist[v], 0.0, 1e-15);
         }
         if (alpha > 0) {
-            CLOSE(von_mises(S), sy + H * alpha, 1e-9 * sy);
-            CLOSE(tau, (sy + H * alpha) / s3, 1e-9 * sy);
+            assert_close(von_mises(S), sy + H * alpha, 1e-9 * sy);
+            assert_close(tau, (sy + H * alpha) / s3, 1e-9 * sy);
             if (e - de > e_y) {
-                CLOSE((S[1] - tau_prev) / de, tang, 1e-6 * tang);
+                assert_close((S[1] - tau_prev) / de, tang, 1e-6 * tang);
                 nplastic++;
             }
         } else {
-            CLOSE(S[1], 2 * mu * e, 1e-10 * sy);
+            assert_close(S[1], 2 * mu * e, 1e-10 * sy);
             assert_true(von_mises(S) <= sy * (1 + 1e-12));
         }
         tau_prev = S[1];
@@ -578,11 +556,11 @@ static void test_j2_shear_path(void **state)
         pure_shear(e, U, Ui);
         assert_int_equal(fsi_material_pk1(&mat, U, hist, P), 0);
         mul(Ui, P, S);
-        CLOSE(S[1], tau_max - 2 * mu * (e_max - e), 1e-9 * sy);
-        CLOSE(hist[6], alpha_max, 0.0);
-        CLOSE(hist[5], ep_max, 0.0);
+        assert_close(S[1], tau_max - 2 * mu * (e_max - e), 1e-9 * sy);
+        assert_close(hist[6], alpha_max, 0.0);
+        assert_close(hist[5], ep_max, 0.0);
     }
-    CLOSE(S[1], tau_max, 1e-9 * sy);
+    assert_close(S[1], tau_max, 1e-9 * sy);
 
     /* Reverse yield at -(yield + H alpha_max)/sqrt 3, then alpha grows again:
      * alpha = alpha_max + (2 sqrt 3 mu (Ep12_max - e) - yield - H alpha_max) / (3 mu + H). */
@@ -594,10 +572,10 @@ static void test_j2_shear_path(void **state)
         mul(Ui, P, S);
         const double da =
             fmax(0.0, (2 * s3 * mu * (ep_max - e) - sy - H * alpha_max) / (3 * mu + H));
-        CLOSE(hist[6], alpha_max + da, 1e-12 + 1e-9 * alpha_max);
-        CLOSE(hist[5], ep_max - s3 * da / 2, 1e-12 + 1e-9 * alpha_max);
+        assert_close(hist[6], alpha_max + da, 1e-12 + 1e-9 * alpha_max);
+        assert_close(hist[5], ep_max - s3 * da / 2, 1e-12 + 1e-9 * alpha_max);
         if (da > 0) {
-            CLOSE(S[1], -(sy + H * (alpha_max + da)) / s3, 1e-9 * sy);
+            assert_close(S[1], -(sy + H * (alpha_max + da)) / s3, 1e-9 * sy);
         }
     }
     assert_true(hist[6] > alpha_max);
@@ -623,20 +601,20 @@ static void test_j2_uniaxial_strain(void **state)
             const double alpha = (2 * mu * e - sy) / (3 * mu + H), q = sy + H * alpha;
             double want[9];
             diag(F[0] * (K_STEEL * e + 2 * q / 3), K_STEEL * e - q / 3, K_STEEL * e - q / 3, want);
-            MAT_CLOSE(P, want, 1e-9 * sy);
-            CLOSE(hist[6], alpha, 1e-9 * alpha);
-            CLOSE(hist[0], alpha, 1e-9 * alpha);
-            CLOSE(hist[1], -alpha / 2, 1e-9 * alpha);
-            CLOSE(hist[2], -alpha / 2, 1e-9 * alpha);
-            CLOSE(hist[3] + hist[4] + hist[5], 0.0, 1e-15);
+            assert_close_n(P, want, 9, 1e-9 * sy);
+            assert_close(hist[6], alpha, 1e-9 * alpha);
+            assert_close(hist[0], alpha, 1e-9 * alpha);
+            assert_close(hist[1], -alpha / 2, 1e-9 * alpha);
+            assert_close(hist[2], -alpha / 2, 1e-9 * alpha);
+            assert_close(hist[3] + hist[4] + hist[5], 0.0, 1e-15);
             double S[9] = {0};
             S[0] = P[0] / F[0];
             S[4] = P[4];
             S[8] = P[8];
-            CLOSE(von_mises(S), q, 1e-9 * sy);
+            assert_close(von_mises(S), q, 1e-9 * sy);
             /* Stored elastic energy: K/2 tr^2 + mu |dev Ee|^2 with |dev Ee| = q / (sqrt 6 mu). */
-            CLOSE(fsi_material_energy(&mat, F, hist), 0.5 * K_STEEL * e * e + q * q / (6 * mu),
-                  1e-9 * sy * e);
+            assert_close(fsi_material_energy(&mat, F, hist),
+                         0.5 * K_STEEL * e * e + q * q / (6 * mu), 1e-9 * sy * e);
         }
     }
 }
@@ -662,7 +640,7 @@ static void check_energy_gradient(const struct fsi_material *mat, const double *
         Fm[k] -= h;
         dW[k] = (fsi_material_energy(mat, Fp, h0) - fsi_material_energy(mat, Fm, h0)) / (2 * h);
     }
-    MAT_CLOSE(dW, P, 1e-6 * maxabs(P));
+    assert_close_n(dW, P, 9, 1e-6 * maxabs(P));
 }
 
 /* P = dW/dF by central differences (relative 1e-6) at finite strain for SVK and Neo-Hookean,
@@ -702,7 +680,7 @@ static void test_cauchy(void **state)
     const double want[9] = {1, 2.0 / 3, 1.5, 3.5, 5.0 / 3, 3, 6, 8.0 / 3, 4.5};
     double sig[9];
     fsi_material_cauchy(F, P, sig);
-    MAT_CLOSE(sig, want, 1e-14);
+    assert_close_n(sig, want, 9, 1e-14);
 
     struct fsi_material nh = make_steel(FSI_MAT_NEOHOOKE);
     const double l = 1.4;
@@ -712,7 +690,7 @@ static void test_cauchy(void **state)
     fsi_material_cauchy(Fl, Pl, sig);
     diag(MU_STEEL * (l - 1 / l) + LAM_STEEL * log(l) / l, LAM_STEEL * log(l) / l,
          LAM_STEEL * log(l) / l, wl);
-    MAT_CLOSE(sig, wl, 1e-10 * E_STEEL);
+    assert_close_n(sig, wl, 9, 1e-10 * E_STEEL);
 
     struct fsi_material svk = make_steel(FSI_MAT_SVK);
     const double G[9] = {1.1, 0.2, -0.05, 0.03, 0.9, 0.1, 0.07, -0.12, 1.05};
@@ -720,7 +698,7 @@ static void test_cauchy(void **state)
     assert_int_equal(fsi_material_pk1(&svk, G, NULL, PG), 0);
     fsi_material_cauchy(G, PG, sig);
     transpose(sig, st);
-    MAT_CLOSE(sig, st, 1e-12 * E_STEEL);
+    assert_close_n(sig, st, 9, 1e-12 * E_STEEL);
 }
 
 static void test_names(void **state)

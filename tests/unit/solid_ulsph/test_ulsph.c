@@ -27,26 +27,10 @@
 #include "solid_ulsph/ulsph_impl.h" /* ulsph_art_stress */
 #include "materials/material.h"
 #include "solid_tlsph/tlsph.h"    /* field names */
+#include "testutil.h"
 
 #define DP 0.01
 #define RHO0 7800.0
-
-static void check_close(double a, double b, double tol, const char *file, int line)
-{
-    if (!(fabs(a - b) <= tol)) {
-        fail_msg("%s:%d: %.17g differs from %.17g by more than %.3g", file, line, a, b, tol);
-    }
-}
-#define assert_close(a, b, tol) check_close((a), (b), (tol), __FILE__, __LINE__)
-
-static uint64_t rng_state = 88172645463325252ull;
-static double srand1(void) /* uniform in [-1, 1) */
-{
-    rng_state ^= rng_state << 13;
-    rng_state ^= rng_state >> 7;
-    rng_state ^= rng_state << 17;
-    return 2.0 * (double)(rng_state >> 11) * (1.0 / 9007199254740992.0) - 1.0;
-}
 
 static struct fsi_ulsph_params params(int stab)
 {
@@ -67,26 +51,12 @@ static struct fsi_ulsph_params params(int stab)
 /* A block of n^dim lattice particles (mass rho0 dp^dim), positions jittered by @p jitter dp. */
 static struct fsi_particles *block(int dim, int n, double jitter)
 {
-    struct fsi_shape s = {.kind = FSI_SHAPE_BOX};
-    for (int d = 0; d < dim; d++) {
-        s.b[d] = n * DP;
+    const int nk[3] = {n, n, n};
+    struct fsi_particles *ps = tu_lattice_set(dim, DP, nk, RHO0 * pow(DP, dim), 0);
+    fsi_real *px = fsi_particles_real(ps, ps->f_x);
+    for (fsi_idx k = 0; k < ps->n_owned * dim; k++) {
+        px[k] += jitter * DP * tu_srand1();
     }
-    fsi_real *x = NULL;
-    fsi_idx np = 0;
-    assert_int_equal(fsi_lattice_fill(dim, DP, &s, 1, NULL, &x, &np), FSI_OK);
-    struct fsi_particles *ps = NULL;
-    assert_int_equal(fsi_particles_create(dim, np, &ps), FSI_OK);
-    assert_int_equal(fsi_particles_add(ps, np, NULL), FSI_OK);
-    fsi_real *px = fsi_particles_real(ps, ps->f_x), *m = fsi_particles_real(ps, ps->f_m);
-    fsi_gid *gid = fsi_particles_gid(ps, ps->f_gid);
-    for (fsi_idx i = 0; i < np; i++) {
-        gid[i] = i;
-        for (int d = 0; d < dim; d++) {
-            px[i * dim + d] = x[i * dim + d] + jitter * DP * srand1();
-        }
-        m[i] = RHO0 * pow(DP, dim);
-    }
-    fsi_free(x);
     return ps;
 }
 
@@ -100,7 +70,7 @@ static void test_art_stress_tensor(void **state)
             for (int e = 0; e < dim; e++) {
                 double q[3];
                 for (int d = 0; d < dim; d++) {
-                    q[d] = srand1();
+                    q[d] = tu_srand1();
                 }
                 for (int f = 0; f < e; f++) {
                     double dot = 0;
@@ -118,7 +88,7 @@ static void test_art_stress_tensor(void **state)
                 for (int d = 0; d < dim; d++) {
                     Q[d * dim + e] = q[d] / sqrt(nn);
                 }
-                lam[e] = 1e9 * srand1();
+                lam[e] = 1e9 * tu_srand1();
             }
             double sig[9] = {0}, Rexp[9] = {0}, R[9];
             const double coef = 0.3 / (RHO0 * RHO0);
@@ -157,7 +127,7 @@ static void test_corrected_linear_field(void **state)
         assert_int_equal(fsi_ulsph_create(&p, ps, &u), FSI_OK);
         double A[9] = {0};
         for (int k = 0; k < dim * dim; k++) {
-            A[k] = 100 * srand1();
+            A[k] = 100 * tu_srand1();
         }
         const fsi_real *x = fsi_particles_real(ps, ps->f_x);
         fsi_real *v = fsi_particles_real(ps, ps->f_v);
@@ -220,7 +190,7 @@ static void test_kernel_gradient(void **state)
         const fsi_real *x = fsi_particles_real(ps, ps->f_x), *m = fsi_particles_real(ps, ps->f_m);
         fsi_real *v = fsi_particles_real(ps, ps->f_v);
         for (size_t q = 0; q < (size_t)n * dim; q++) {
-            v[q] = 10 * srand1();
+            v[q] = 10 * tu_srand1();
         }
         const struct fsi_kernel k = fsi_kernel_make(p.kernel, dim, p.h);
         const double dt = 1e-9;
@@ -272,21 +242,21 @@ static void test_momentum(void **state)
             const fsi_idx n = ps->n_owned;
             fsi_real *xx = fsi_particles_real(ps, ps->f_x);
             for (size_t q = 0; q < (size_t)n * dim; q++) {
-                xx[q] += 0.2 * DP * srand1();
+                xx[q] += 0.2 * DP * tu_srand1();
             }
             fsi_real *v = fsi_particles_real(ps, ps->f_v), *m = fsi_particles_real(ps, ps->f_m);
             fsi_real *S = fsi_particles_real(ps, fsi_particles_find(ps, FSI_ULSPH_F_DEV));
             fsi_real *rho = fsi_particles_real(ps, fsi_particles_find(ps, FSI_TLSPH_F_RHO));
             for (fsi_idx i = 0; i < n; i++) {
                 for (int d = 0; d < dim; d++) {
-                    v[i * dim + d] = 10 * srand1();
+                    v[i * dim + d] = 10 * tu_srand1();
                 }
                 for (int a = 0; a < 3; a++) {
                     for (int b = a; b < 3; b++) {
-                        S[i * 9 + a * 3 + b] = S[i * 9 + b * 3 + a] = 1e8 * srand1();
+                        S[i * 9 + a * 3 + b] = S[i * 9 + b * 3 + a] = 1e8 * tu_srand1();
                     }
                 }
-                rho[i] = RHO0 * (1 + 0.01 * srand1());
+                rho[i] = RHO0 * (1 + 0.01 * tu_srand1());
             }
             double p0[3] = {0}, p1[3] = {0}, f[3] = {0}, fabs_sum = 0;
             for (fsi_idx i = 0; i < n; i++) {
@@ -354,7 +324,7 @@ static void test_verlet_lists(void **state)
             struct fsi_particles *ps[2];
             fsi_ulsph *u[2];
             for (int c = 0; c < 2; c++) {
-                rng_state = 88172645463325252ull; /* the same state in both */
+                tu_rng_seed(TU_SEED); /* the same state in both */
                 ps[c] = block(dim, dim == 2 ? 9 : 5, 0.1);
                 struct fsi_ulsph_params p = params(stab);
                 p.av_alpha = 1;
@@ -362,7 +332,7 @@ static void test_verlet_lists(void **state)
                 assert_int_equal(fsi_ulsph_create(&p, ps[c], &u[c]), FSI_OK);
                 fsi_real *v = fsi_particles_real(ps[c], ps[c]->f_v);
                 for (size_t q = 0; q < (size_t)ps[c]->n_owned * dim; q++) {
-                    v[q] = (q % dim == 0 ? 90 : 0) + 2 * srand1(); /* a drift and a stir */
+                    v[q] = (q % dim == 0 ? 90 : 0) + 2 * tu_srand1(); /* a drift and a stir */
                 }
             }
             const fsi_idx n = ps[0]->n_owned;
