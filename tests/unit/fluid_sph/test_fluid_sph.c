@@ -28,6 +28,7 @@
 #include "fluid_sph/wcsph.h"
 #include "fluid_sph/wcsph_eos.h"
 #include "fluid_sph/wcsph_impl.h" /* the stages' kernel factors */
+#include "testutil.h"
 
 #define DP 0.01
 #define HFAC 1.3
@@ -35,29 +36,6 @@
 #define GRAV 9.81
 
 /* ---- helpers --------------------------------------------------------------------------------- */
-
-static void check_close(double a, double b, double tol, const char *file, int line)
-{
-    if (!(fabs(a - b) <= tol)) {
-        fail_msg("%s:%d: %.17g differs from %.17g by more than %.3g", file, line, a, b, tol);
-    }
-}
-#define assert_close(a, b, tol) check_close((a), (b), (tol), __FILE__, __LINE__)
-
-static uint64_t rng_state = 88172645463325252ull;
-
-static double urand(void) /* xorshift64, uniform in [0, 1) */
-{
-    rng_state ^= rng_state << 13;
-    rng_state ^= rng_state >> 7;
-    rng_state ^= rng_state << 17;
-    return (double)(rng_state >> 11) * (1.0 / 9007199254740992.0);
-}
-
-static double srand1(void) /* uniform in [-1, 1) */
-{
-    return 2.0 * urand() - 1.0;
-}
 
 static struct fsi_wcsph_params params(fsi_real c0)
 {
@@ -68,32 +46,6 @@ static struct fsi_wcsph_params params(fsi_real c0)
     p.rho0 = RHO0;
     p.c0 = c0;
     return p;
-}
-
-/* A set of @p n points @p x (interleaved) with mass @p m each and gid = gid0 + i. */
-static struct fsi_particles *make_set(int dim, const fsi_real *x, fsi_idx n, fsi_real m,
-                                      fsi_gid gid0)
-{
-    struct fsi_particles *ps = NULL;
-    assert_int_equal(fsi_particles_create(dim, n, &ps), FSI_OK);
-    assert_int_equal(fsi_particles_add(ps, n, NULL), FSI_OK);
-    if (n > 0) {
-        memcpy(fsi_particles_real(ps, ps->f_x), x, sizeof(fsi_real) * (size_t)n * dim);
-    }
-    fsi_real *mm = fsi_particles_real(ps, ps->f_m);
-    fsi_gid *g = fsi_particles_gid(ps, ps->f_gid);
-    for (fsi_idx i = 0; i < n; i++) {
-        mm[i] = m;
-        g[i] = gid0 + i;
-    }
-    return ps;
-}
-
-static fsi_real *fld(const struct fsi_particles *ps, const char *name)
-{
-    int id = fsi_particles_find(ps, name);
-    assert_true(id >= 0);
-    return fsi_particles_real(ps, id);
 }
 
 static fsi_real *pos(const struct fsi_particles *ps)
@@ -109,15 +61,6 @@ static fsi_real *vel(const struct fsi_particles *ps)
 static fsi_real *mass(const struct fsi_particles *ps)
 {
     return fsi_particles_real(ps, ps->f_m);
-}
-
-static fsi_real vnorm(int dim, const fsi_real *a)
-{
-    fsi_real s = 0;
-    for (int d = 0; d < dim; d++) {
-        s += a[d] * a[d];
-    }
-    return sqrt(s);
 }
 
 static fsi_real dpow(int dim)
@@ -146,13 +89,7 @@ static void tank_fill(struct tank *t, int dim, int nx, int ny, int nz, bool wall
     t->W = nx * DP;
     t->H = ny * DP;
     const fsi_real Z = nz * DP, L = 3 * DP, origin[3] = {0.5 * DP, 0.5 * DP, 0.5 * DP};
-    struct fsi_shape box = {.kind = FSI_SHAPE_BOX, .a = {0, 0, 0}, .b = {t->W, t->H, Z}};
-    fsi_real *x = NULL;
-    fsi_idx n = 0;
-    assert_int_equal(fsi_lattice_fill(dim, DP, &box, 1, origin, &x, &n), FSI_OK);
-    assert_int_equal(n, t->nk[0] * t->nk[1] * t->nk[2]);
-    t->fl = make_set(dim, x, n, RHO0 * dpow(dim), 0);
-    fsi_free(x);
+    t->fl = tu_lattice_set(dim, DP, t->nk, RHO0 * dpow(dim), 0);
     if (!walls) {
         return;
     }
@@ -168,9 +105,11 @@ static void tank_fill(struct tank *t, int dim, int nx, int ny, int nz, bool wall
         sh[0].b[2] = 0;
         sh[1].b[2] = 0;
     }
+    fsi_real *x = NULL;
+    fsi_idx n = 0;
     assert_int_equal(fsi_lattice_fill(dim, DP, sh, 2, origin, &x, &n), FSI_OK);
     assert_true(n > 0);
-    t->wl = make_set(dim, x, n, RHO0 * dpow(dim), 1000000);
+    t->wl = tu_particle_set(dim, n, x, RHO0 * dpow(dim), 1000000);
     fsi_free(x);
 }
 
@@ -189,7 +128,7 @@ static void set_hydrostatic(struct tank *t, const struct fsi_wcsph_params *p)
 {
     struct fsi_wcsph_eos eos = fsi_wcsph_eos_make(p->rho0, p->c0, p->gamma, p->p_b);
     const fsi_real *x = pos(t->fl);
-    fsi_real *rho = fld(t->fl, FSI_WCSPH_F_RHO), *m = mass(t->fl);
+    fsi_real *rho = tu_field(t->fl, FSI_WCSPH_F_RHO), *m = mass(t->fl);
     for (fsi_idx i = 0; i < t->fl->n_owned; i++) {
         rho[i] = fsi_wcsph_eos_hydrostatic_density(&eos, GRAV, t->H - x[(size_t)i * t->dim + 1]);
         m[i] = rho[i] * dpow(t->dim);
@@ -263,14 +202,14 @@ static void check_pairs(int kind)
     struct fsi_kernel ker = fsi_kernel_make(p.kernel, 2, h);
     struct fsi_wcsph_eos eos = fsi_wcsph_eos_make(p.rho0, p.c0, p.gamma, p.p_b);
     const fsi_real x[4] = {0, 0, 0.6 * r, 0.8 * r};
-    struct fsi_particles *fl = make_set(2, x, 2, 0.1, 0);
+    struct fsi_particles *fl = tu_particle_set(2, 2, x, 0.1, 0);
     fsi_real *m = mass(fl), *v = vel(fl);
     m[1] = 0.095;
     const fsi_real vv[4] = {0.5, 0.4, -0.2, -0.1}, rr[2] = {1001.0, 998.0};
     memcpy(v, vv, sizeof vv);
     fsi_wcsph *w = NULL;
     assert_int_equal(fsi_wcsph_create(&p, fl, NULL, &w), FSI_OK);
-    memcpy(fld(fl, FSI_WCSPH_F_RHO), rr, sizeof rr);
+    memcpy(tu_field(fl, FSI_WCSPH_F_RHO), rr, sizeof rr);
     assert_int_equal(fsi_wcsph_compute_rates(w), FSI_OK);
     {
         /* particle 0, neighbour 1: dx = x0 - x1, approaching (v01 . dx < 0) */
@@ -287,15 +226,15 @@ static void check_pairs(int kind)
         const fsi_real coef = -m[1] * (p0 / (rr[0] * rr[0]) + p1 / (rr[1] * rr[1]) + Pi) * f;
         const fsi_real lam =
             m[1] * p.nu * (rr[0] + rr[1]) / (rr[0] * rr[1]) * r * r * f / (r * r + eta2);
-        const fsi_real *a = fld(fl, FSI_WCSPH_F_ACC);
-        const fsi_real *dr = fld(fl, FSI_WCSPH_F_DRHO);
-        assert_close(dr[0], drho, 1e-12 * fabs(drho));
+        const fsi_real *a = tu_field(fl, FSI_WCSPH_F_ACC);
+        const fsi_real *dr = tu_field(fl, FSI_WCSPH_F_DRHO);
+        assert_close_rel(dr[0], drho, 1e-12);
         for (int d = 0; d < 2; d++) {
             const fsi_real ad = coef * dx[d] + lam * dv[d] + p.gravity[d];
-            assert_close(a[d], ad, 1e-12 * fabs(ad));
+            assert_close_rel(a[d], ad, 1e-12);
         }
-        assert_close(fld(fl, FSI_WCSPH_F_P)[1], p1, 1e-12 * fabs(p1));
-        const fsi_real *g = fld(fl, FSI_WCSPH_F_GRADRHO);
+        assert_close_rel(tu_field(fl, FSI_WCSPH_F_P)[1], p1, 1e-12);
+        const fsi_real *g = tu_field(fl, FSI_WCSPH_F_GRADRHO);
         assert_true(g[0] == 0 && g[1] == 0);
     }
     fsi_wcsph_destroy(&w);
@@ -303,15 +242,15 @@ static void check_pairs(int kind)
 
     /* fluid particle above a moving wall particle */
     const fsi_real xf[2] = {0.1 * DP, 0.5 * DP}, xw[2] = {0.4 * DP, -0.5 * DP};
-    fl = make_set(2, xf, 1, 0.1, 0);
-    struct fsi_particles *wl = make_set(2, xw, 1, RHO0 * DP * DP, 7);
+    fl = tu_particle_set(2, 1, xf, 0.1, 0);
+    struct fsi_particles *wl = tu_particle_set(2, 1, xw, RHO0 * DP * DP, 7);
     const fsi_real vf[2] = {0.3, -0.6}, vw[2] = {0.1, 0.05}, aw[2] = {1.0, 2.0};
     memcpy(vel(fl), vf, sizeof vf);
     memcpy(vel(wl), vw, sizeof vw);
     assert_int_equal(fsi_wcsph_create(&p, fl, wl, &w), FSI_OK);
-    memcpy(fld(wl, FSI_WCSPH_F_WALL_ACC), aw, sizeof aw);
+    memcpy(tu_field(wl, FSI_WCSPH_F_WALL_ACC), aw, sizeof aw);
     const fsi_real rho_f = 1003.0;
-    fld(fl, FSI_WCSPH_F_RHO)[0] = rho_f;
+    tu_field(fl, FSI_WCSPH_F_RHO)[0] = rho_f;
     assert_int_equal(fsi_wcsph_compute_rates(w), FSI_OK);
     {
         const fsi_real pf = fsi_wcsph_eos_pressure(&eos, rho_f);
@@ -320,11 +259,11 @@ static void check_pairs(int kind)
         const fsi_real pw =
             pf + rho_f * ((p.gravity[0] - aw[0]) * rwf[0] + (p.gravity[1] - aw[1]) * rwf[1]);
         const fsi_real rw = fsi_wcsph_eos_density(&eos, pw);
-        assert_close(fld(wl, FSI_WCSPH_F_WALL_P)[0], pw, 1e-12 * fabs(pw));
-        assert_close(fld(wl, FSI_WCSPH_F_WALL_RHO)[0], rw, 1e-12 * fabs(rw));
+        assert_close_rel(tu_field(wl, FSI_WCSPH_F_WALL_P)[0], pw, 1e-12);
+        assert_close_rel(tu_field(wl, FSI_WCSPH_F_WALL_RHO)[0], rw, 1e-12);
         const fsi_real vext[2] = {2 * vw[0] - vf[0], 2 * vw[1] - vf[1]};
         for (int d = 0; d < 2; d++) {
-            assert_close(fld(wl, FSI_WCSPH_F_WALL_VEXT)[d], vext[d], 1e-14);
+            assert_close(tu_field(wl, FSI_WCSPH_F_WALL_VEXT)[d], vext[d], 1e-14);
         }
         const fsi_real dx[2] = {-rwf[0], -rwf[1]};
         const fsi_real rr2 = dx[0] * dx[0] + dx[1] * dx[1], rd = sqrt(rr2);
@@ -338,10 +277,10 @@ static void check_pairs(int kind)
         const fsi_real Pi = -p.alpha * p.c0 * mu / (0.5 * (rho_f + rw));
         const fsi_real coef = -ms * (pf / (rho_f * rho_f) + pw / (rw * rw) + Pi) * f;
         const fsi_real lam = ms * p.nu * (rho_f + rw) / (rho_f * rw) * rr2 * f / (rr2 + eta2);
-        assert_close(fld(fl, FSI_WCSPH_F_DRHO)[0], drho, 1e-12 * fabs(drho));
+        assert_close_rel(tu_field(fl, FSI_WCSPH_F_DRHO)[0], drho, 1e-12);
         for (int d = 0; d < 2; d++) {
             const fsi_real ad = coef * dx[d] + lam * dv[d] + p.gravity[d];
-            assert_close(fld(fl, FSI_WCSPH_F_ACC)[d], ad, 1e-12 * fabs(ad));
+            assert_close_rel(tu_field(fl, FSI_WCSPH_F_ACC)[d], ad, 1e-12);
         }
     }
     fsi_wcsph_destroy(&w);
@@ -418,11 +357,12 @@ static void test_rest(void **state)
             p.nu = 1e-3;
             assert_int_equal(fsi_wcsph_create(&p, t.fl, t.wl, &t.w), FSI_OK);
             assert_int_equal(fsi_wcsph_compute_rates(t.w), FSI_OK);
-            const fsi_real *a = fld(t.fl, FSI_WCSPH_F_ACC), *dr = fld(t.fl, FSI_WCSPH_F_DRHO);
+            const fsi_real *a = tu_field(t.fl, FSI_WCSPH_F_ACC),
+                           *dr = tu_field(t.fl, FSI_WCSPH_F_DRHO);
             const fsi_real scale = fmax(p.p_b, 1.0) / (RHO0 * p.h); /* a of one pair term */
             fsi_real amax = 0, dmax = 0;
             for (fsi_idx i = 0; i < t.fl->n_owned; i++) {
-                amax = fmax(amax, vnorm(dim, a + (size_t)i * dim));
+                amax = fmax(amax, tu_norm(dim, a + (size_t)i * dim));
                 dmax = fmax(dmax, fabs(dr[i]));
             }
             if (!closed) {
@@ -432,8 +372,8 @@ static void test_rest(void **state)
                 assert_true(dmax == 0);
             }
             /* walls take p_b and rho0 */
-            const fsi_real *pw = fld(t.wl, FSI_WCSPH_F_WALL_P);
-            const fsi_real *rw = fld(t.wl, FSI_WCSPH_F_WALL_RHO);
+            const fsi_real *pw = tu_field(t.wl, FSI_WCSPH_F_WALL_P);
+            const fsi_real *rw = tu_field(t.wl, FSI_WCSPH_F_WALL_RHO);
             for (fsi_idx i = 0; i < t.wl->n_owned; i++) {
                 assert_close(pw[i], p.p_b, 1e-9 * fmax(p.p_b, 1));
                 assert_close(rw[i], RHO0, 1e-9);
@@ -476,18 +416,19 @@ static void test_conservation(void **state)
                 p.delta_form = form;
                 assert_int_equal(fsi_wcsph_create(&p, t.fl, NULL, &t.w), FSI_OK);
                 fsi_real *x = pos(t.fl), *v = vel(t.fl), *m = mass(t.fl);
-                fsi_real *rho = fld(t.fl, FSI_WCSPH_F_RHO);
+                fsi_real *rho = tu_field(t.fl, FSI_WCSPH_F_RHO);
                 const fsi_idx nf = t.fl->n_owned;
                 for (fsi_idx i = 0; i < nf; i++) {
                     for (int d = 0; d < dim; d++) {
-                        x[(size_t)i * dim + d] += 0.2 * DP * srand1();
-                        v[(size_t)i * dim + d] = pass == 2 ? 0.0 : srand1();
+                        x[(size_t)i * dim + d] += 0.2 * DP * tu_srand1();
+                        v[(size_t)i * dim + d] = pass == 2 ? 0.0 : tu_srand1();
                     }
-                    rho[i] = RHO0 * (1.0 + 0.02 * srand1());
-                    m[i] *= 1.0 + 0.1 * srand1();
+                    rho[i] = RHO0 * (1.0 + 0.02 * tu_srand1());
+                    m[i] *= 1.0 + 0.1 * tu_srand1();
                 }
                 assert_int_equal(fsi_wcsph_compute_rates(t.w), FSI_OK);
-                const fsi_real *a = fld(t.fl, FSI_WCSPH_F_ACC), *dr = fld(t.fl, FSI_WCSPH_F_DRHO);
+                const fsi_real *a = tu_field(t.fl, FSI_WCSPH_F_ACC),
+                               *dr = tu_field(t.fl, FSI_WCSPH_F_DRHO);
                 double mom[3] = {0, 0, 0}, smom = 0, tq[3] = {0, 0, 0}, stq = 0, vd = 0, svd = 0;
                 for (fsi_idx i = 0; i < nf; i++) {
                     double f[3] = {0, 0, 0}, xi[3] = {0, 0, 0};
@@ -499,19 +440,19 @@ static void test_conservation(void **state)
                     tq[0] += xi[1] * f[2] - xi[2] * f[1];
                     tq[1] += xi[2] * f[0] - xi[0] * f[2];
                     tq[2] += xi[0] * f[1] - xi[1] * f[0];
-                    smom += vnorm(3, f);
-                    stq += vnorm(3, xi) * vnorm(3, f);
+                    smom += tu_norm(3, f);
+                    stq += tu_norm(3, xi) * tu_norm(3, f);
                     vd += m[i] / rho[i] * dr[i];
                     svd += fabs(m[i] / rho[i] * dr[i]);
                 }
                 if (pass < 2) {
                     assert_true(smom > 0);
-                    const double rel = vnorm(3, mom) / smom;
+                    const double rel = tu_norm(3, mom) / smom;
                     printf("conservation %dD nu = %g: |sum m a| / sum |m a| = %.3g", dim, p.nu,
                            rel);
                     assert_true(rel < 1e-12);
                     if (pass == 1) {
-                        const double relt = vnorm(3, tq) / stq;
+                        const double relt = tu_norm(3, tq) / stq;
                         printf(", |sum x x m a| / sum |x||m a| = %.3g", relt);
                         assert_true(relt < 1e-12);
                     }
@@ -545,11 +486,11 @@ static void test_hydrostatic(void **state)
     assert_int_equal(fsi_wcsph_compute_rates(t.w), FSI_OK);
     struct fsi_wcsph_eos eos = fsi_wcsph_eos_make(p.rho0, p.c0, p.gamma, p.p_b);
     /* accelerations away from the free surface (depth > 2h) */
-    const fsi_real *x = pos(t.fl), *a = fld(t.fl, FSI_WCSPH_F_ACC);
+    const fsi_real *x = pos(t.fl), *a = tu_field(t.fl, FSI_WCSPH_F_ACC);
     fsi_real asum = 0, amax = 0, asurf = 0;
     int nin = 0, nsurf = 0;
     for (fsi_idx i = 0; i < t.fl->n_owned; i++) {
-        const fsi_real an = vnorm(2, a + 2 * (size_t)i);
+        const fsi_real an = tu_norm(2, a + 2 * (size_t)i);
         if (H - x[2 * (size_t)i + 1] > 2 * p.h) {
             asum += an;
             amax = fmax(amax, an);
@@ -564,7 +505,7 @@ static void test_hydrostatic(void **state)
            asum / nin / GRAV, amax / GRAV, nin, asurf / nsurf / GRAV);
     assert_true(asum / nin < 0.05 * GRAV);
     /* Adami wall pressure on the bottom layers (away from the corners) */
-    const fsi_real *xw = pos(t.wl), *pw = fld(t.wl, FSI_WCSPH_F_WALL_P);
+    const fsi_real *xw = pos(t.wl), *pw = tu_field(t.wl, FSI_WCSPH_F_WALL_P);
     fsi_real p1 = 0, p2 = 0, e1 = 0;
     int n1 = 0, n2 = 0;
     for (fsi_idx i = 0; i < t.wl->n_owned; i++) {
@@ -668,16 +609,16 @@ static void test_nlist(void **state)
         assert_non_null(xf);
         assert_non_null(xw);
         for (fsi_idx i = 0; i < nf * dim; i++) {
-            xf[i] = Lb * urand();
+            xf[i] = Lb * tu_urand();
         }
         for (fsi_idx i = 0; i < nw; i++) {
             for (int d = 0; d < dim; d++) {
-                xw[(size_t)i * dim + d] = (1.2 * urand() - 0.1) * Lb;
+                xw[(size_t)i * dim + d] = (1.2 * tu_urand() - 0.1) * Lb;
             }
-            xw[(size_t)i * dim + 1] = -0.02 * urand(); /* a slab below the fluid */
+            xw[(size_t)i * dim + 1] = -0.02 * tu_urand(); /* a slab below the fluid */
         }
-        struct fsi_particles *fl = make_set(dim, xf, nf, RHO0 * dpow(dim), 0);
-        struct fsi_particles *wl = make_set(dim, xw, nw, RHO0 * dpow(dim), 5000);
+        struct fsi_particles *fl = tu_particle_set(dim, nf, xf, RHO0 * dpow(dim), 0);
+        struct fsi_particles *wl = tu_particle_set(dim, nw, xw, RHO0 * dpow(dim), 5000);
         free(xf);
         free(xw);
         struct fsi_wcsph_params p = params(20.0);
@@ -728,13 +669,13 @@ static void test_verlet(void **state)
         assert_int_equal(fsi_wcsph_create(&p, t.fl, t.wl, &t.w), FSI_OK);
         fsi_idx nf = t.fl->n_owned;
         const fsi_idx nw = t.wl->n_owned;
-        fsi_real *v = vel(t.fl), *m = mass(t.fl), *rho = fld(t.fl, FSI_WCSPH_F_RHO);
+        fsi_real *v = vel(t.fl), *m = mass(t.fl), *rho = tu_field(t.fl, FSI_WCSPH_F_RHO);
         for (fsi_idx i = 0; i < nf; i++) {
             for (int d = 0; d < dim; d++) {
-                v[(size_t)i * dim + d] = srand1();
+                v[(size_t)i * dim + d] = tu_srand1();
             }
-            rho[i] = RHO0 * (1.0 + 0.02 * srand1());
-            m[i] *= 1.0 + 0.1 * srand1();
+            rho[i] = RHO0 * (1.0 + 0.02 * tu_srand1());
+            m[i] *= 1.0 + 0.1 * tu_srand1();
         }
         const fsi_real h = p.h, half_skin = 0.5 * p.skin * h;
         fsi_real *xb = calloc((size_t)(nf + 1) * dim, sizeof(fsi_real)); /* by gid */
@@ -757,13 +698,13 @@ static void test_verlet(void **state)
                     vel(t.fl)[(size_t)nf * dim + d] = 0;
                 }
                 x[(size_t)nf * dim + 1] = 0.5 * t.H + 0.25 * DP;
-                fld(t.fl, FSI_WCSPH_F_RHO)[nf] = RHO0;
+                tu_field(t.fl, FSI_WCSPH_F_RHO)[nf] = RHO0;
                 mass(t.fl)[nf] = RHO0 * dpow(dim);
                 nf++;
                 expected++;
             } else if (call > 0) {
                 for (fsi_idx i = 0; i < nf * dim; i++) {
-                    x[i] += 0.05 * h * srand1();
+                    x[i] += 0.05 * h * tu_srand1();
                 }
                 if (call == 10 || call == 20) { /* the walls move past half the skin */
                     for (fsi_idx i = 0; i < nw; i++) {
@@ -804,23 +745,25 @@ static void test_verlet(void **state)
             }
             assert_int_equal(st->n_builds, expected);
             /* reference: a fresh model on copies of the sets */
-            struct fsi_particles *fl2 = make_set(dim, x, nf, 1.0, 0);
-            struct fsi_particles *wl2 = make_set(dim, xw, nw, RHO0 * dpow(dim), 1000000);
+            struct fsi_particles *fl2 = tu_particle_set(dim, nf, x, 1.0, 0);
+            struct fsi_particles *wl2 = tu_particle_set(dim, nw, xw, RHO0 * dpow(dim), 1000000);
             memcpy(vel(fl2), vel(t.fl), sizeof(fsi_real) * (size_t)nf * dim);
             memcpy(mass(fl2), mass(t.fl), sizeof(fsi_real) * (size_t)nf);
             int f_rho2 = -1;
             assert_int_equal(
                 fsi_particles_register(fl2, FSI_WCSPH_F_RHO, FSI_T_REAL, 1, "kg/m^3", 0, &f_rho2),
                 FSI_OK);
-            memcpy(fsi_particles_real(fl2, f_rho2), fld(t.fl, FSI_WCSPH_F_RHO),
+            memcpy(fsi_particles_real(fl2, f_rho2), tu_field(t.fl, FSI_WCSPH_F_RHO),
                    sizeof(fsi_real) * (size_t)nf);
             struct fsi_wcsph_params p2 = p;
             p2.resort_every = 0;
             fsi_wcsph *w2 = NULL;
             assert_int_equal(fsi_wcsph_create(&p2, fl2, wl2, &w2), FSI_OK);
             assert_int_equal(fsi_wcsph_compute_rates(w2), FSI_OK);
-            const fsi_real *a = fld(t.fl, FSI_WCSPH_F_ACC), *a2 = fld(fl2, FSI_WCSPH_F_ACC);
-            const fsi_real *dr = fld(t.fl, FSI_WCSPH_F_DRHO), *dr2 = fld(fl2, FSI_WCSPH_F_DRHO);
+            const fsi_real *a = tu_field(t.fl, FSI_WCSPH_F_ACC),
+                           *a2 = tu_field(fl2, FSI_WCSPH_F_ACC);
+            const fsi_real *dr = tu_field(t.fl, FSI_WCSPH_F_DRHO),
+                           *dr2 = tu_field(fl2, FSI_WCSPH_F_DRHO);
             fsi_real amax = 0, aerr = 0, dmax = 0, derr = 0;
             for (fsi_idx i = 0; i < nf; i++) {
                 for (int d = 0; d < dim; d++) {
@@ -861,7 +804,7 @@ static void test_stable_dt(void **state)
     const fsi_real h = p.h;
     /* at rest, no gravity: acoustic criterion only */
     assert_close(fsi_wcsph_stable_dt(t.w), 0.25 * h / 20.0, 1e-15);
-    fsi_real *v = vel(t.fl), *a = fld(t.fl, FSI_WCSPH_F_ACC);
+    fsi_real *v = vel(t.fl), *a = tu_field(t.fl, FSI_WCSPH_F_ACC);
     v[8] = 3.0;
     v[9] = -4.0; /* |v|max = 5 */
     assert_close(fsi_wcsph_stable_dt(t.w), 0.25 * h / 25.0, 1e-15);
@@ -960,15 +903,15 @@ static void test_bad_arguments(void **state)
     fsi_err_clear();
     /* a caller-filled density field is kept; a non-positive density is a numerical failure */
     assert_int_equal(fsi_wcsph_create(&good, t.fl, NULL, &t.w), FSI_OK);
-    fld(t.fl, FSI_WCSPH_F_RHO)[5] = -1.0;
+    tu_field(t.fl, FSI_WCSPH_F_RHO)[5] = -1.0;
     assert_int_equal(fsi_wcsph_compute_rates(t.w), FSI_ERR_NUMERIC);
     assert_int_equal(fsi_wcsph_get_stats(t.w)->first_bad, 5);
     fsi_err_clear();
-    fld(t.fl, FSI_WCSPH_F_RHO)[5] = 1010.0;
+    tu_field(t.fl, FSI_WCSPH_F_RHO)[5] = 1010.0;
     fsi_wcsph_destroy(&t.w);
     assert_int_equal(fsi_wcsph_create(&good, t.fl, NULL, &t.w), FSI_OK);
-    assert_true(fld(t.fl, FSI_WCSPH_F_RHO)[5] == 1010.0);
-    assert_true(fld(t.fl, FSI_WCSPH_F_RHO)[4] == RHO0);
+    assert_true(tu_field(t.fl, FSI_WCSPH_F_RHO)[5] == 1010.0);
+    assert_true(tu_field(t.fl, FSI_WCSPH_F_RHO)[4] == RHO0);
     /* a NaN velocity gives a non-finite rate */
     vel(t.fl)[2 * 6] = NAN;
     assert_int_equal(fsi_wcsph_compute_rates(t.w), FSI_ERR_NUMERIC);
@@ -1005,7 +948,7 @@ static void test_resort(void **state)
         perm[i] = i;
     }
     for (fsi_idx i = n - 1; i > 0; i--) {
-        fsi_idx k = (fsi_idx)(urand() * (i + 1)), tmp = perm[i];
+        fsi_idx k = (fsi_idx)(tu_urand() * (i + 1)), tmp = perm[i];
         perm[i] = perm[k];
         perm[k] = tmp;
     }
@@ -1020,11 +963,12 @@ static void test_resort(void **state)
     p.resort_every = 0;
     assert_int_equal(fsi_wcsph_create(&p, u.fl, NULL, &u.w), FSI_OK);
     const fsi_real *xu = pos(u.fl);
-    fsi_real *x = pos(t.fl), *v = vel(t.fl), *m = mass(t.fl), *rho = fld(t.fl, FSI_WCSPH_F_RHO);
+    fsi_real *x = pos(t.fl), *v = vel(t.fl), *m = mass(t.fl),
+             *rho = tu_field(t.fl, FSI_WCSPH_F_RHO);
     fsi_real *tag = fsi_particles_real(t.fl, f_tag);
     int32_t *itag = fsi_particles_int(t.fl, f_int);
     fsi_gid *gid = fsi_particles_gid(t.fl, t.fl->f_gid);
-    fsi_real *vu = vel(u.fl), *mu = mass(u.fl), *rhou = fld(u.fl, FSI_WCSPH_F_RHO);
+    fsi_real *vu = vel(u.fl), *mu = mass(u.fl), *rhou = tu_field(u.fl, FSI_WCSPH_F_RHO);
     fsi_gid *gidu = fsi_particles_gid(u.fl, u.fl->f_gid);
     for (fsi_idx i = 0; i < n; i++) {
         /* u: lattice order; t: the same particles shuffled */
@@ -1067,8 +1011,8 @@ static void test_resort(void **state)
     /* gids are a permutation of 100 .. 100 + n - 1 and every field follows its gid */
     char *seen = calloc((size_t)n, 1);
     assert_non_null(seen);
-    const fsi_real *a = fld(t.fl, FSI_WCSPH_F_ACC), *dr = fld(t.fl, FSI_WCSPH_F_DRHO);
-    const fsi_real *au = fld(u.fl, FSI_WCSPH_F_ACC), *dru = fld(u.fl, FSI_WCSPH_F_DRHO);
+    const fsi_real *a = tu_field(t.fl, FSI_WCSPH_F_ACC), *dr = tu_field(t.fl, FSI_WCSPH_F_DRHO);
+    const fsi_real *au = tu_field(u.fl, FSI_WCSPH_F_ACC), *dru = tu_field(u.fl, FSI_WCSPH_F_DRHO);
     fsi_real amax = 0, dmax = 0, aerr = 0, derr = 0;
     for (fsi_idx i = 0; i < n; i++) {
         const fsi_gid g = gid[i];
@@ -1135,7 +1079,7 @@ static void test_probes(void **state)
     p.gravity[1] = -GRAV;
     p.p_b = 10.0;
     const fsi_real x[6] = {0.0, 0.0, 0.5 * DP, 0.2 * DP, 3.0, 1.0};
-    struct fsi_particles *fl = make_set(2, x, 3, 0.1, 0);
+    struct fsi_particles *fl = tu_particle_set(2, 3, x, 0.1, 0);
     fsi_real *m = mass(fl), *v = vel(fl);
     m[1] = 0.2;
     m[2] = 0.3;
@@ -1144,7 +1088,7 @@ static void test_probes(void **state)
     v[4] = 0.5;
     fsi_wcsph *w = NULL;
     assert_int_equal(fsi_wcsph_create(&p, fl, NULL, &w), FSI_OK);
-    fsi_real *rho = fld(fl, FSI_WCSPH_F_RHO);
+    fsi_real *rho = tu_field(fl, FSI_WCSPH_F_RHO);
     rho[0] = 1001;
     rho[1] = 1003;
     rho[2] = 999;
@@ -1158,7 +1102,7 @@ static void test_probes(void **state)
     const fsi_real ei = 0.1 * fsi_wcsph_eos_energy(&eos, 1001) +
                         0.2 * fsi_wcsph_eos_energy(&eos, 1003) +
                         0.3 * fsi_wcsph_eos_energy(&eos, 999);
-    assert_close(e.internal, ei, 1e-12 * fabs(ei));
+    assert_close_rel(e.internal, ei, 1e-12);
     /* surge front */
     assert_close(fsi_wcsph_front(w, NULL), 3.0, 0);
     const fsi_real dy[2] = {0, 2.0}, dd[2] = {1, 1}, dz[2] = {0, 0};
@@ -1223,10 +1167,10 @@ static void stepper_step(const struct stepper *s, fsi_wcsph *w, struct fsi_parti
     const int dim = fl->dim;
     for (int stage = 0; stage < 2; stage++) {
         const fsi_idx n = fl->n_owned;
-        fsi_real *x = pos(fl), *v = vel(fl), *rho = fld(fl, FSI_WCSPH_F_RHO);
+        fsi_real *x = pos(fl), *v = vel(fl), *rho = tu_field(fl, FSI_WCSPH_F_RHO);
         fsi_real *x0 = fsi_particles_real(fl, s->f_x0), *v0 = fsi_particles_real(fl, s->f_v0);
         fsi_real *r0 = fsi_particles_real(fl, s->f_r0);
-        const fsi_real *a = fld(fl, FSI_WCSPH_F_ACC), *dr = fld(fl, FSI_WCSPH_F_DRHO);
+        const fsi_real *a = tu_field(fl, FSI_WCSPH_F_ACC), *dr = tu_field(fl, FSI_WCSPH_F_DRHO);
         for (fsi_idx i = 0; i < n; i++) {
             for (int d = 0; d < dim; d++) {
                 const size_t k = (size_t)i * dim + d;
@@ -1288,7 +1232,7 @@ static void test_tank_smoke(void **state)
             xmin = fmin(xmin, x[2 * i]);
             xmax = fmax(xmax, x[2 * i]);
             ymin = fmin(ymin, x[2 * i + 1]);
-            vmax = fmax(vmax, vnorm(2, v + 2 * i));
+            vmax = fmax(vmax, tu_norm(2, v + 2 * i));
         }
         if (step >= nsteps - navg) {
             const fsi_real pp = fsi_wcsph_probe_pressure(t.w, probe);

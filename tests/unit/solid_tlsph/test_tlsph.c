@@ -26,6 +26,7 @@
 #include "core/particles.h"
 #include "materials/material.h"
 #include "solid_tlsph/tlsph.h"
+#include "testutil.h"
 
 #define DP 0.1
 #define HFAC 1.3
@@ -66,22 +67,9 @@ static void body_fill(struct body *b, int dim, int nx, int ny, int nz)
     b->nk[0] = nx;
     b->nk[1] = ny;
     b->nk[2] = dim == 3 ? nz : 1;
-    struct fsi_shape box = {
-        .kind = FSI_SHAPE_BOX, .a = {0, 0, 0}, .b = {nx * DP, ny * DP, nz * DP}};
-    fsi_real *x = NULL;
-    fsi_idx n = 0;
-    assert_int_equal(fsi_lattice_fill(dim, DP, &box, 1, NULL, &x, &n), FSI_OK);
-    assert_int_equal(n, b->nk[0] * b->nk[1] * b->nk[2]);
-    b->n = n;
-    assert_int_equal(fsi_particles_create(dim, n, &b->ps), FSI_OK);
-    assert_int_equal(fsi_particles_add(b->ps, n, NULL), FSI_OK);
-    memcpy(fsi_particles_real(b->ps, b->ps->f_x), x, sizeof(fsi_real) * (size_t)n * dim);
-    fsi_free(x);
     b->m = RHO0 * pow(DP, dim);
-    fsi_real *m = fsi_particles_real(b->ps, b->ps->f_m);
-    for (fsi_idx i = 0; i < n; i++) {
-        m[i] = b->m;
-    }
+    b->ps = tu_lattice_set(dim, DP, b->nk, b->m, TU_NO_GID);
+    b->n = b->ps->n_owned;
 }
 
 static void body_make(struct body *b, const struct fsi_tlsph_params *p, int dim, int nx, int ny,
@@ -103,9 +91,7 @@ static void body_free(struct body *b)
 
 static fsi_real *fld(const struct body *b, const char *name)
 {
-    int id = fsi_particles_find(b->ps, name);
-    assert_true(id >= 0);
-    return fsi_particles_real(b->ps, id);
+    return tu_field(b->ps, name);
 }
 
 static fsi_real *pos(const struct body *b)
@@ -164,21 +150,12 @@ static fsi_real acc_scale(const struct body *b, fsi_real s)
     return s * pow(DP, b->dim - 1) / b->m;
 }
 
-static fsi_real vnorm(int dim, const fsi_real *a)
-{
-    fsi_real s = 0;
-    for (int d = 0; d < dim; d++) {
-        s += a[d] * a[d];
-    }
-    return sqrt(s);
-}
-
 static fsi_real max_acc(const struct body *b)
 {
     const fsi_real *a = fld(b, FSI_TLSPH_F_ACC);
     fsi_real amax = 0;
     for (fsi_idx i = 0; i < b->n; i++) {
-        amax = fmax(amax, vnorm(b->dim, a + (size_t)i * b->dim));
+        amax = fmax(amax, tu_norm(b->dim, a + (size_t)i * b->dim));
     }
     return amax;
 }
@@ -243,13 +220,6 @@ static void rotation3(const double *n, double ang, double *R)
     }
 }
 
-/* Deterministic uniform numbers in [-1, 1). */
-static double urand(uint64_t *s)
-{
-    *s = *s * 6364136223846793005ULL + 1442695040888963407ULL;
-    return (double)(*s >> 11) / 9007199254740992.0 * 2.0 - 1.0;
-}
-
 static const int kernels[2] = {FSI_KERNEL_CUBIC, FSI_KERNEL_WENDLAND_C2};
 
 /* ---- 1. affine deformation ------------------------------------------------------------------ */
@@ -276,8 +246,8 @@ static void assert_momentum_free(const struct body *b)
         tq[0] += r[1] * f[2] - r[2] * f[1];
         tq[1] += r[2] * f[0] - r[0] * f[2];
         tq[2] += r[0] * f[1] - r[1] * f[0];
-        smom += vnorm(3, f);
-        stq += vnorm(3, r) * vnorm(3, f);
+        smom += tu_norm(3, f);
+        stq += tu_norm(3, r) * tu_norm(3, f);
     }
     assert_true(smom > 0);
     for (int d = 0; d < 3; d++) {
@@ -405,7 +375,7 @@ static void test_quadratic_gradient(void **state)
                     /* momentum and angular momentum of the internal forces, perturbed state */
                     fsi_real *v = vel(&b);
                     for (fsi_idx i = 0; i < b.n * dim; i++) {
-                        x[i] += 0.03 * DP * urand(&seed);
+                        x[i] += 0.03 * DP * tu_lcg_srand1(&seed);
                         v[i] = 0;
                     }
                     assert_int_equal(fsi_tlsph_compute_stress(b.t), FSI_OK);
@@ -459,7 +429,7 @@ static void test_interior_equilibrium(void **state)
             int n_in = 0;
             fsi_real surf = 0;
             for (fsi_idx i = 0; i < b.n; i++) {
-                const fsi_real ai = vnorm(dim, a + (size_t)i * dim);
+                const fsi_real ai = tu_norm(dim, a + (size_t)i * dim);
                 if (depth(&b, i) >= 4) {
                     assert_true(ai < 1e-8 * scale);
                     n_in++;
@@ -542,8 +512,8 @@ static void test_conservation(void **state)
                 body_make(&b, &p, dim, 9, 8, 6);
                 fsi_real *x = pos(&b), *v = vel(&b);
                 for (fsi_idx i = 0; i < b.n * dim; i++) {
-                    x[i] += 0.05 * DP * urand(&seed);
-                    v[i] = 0.05 * p.mat.c0 * urand(&seed);
+                    x[i] += 0.05 * DP * tu_lcg_srand1(&seed);
+                    v[i] = 0.05 * p.mat.c0 * tu_lcg_srand1(&seed);
                 }
                 assert_int_equal(fsi_tlsph_compute_stress(b.t), FSI_OK);
                 assert_int_equal(fsi_tlsph_compute_accel(b.t), FSI_OK);
@@ -586,8 +556,8 @@ static void hg_av_state(struct body *b, uint64_t seed)
 {
     fsi_real *x = pos(b), *v = vel(b);
     for (fsi_idx i = 0; i < b->n * b->dim; i++) {
-        x[i] += 0.05 * DP * urand(&seed);
-        v[i] = 2.0 * urand(&seed);
+        x[i] += 0.05 * DP * tu_lcg_srand1(&seed);
+        v[i] = 2.0 * tu_lcg_srand1(&seed);
     }
 }
 
@@ -931,7 +901,7 @@ static void test_fracture_separation(void **state)
                 for (int k = 0; k < dd; k++) {
                     assert_true(fabs(F[(size_t)i * dd + k] - Fe[k]) < 1e-10);
                 }
-                const fsi_real ai = vnorm(dim, a + (size_t)i * dim);
+                const fsi_real ai = tu_norm(dim, a + (size_t)i * dim);
                 if (far) {
                     assert_true(ai < 1e-10 * sc);
                 } else {
@@ -1218,7 +1188,7 @@ static void test_prestress(void **state)
             for (int k = 0; k < 9; k++) {
                 assert_true(fabs(s[(size_t)i * 9 + k] - S0[k]) < tol);
             }
-            const fsi_real ai = vnorm(dim, a + (size_t)i * dim);
+            const fsi_real ai = tu_norm(dim, a + (size_t)i * dim);
             if (depth(&b, i) >= 4) {
                 assert_true(ai < 1e-8 * sc);
                 n_in++;
@@ -1453,7 +1423,7 @@ static void test_stress_points(void **state)
         fsi_real *x = pos(&b);
         const fsi_real *X = fld(&b, FSI_TLSPH_F_REF);
         for (fsi_idx i = 0; i < b.n * dim; i++) {
-            x[i] = X[i] + 0.05 * DP * urand(&seed);
+            x[i] = X[i] + 0.05 * DP * tu_lcg_srand1(&seed);
         }
         assert_int_equal(fsi_tlsph_compute_stress(b.t), FSI_OK);
         assert_int_equal(fsi_tlsph_compute_accel(b.t), FSI_OK);
@@ -1466,8 +1436,8 @@ static void test_stress_points(void **state)
                 mom[d] += f[d];
             }
             tq += x[(size_t)i * dim] * f[1] - x[(size_t)i * dim + 1] * f[0];
-            smom += vnorm(3, f);
-            stq += vnorm(dim, x + (size_t)i * dim) * vnorm(3, f);
+            smom += tu_norm(3, f);
+            stq += tu_norm(dim, x + (size_t)i * dim) * tu_norm(3, f);
         }
         assert_true(smom > 0);
         for (int d = 0; d < 3; d++) {
