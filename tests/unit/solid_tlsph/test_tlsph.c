@@ -1307,27 +1307,26 @@ static void test_detached_particle(void **state)
     }
 }
 
-/* The bug tests below keep their body here, so that the teardown frees it when an assertion
+/* The two tests below keep their body here, so that the teardown frees it when an assertion
  * fails (cmocka leaves the test function by longjmp). */
-static struct body g_bug;
+static struct body g_body;
 
-static int bug_teardown(void **state)
+static int body_teardown(void **state)
 {
     (void)state;
-    fsi_tlsph_destroy(&g_bug.t);
-    fsi_particles_destroy(&g_bug.ps);
+    fsi_tlsph_destroy(&g_body.t);
+    fsi_particles_destroy(&g_body.ps);
     return 0;
 }
 
-/* BUG (src/solid_tlsph/tlsph.c, fsi_tlsph_compute_energy): the strain energy of a body with a
- * detached particle is NaN. The particle's F is 0 (no bonds), which tlsph_stress treats as
- * failed and stress-free, but compute_energy still evaluates the material energy at it and
- * fsi_material_energy returns NaN for det F <= 0. Expected: 0 for the otherwise undeformed
- * body. */
-static void test_bug_energy_detached(void **state)
+/* The strain energy of an otherwise undeformed body with a detached particle is 0 (finite):
+ * the particle's F is 0 (no bonds), which tlsph_stress treats as failed and stress-free, and
+ * fsi_tlsph_compute_energy skips it too (regression: it evaluated the material energy there,
+ * which is NaN for det F <= 0). */
+static void test_detached_particle_zero_strain_energy(void **state)
 {
     (void)state;
-    struct body *b = &g_bug;
+    struct body *b = &g_body;
     for (int dim = 2; dim <= 3; dim++) {
         detach_corner(b, dim, FSI_KERNEL_CUBIC, 0.0);
         assert_int_equal(fsi_tlsph_compute_stress(b->t), FSI_OK);
@@ -1339,20 +1338,21 @@ static void test_bug_energy_detached(void **state)
     }
 }
 
-/* BUG (src/solid_tlsph/tlsph_stages.h, tlsph_forces): the hourglass force acts on a failed
- * particle at rest. Particle 0 (2D corner) is moved by (-2, 2) dp with crit_stretch 0.25: six
- * of its seven bonds stretch by more than 0.84 and break, the one to X0 + (0, 2) dp keeps its
- * length. Moved back, the whole body is in its reference configuration, so every acceleration
- * and the hourglass energy must vanish. But particle 0 has failed (1 bond <= dim), its
- * fallback correction gives F_0 = dim e (x) e with e = (0, 1), so the hourglass prediction
- * 1/2 (F_0 + I) R = 1.5 R misses the bond by eps = |R|/2 = dp and pushes particle 0 off. */
-static void test_bug_hourglass_failed(void **state)
+/* No hourglass force acts on a failed particle at rest. Particle 0 (2D corner) is moved by
+ * (-2, 2) dp with crit_stretch 0.25: six of its seven bonds stretch by more than 0.84 and
+ * break, the one to X0 + (0, 2) dp keeps its length. Moved back, the whole body is in its
+ * reference configuration, so every acceleration and the hourglass energy vanish. Particle 0
+ * has failed (1 bond <= dim) and its fallback correction gives F_0 = dim e (x) e with
+ * e = (0, 1) (regression, src/solid_tlsph/tlsph_stages.h tlsph_forces: the hourglass
+ * prediction 1/2 (F_0 + I) R = 1.5 R then missed the bond by eps = |R|/2 = dp and pushed
+ * particle 0 off). */
+static void test_failed_particle_no_hourglass_force(void **state)
 {
     (void)state;
     struct fsi_tlsph_params p = params(FSI_KERNEL_WENDLAND_C2, FSI_MAT_SVK);
     p.crit_stretch = 0.25;
     p.hourglass = 1.0;
-    struct body *b = &g_bug;
+    struct body *b = &g_body;
     body_make(b, &p, 2, 6, 5, 1);
     fsi_real *x = pos(b);
     const fsi_real X0[2] = {x[0], x[1]};
@@ -1475,9 +1475,8 @@ int main(void)
         cmocka_unit_test(test_plane_strain_output),
         cmocka_unit_test(test_prestress),
         cmocka_unit_test(test_detached_particle),
-        /* these two fail until the bugs they describe are fixed in src/solid_tlsph */
-        cmocka_unit_test_teardown(test_bug_energy_detached, bug_teardown),
-        cmocka_unit_test_teardown(test_bug_hourglass_failed, bug_teardown),
+        cmocka_unit_test_teardown(test_detached_particle_zero_strain_energy, body_teardown),
+        cmocka_unit_test_teardown(test_failed_particle_no_hourglass_force, body_teardown),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
