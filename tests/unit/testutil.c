@@ -145,3 +145,12 @@ fsi_real tu_norm(int n, const fsi_real *a)
     }
     return sqrt(s);
 }
+
+/* ---- running --------------------------------------------------------------------------------- */
+
+void tu_test_filter(int argc, char **argv)
+{
+    if (argc > 1) {
+        cmocka_set_test_filter(argv[1]);
+    }
+}

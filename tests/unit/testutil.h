@@ -17,6 +17,8 @@
  *                        way); tu_particle_set: a particle set on given positions;
  *                        tu_lattice_set: both.
  *   fields               tu_field (asserts the field exists), tu_norm.
+ *   running              tu_test_filter(argc, argv) in main: an argument runs only the tests
+ *                        whose names match it ('*', '?'), e.g. test_tlsph 'test_fracture*'.
  *
  * Bit-for-bit promises (the tests that moved here keep their numbers): tu_srand1() is
  * 2 tu_urand() - 1, tu_box_lattice(dim, dp, nk) is fsi_lattice_fill of the box [0, nk dp] with
@@ -80,5 +82,11 @@ struct fsi_particles *tu_lattice_set(int dim, fsi_real dp, const int *nk, fsi_re
 fsi_real *tu_field(const struct fsi_particles *ps, const char *name);
 /** Euclidean norm of the @p n values at @p a. */
 fsi_real tu_norm(int n, const fsi_real *a);
+
+/* ---- running --------------------------------------------------------------------------------- */
+
+/** With an argument (argc > 1), run only the tests matching the pattern argv[1]
+ *  (cmocka_set_test_filter: '*' any characters, '?' one). */
+void tu_test_filter(int argc, char **argv);
 
 #endif
