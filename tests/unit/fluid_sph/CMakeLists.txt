@@ -4,4 +4,10 @@
 if(NOT TARGET fsi_fluid_sph)
   add_subdirectory(${PROJECT_SOURCE_DIR}/src/fluid_sph ${CMAKE_BINARY_DIR}/src/fluid_sph)
 endif()
-fsi_add_unit_test(test_fluid_sph SOURCES test_fluid_sph.c LIBS fsi_fluid_sph)
+# One program, one file per topic (test_fluid_sph.c lists them and holds main; fluid_test.h the
+# shared parameters and tanks).
+fsi_add_unit_test(test_fluid_sph
+  SOURCES test_fluid_sph.c fluid_test.c test_fluid_eos.c test_fluid_rates.c
+          test_fluid_equilibrium.c test_fluid_conservation.c test_fluid_neighbours.c
+          test_fluid_model.c test_fluid_integration.c
+  LIBS fsi_fluid_sph)
