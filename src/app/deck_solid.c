@@ -27,11 +27,11 @@ fsi_err fsi_deck_solid_damping(fsi_params *p, const fsi_pnode *node, struct fsi_
     return FSI_OK;
 }
 
-fsi_err fsi_deck_solid_conditions(struct fsi_case *c, fsi_params *p, const fsi_pnode *node,
-                                  struct fsi_body *b, struct fsi_deck_solid *sd)
+/* regions: name -> shape; each selects at least one particle (over all ranks). */
+static fsi_err read_regions(struct fsi_case *c, fsi_params *p, const fsi_pnode *node,
+                            struct fsi_body *b)
 {
     const int dim = c->dim;
-    /* regions */
     const fsi_pnode *regs;
     FSI_CALL(fsi_params_map_opt(p, node, "regions", &regs));
     b->n_regions = fsi_pnode_map_len(regs);
@@ -55,8 +55,14 @@ fsi_err fsi_deck_solid_conditions(struct fsi_case *c, fsi_params *p, const fsi_p
         FSI_CALL(
             fsi_params_require(p, regs, rname, cnt > 0, "region '%s' selects no particle", rname));
     }
+    return FSI_OK;
+}
 
-    /* constraints */
+/* constraints: [{region, fixed: bool | [0/1 per component]} | {region, velocity: [v(t)]}]. */
+static fsi_err read_constraints(struct fsi_case *c, fsi_params *p, const fsi_pnode *node,
+                                struct fsi_body *b)
+{
+    const int dim = c->dim;
     const fsi_pnode *cons;
     FSI_CALL(fsi_params_seq_opt(p, node, "constraints", &cons));
     b->n_constraints = fsi_pnode_seq_len(cons);
@@ -103,8 +109,14 @@ fsi_err fsi_deck_solid_conditions(struct fsi_case *c, fsi_params *p, const fsi_p
             }
         }
     }
+    return FSI_OK;
+}
 
-    /* loads */
+/* loads: [{type: traction | force | body_force, region, value, ramp: f(t)}]. */
+static fsi_err read_loads(struct fsi_case *c, fsi_params *p, const fsi_pnode *node,
+                          struct fsi_body *b)
+{
+    const int dim = c->dim;
     const fsi_pnode *loads;
     FSI_CALL(fsi_params_seq_opt(p, node, "loads", &loads));
     b->n_loads = fsi_pnode_seq_len(loads);
@@ -136,8 +148,16 @@ fsi_err fsi_deck_solid_conditions(struct fsi_case *c, fsi_params *p, const fsi_p
             MPI_Allreduce(&local, &ld->count, 1, MPI_INT32_T, MPI_SUM, MPI_COMM_WORLD);
         }
     }
+    return FSI_OK;
+}
 
-    /* initial state */
+fsi_err fsi_deck_solid_conditions(struct fsi_case *c, fsi_params *p, const fsi_pnode *node,
+                                  struct fsi_body *b, struct fsi_deck_solid *sd)
+{
+    FSI_CALL(read_regions(c, p, node, b));
+    FSI_CALL(read_constraints(c, p, node, b));
+    FSI_CALL(read_loads(c, p, node, b));
+    /* initial.stress: [xx, yy, zz, yz, xz, xy] */
     const fsi_pnode *init;
     FSI_CALL(fsi_params_map_opt(p, node, "initial", &init));
     double S6[6] = {0, 0, 0, 0, 0, 0};
