@@ -99,8 +99,10 @@ struct fsi_body_ops {
     unsigned probes; /* the body probes it answers: 1u << enum fsi_probe_kind (app/case.h) */
     int (*memory)(const struct fsi_body *b); /* enum fsi_body_memory (NULL: none) */
     /* --- time step --- */
-    /** Lower *dt_fast (fast partition) or *dt_slow by the body's stable step at @p cfl. */
-    void (*stable_dt)(const struct fsi_body *b, fsi_real cfl, fsi_real *dt_fast, fsi_real *dt_slow);
+    /** Lower *dt_fast (fast partition) or *dt_slow by the body's stable step at @p cfl; @p lim
+     *  (NULL: not wanted) receives what sets the body's own step. */
+    void (*stable_dt)(const struct fsi_body *b, fsi_real cfl, fsi_real *dt_fast, fsi_real *dt_slow,
+                      struct fsi_dt_limit *lim);
     /* --- fast partition: forces and leapfrog --- */
     void (*constrain)(struct fsi_body *b, fsi_real t); /* prescribed velocities at t */
     fsi_err (*forces)(struct fsi_body *b, const struct fsi_stage *s);

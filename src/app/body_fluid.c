@@ -182,11 +182,11 @@ static void fl_destroy(struct fsi_body *b)
 }
 
 static void fl_stable_dt(const struct fsi_body *b, fsi_real cfl, fsi_real *dt_fast,
-                         fsi_real *dt_slow)
+                         fsi_real *dt_slow, struct fsi_dt_limit *lim)
 {
-    (void)cfl; /* the fluid's own (fluids.cfl) */
+    (void)cfl; /* the fluid's own (the body's cfl key) */
     (void)dt_fast;
-    *dt_slow = fmin(*dt_slow, fsi_wcsph_stable_dt(fl_of(b)->wc));
+    *dt_slow = fmin(*dt_slow, fsi_wcsph_stable_dt_limit(fl_of(b)->wc, lim));
 }
 
 static fsi_err fl_rates(struct fsi_body *b, const struct fsi_stage *s)

@@ -97,10 +97,10 @@ static void tl_destroy(struct fsi_body *b)
 }
 
 static void tl_stable_dt(const struct fsi_body *b, fsi_real cfl, fsi_real *dt_fast,
-                         fsi_real *dt_slow)
+                         fsi_real *dt_slow, struct fsi_dt_limit *lim)
 {
     (void)dt_slow;
-    *dt_fast = fmin(*dt_fast, fsi_tlsph_stable_dt(tl_of(b)->tl, cfl));
+    *dt_fast = fmin(*dt_fast, fsi_tlsph_stable_dt_limit(tl_of(b)->tl, cfl, lim));
 }
 
 /* Loads, F and stress, accelerations, constraints; new crack faces to the contact layer. */

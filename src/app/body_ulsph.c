@@ -114,10 +114,10 @@ static void ul_destroy(struct fsi_body *b)
 }
 
 static void ul_stable_dt(const struct fsi_body *b, fsi_real cfl, fsi_real *dt_fast,
-                         fsi_real *dt_slow)
+                         fsi_real *dt_slow, struct fsi_dt_limit *lim)
 {
     (void)dt_slow;
-    *dt_fast = fmin(*dt_fast, fsi_ulsph_stable_dt(ul_of(b)->ul, cfl));
+    *dt_fast = fmin(*dt_fast, fsi_ulsph_stable_dt_limit(ul_of(b)->ul, cfl, lim));
 }
 
 /* Loads; density and stress advanced by the step just taken (none at the start);

@@ -301,7 +301,7 @@ fsi_real fsi_case_stable_dt_parts(const struct fsi_case *c, fsi_real *dt_solid, 
     for (int b = 0; b < c->n_bodies; b++) {
         const struct fsi_body *bd = &c->bodies[b];
         if (bd->ops->stable_dt) {
-            bd->ops->stable_dt(bd, c->solver.cfl, &ds, &df);
+            bd->ops->stable_dt(bd, c->solver.cfl, &ds, &df, NULL);
         }
     }
     if (c->nranks > 1) { /* one step for all ranks */

@@ -108,6 +108,18 @@ fsi_err fsi_run_coupling_gather(struct fsi_case *c)
                                fb->ops->wall_pairs(fb));
 }
 
+bool fsi_run_continues(const struct fsi_run_ctx *r, long max_steps)
+{
+    if (!(r->t < r->c->solver.end_time * (1 - 1e-12)) || (max_steps > 0 && r->step >= max_steps)) {
+        return false;
+    }
+    const struct fsi_run_opts *o = r->o;
+    if (o->max_wall > 0 && r->step - r->pg->step0 >= o->min_steps) {
+        return fsi_wtime() - r->pg->t0 < o->max_wall;
+    }
+    return true;
+}
+
 bool fsi_run_has_fast(const struct fsi_case *c)
 {
     for (int k = 0; k < c->n_bodies; k++) {

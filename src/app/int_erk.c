@@ -88,7 +88,7 @@ static fsi_err run_erk(struct fsi_run_ctx *r, long max_steps)
                    FSI_ERR_SUNDIALS, out, "ERKStepSetMaxStep failed");
     fsi_real next_probe = c->output.probe_interval, next_snap = c->output.snapshot_interval;
     sunrealtype tret = 0;
-    while (r->t < c->solver.end_time * (1 - 1e-12) && (max_steps <= 0 || r->step < max_steps)) {
+    while (fsi_run_continues(r, max_steps)) {
         fsi_timer_start(FSI_TIMER_INTEGRATE);
         int flag = ERKStepEvolve(mem, c->solver.end_time, y, &tret, ARK_ONE_STEP);
         fsi_timer_stop(FSI_TIMER_INTEGRATE);

@@ -15,7 +15,7 @@ static fsi_err steps(struct fsi_run_ctx *r, long max_steps)
     const fsi_real T = c->solver.end_time;
     fsi_real dt = 0;
     const bool fluids = fsi_run_has_slow(c), solids = fsi_run_has_fast(c);
-    while (r->t < T * (1 - 1e-12) && (max_steps <= 0 || r->step < max_steps)) {
+    while (fsi_run_continues(r, max_steps)) {
         FSI_CHECK(r->step < c->solver.max_steps, FSI_ERR_NUMERIC,
                   "max_steps = %ld reached at t = %.6e s", c->solver.max_steps, r->t);
         fsi_real dt_s, dt_f;

@@ -243,7 +243,7 @@ static fsi_err run_mri(struct fsi_run_ctx *r, long max_steps)
     fsi_real next_probe = c->output.probe_interval, next_snap = c->output.snapshot_interval;
     sunrealtype tret = 0;
     fsi_real dt = 0;
-    while (r->t < c->solver.end_time * (1 - 1e-12) && (max_steps <= 0 || r->step < max_steps)) {
+    while (fsi_run_continues(r, max_steps)) {
         fsi_real ds, df;
         fsi_case_stable_dt_parts(c, &ds, &df);
         dt = fmin(df, c->solver.end_time - r->t);

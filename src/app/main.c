@@ -46,13 +46,14 @@ static void usage(FILE *f)
 {
     fprintf(f, "usage: sphfsi run DECK [--out DIR] [--set key.path=value ...] [--restart FILE]\n"
                "                  [--quiet]\n"
-               "       sphfsi check DECK [--set key.path=value ...]\n"
+               "       sphfsi check DECK [--set key.path=value ...] [--np N]\n"
                "       sphfsi --version | --help\n"
                "\n"
                "  run     validate DECK, then simulate it, writing snapshots (HDF5 + XDMF),\n"
                "          probes (CSV) and the resolved deck into DIR (default out/<deck name>)\n"
                "  check   validate DECK and print bodies, particle counts, the stable time step,\n"
-               "          a memory and a run-time estimate; writes nothing\n"
+               "          and what sets it, memory and run-time estimates (real steps timed;\n"
+               "          --np N: the memory per rank of an N-rank run); writes nothing\n"
                "  --set   override a deck value, e.g. --set bodies.0.material.young=2e11\n"
                "  --restart FILE\n"
                "          continue the run of DECK from checkpoint FILE (e.g.\n"
@@ -95,6 +96,7 @@ static void default_outdir(const char *deck, char *out, size_t n)
 struct cli {
     const char *cmd, *deck, *outdir, *restart;
     bool quiet;
+    int np; /* check --np N: the memory per rank of an N-rank run */
     int nsets;
     char **sets; /* into argv */
 };
@@ -105,7 +107,16 @@ static int parse_args(int argc, char **argv, struct cli *a)
     a->cmd = argv[1];
     for (int k = 2; k < argc; k++) {
         const char *s = argv[k];
-        if (!strcmp(s, "--out") || !strcmp(s, "--set") || !strcmp(s, "--restart")) {
+        if (!strcmp(s, "--np") && !strcmp(a->cmd, "check")) {
+            char *end = NULL;
+            const long np = k + 1 < argc ? strtol(argv[k + 1], &end, 10) : 0;
+            if (np < 1 || np > 1 << 20 || !end || *end) {
+                fprintf(stderr, "sphfsi: error: --np needs a rank count (1 to %d)\n", 1 << 20);
+                return FSI_EXIT_INPUT;
+            }
+            a->np = (int)np;
+            k++;
+        } else if (!strcmp(s, "--out") || !strcmp(s, "--set") || !strcmp(s, "--restart")) {
             if (k + 1 >= argc) {
                 fprintf(stderr, "sphfsi: error: %s needs a value\n", s);
                 return FSI_EXIT_INPUT;
@@ -238,9 +249,10 @@ static void summary(const struct fsi_case *c, const struct fsi_run_stats *st, fs
         if (ntl > 0) {
             printf("sphfsi: bonds per particle %.1f (solids with reference bonds)\n", per / ntl);
         }
-        printf("sphfsi: memory peak %.2f MiB = %.0f bytes/particle%s\n", fsi_mem_peak() / 1048576.0,
-               (double)fsi_mem_peak() / np,
-               c->nranks > 1 ? " (rank 0, its share of the particles)" : "");
+        printf("sphfsi: memory peak %.2f MiB = %.0f bytes/particle%s; resident set peak %.2f MiB\n",
+               fsi_mem_peak() / 1048576.0, (double)fsi_mem_peak() / np,
+               c->nranks > 1 ? " (rank 0, its share of the particles)" : "",
+               fsi_cli_resident_peak() / 1048576.0);
         printf("sphfsi: ParaView index: %s/%s.xdmf\n", outdir, c->output.base);
     }
 }
@@ -302,6 +314,7 @@ static int cmd_run(struct fsi_case *c, struct cli *a, int rank)
 /* Read the deck and run the command: 0, or the exit status. */
 static int command(struct cli *a, int rank)
 {
+    const size_t rss0 = fsi_cli_resident(); /* check measures the growth from here */
     struct fsi_case *c = NULL;
     fsi_err e = fsi_case_create(a->deck, a->nsets, a->sets, &c);
     if (e != FSI_OK) {
@@ -313,7 +326,8 @@ static int command(struct cli *a, int rank)
         return status;
     }
     fsi_timer_stop(FSI_TIMER_SETUP);
-    const int status = !strcmp(a->cmd, "check") ? fsi_cli_check(c) : cmd_run(c, a, rank);
+    const int status =
+        !strcmp(a->cmd, "check") ? fsi_cli_check(c, a->np, rss0) : cmd_run(c, a, rank);
     fsi_case_destroy(&c);
     return status;
 }

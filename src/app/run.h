@@ -62,6 +62,9 @@ fsi_err fsi_run_halo(struct fsi_case *c, bool all);
 fsi_err fsi_run_solid_step(struct fsi_run_ctx *r, fsi_real t, fsi_real h);
 /** The coupling force of the fluid's last rate evaluation, handed to the solids. */
 fsi_err fsi_run_coupling_gather(struct fsi_case *c);
+/** Another step is due: before the end time, within @p max_steps (> 0) and, for a timing run,
+ *  within its wall-clock budget (fsi_run_opts.max_wall, once min_steps are taken). */
+bool fsi_run_continues(const struct fsi_run_ctx *r, long max_steps);
 /** Whether any body is in the fast partition (solids), the slow one (fluids). */
 bool fsi_run_has_fast(const struct fsi_case *c);
 bool fsi_run_has_slow(const struct fsi_case *c);

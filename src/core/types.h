@@ -12,4 +12,11 @@ typedef int64_t fsi_gid; /* global particle id: survives sort, migration and res
 
 #define FSI_MAXDIM 3
 
+/* What limits a body's stable time step (a model's stable_dt, reported by `sphfsi check`). */
+struct fsi_dt_limit {
+    const char *criterion; /* e.g. "acoustic: cfl h / (c + |v|max)" */
+    fsi_idx index;         /* the local particle (or element) that sets it (-1: a uniform bound) */
+    bool element;          /* index names an element (finite elements), not a particle */
+};
+
 #endif /* FSI_TYPES_H */

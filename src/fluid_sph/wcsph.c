@@ -619,27 +619,45 @@ fsi_err fsi_wcsph_compute_rates(fsi_wcsph *w)
 
 fsi_real fsi_wcsph_stable_dt(const fsi_wcsph *w)
 {
+    return fsi_wcsph_stable_dt_limit(w, NULL);
+}
+
+fsi_real fsi_wcsph_stable_dt_limit(const fsi_wcsph *w, struct fsi_dt_limit *lim)
+{
     const struct fsi_particles *fl = w->fl;
     const int dim = fl->dim;
     const fsi_real *v = fsi_particles_real(fl, fl->f_v);
     const fsi_real *a = fsi_particles_real(fl, w->f_acc);
     fsi_real v2max = 0, a2max = 0;
+    fsi_idx iv = -1, ia = -1;
     for (fsi_idx i = 0; i < fl->n_owned; i++) {
         fsi_real v2 = 0, a2 = 0;
         for (int d = 0; d < dim; d++) {
             v2 += v[(size_t)i * dim + d] * v[(size_t)i * dim + d];
             a2 += a[(size_t)i * dim + d] * a[(size_t)i * dim + d];
         }
-        v2max = fmax(v2max, v2);
-        a2max = fmax(a2max, a2);
+        if (v2 > v2max) {
+            v2max = v2;
+            iv = i;
+        }
+        if (a2 > a2max) {
+            a2max = a2;
+            ia = i;
+        }
     }
     const fsi_real h = w->prm.h;
     fsi_real dt = w->prm.cfl * h / (w->prm.c0 + sqrt(v2max));
-    if (a2max > 0) {
-        dt = fmin(dt, 0.25 * sqrt(h / sqrt(a2max)));
+    struct fsi_dt_limit why = {"acoustic: cfl h / (c0 + |v|max)", v2max > 0 ? iv : -1, false};
+    if (a2max > 0 && 0.25 * sqrt(h / sqrt(a2max)) < dt) {
+        dt = 0.25 * sqrt(h / sqrt(a2max));
+        why = (struct fsi_dt_limit){"force: 0.25 sqrt(h / |a|max)", ia, false};
     }
-    if (w->prm.nu > 0) {
-        dt = fmin(dt, 0.125 * h * h / w->prm.nu);
+    if (w->prm.nu > 0 && 0.125 * h * h / w->prm.nu < dt) {
+        dt = 0.125 * h * h / w->prm.nu;
+        why = (struct fsi_dt_limit){"viscous: 0.125 h^2 / nu", -1, false};
+    }
+    if (lim) {
+        *lim = why;
     }
     return dt;
 }

@@ -121,6 +121,8 @@ fsi_err fsi_wcsph_decompose(fsi_wcsph *w, MPI_Comm comm, int rebalance_every,
 /** Stable step [s]: min(cfl h/(c0 + max|v|), 0.25 sqrt(h/max|a|), 0.125 h^2/nu), from the
  *  velocities and the accelerations of the last compute_rates call (local to this rank). */
 fsi_real fsi_wcsph_stable_dt(const fsi_wcsph *w);
+/** The same step, and what sets it in *lim (NULL: not wanted). */
+fsi_real fsi_wcsph_stable_dt_limit(const fsi_wcsph *w, struct fsi_dt_limit *lim);
 
 /** Pressure at point @p x [Pa]: Shepard-normalised kernel sum over the owned fluid particles
  *  within the support, sum p_j W_j V_j / sum W_j V_j with p_j from the EOS of the current

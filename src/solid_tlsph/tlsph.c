@@ -524,19 +524,31 @@ fsi_err fsi_tlsph_compute_output(fsi_tlsph *t)
 
 fsi_real fsi_tlsph_stable_dt(const fsi_tlsph *t, fsi_real cfl)
 {
+    return fsi_tlsph_stable_dt_limit(t, cfl, NULL);
+}
+
+fsi_real fsi_tlsph_stable_dt_limit(const fsi_tlsph *t, fsi_real cfl, struct fsi_dt_limit *lim)
+{
     const struct fsi_particles *ps = t->ps;
     const int dim = ps->dim;
     const fsi_real *v = fsi_particles_real(ps, ps->f_v);
     const fsi_real *a = fsi_particles_real(ps, t->f_acc);
     fsi_real vmax = 0, amax = 0;
+    fsi_idx iv = -1, ia = -1;
     for (fsi_idx i = 0; i < ps->n_owned; i++) {
         fsi_real v2 = 0, a2 = 0;
         for (int d = 0; d < dim; d++) {
             v2 += v[(size_t)i * dim + d] * v[(size_t)i * dim + d];
             a2 += a[(size_t)i * dim + d] * a[(size_t)i * dim + d];
         }
-        vmax = fmax(vmax, v2);
-        amax = fmax(amax, a2);
+        if (v2 > vmax) {
+            vmax = v2;
+            iv = i;
+        }
+        if (a2 > amax) {
+            amax = a2;
+            ia = i;
+        }
     }
     vmax = sqrt(vmax);
     amax = sqrt(amax);
@@ -544,8 +556,17 @@ fsi_real fsi_tlsph_stable_dt(const fsi_tlsph *t, fsi_real cfl)
     /* hourglass bonds stiffen the body: raise the wave speed by sqrt(1 + alpha) */
     const fsi_real c = t->prm.mat.c0 * sqrt(1.0 + t->prm.hourglass);
     fsi_real dt = cfl * h / (c + vmax);
-    if (amax > 0) {
-        dt = fmin(dt, 0.25 * sqrt(h / amax));
+    if (lim) {
+        lim->criterion = "acoustic: cfl h / (c0 sqrt(1 + hourglass) + |v|max)";
+        lim->index = vmax > 0 ? iv : -1;
+        lim->element = false;
+    }
+    if (amax > 0 && 0.25 * sqrt(h / amax) < dt) {
+        dt = 0.25 * sqrt(h / amax);
+        if (lim) {
+            lim->criterion = "force: 0.25 sqrt(h / |a|max)";
+            lim->index = ia;
+        }
     }
     return dt;
 }

@@ -69,6 +69,8 @@ fsi_err fsi_tlsph_compute_output(fsi_tlsph *t);
 
 /** Largest stable time step estimate [s]: cfl * h / (c0 + max |v|), and the force criterion. */
 fsi_real fsi_tlsph_stable_dt(const fsi_tlsph *t, fsi_real cfl);
+/** The same step, and what sets it in *lim (NULL: not wanted). */
+fsi_real fsi_tlsph_stable_dt_limit(const fsi_tlsph *t, fsi_real cfl, struct fsi_dt_limit *lim);
 const struct fsi_tlsph_stats *fsi_tlsph_get_stats(const fsi_tlsph *t);
 void fsi_tlsph_compute_energy(const fsi_tlsph *t, struct fsi_tlsph_energy *e);
 /** Total number of bonds (each pair counted once) and mean bonds per particle. */

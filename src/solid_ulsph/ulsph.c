@@ -497,19 +497,37 @@ fsi_err fsi_ulsph_compute_output(fsi_ulsph *u)
 
 fsi_real fsi_ulsph_stable_dt(const fsi_ulsph *u, fsi_real cfl)
 {
+    return fsi_ulsph_stable_dt_limit(u, cfl, NULL);
+}
+
+fsi_real fsi_ulsph_stable_dt_limit(const fsi_ulsph *u, fsi_real cfl, struct fsi_dt_limit *lim)
+{
     const struct fsi_particles *ps = u->ps;
     const fsi_real *v = fsi_particles_real(ps, ps->f_v);
     fsi_real v2 = 0;
+    fsi_idx iv = -1;
     for (size_t q = 0; q < (size_t)ps->n_owned; q++) {
         fsi_real s = 0;
         for (int d = 0; d < ps->dim; d++) {
             s += v[q * ps->dim + d] * v[q * ps->dim + d];
         }
-        v2 = fmax(v2, s);
+        if (s > v2) {
+            v2 = s;
+            iv = (fsi_idx)q;
+        }
     }
     fsi_real dt = cfl * u->prm.h / (u->prm.mat.c0 + sqrt(v2));
-    if (u->amax > 0) {
-        dt = fmin(dt, 0.25 * sqrt(u->prm.h / u->amax));
+    if (lim) {
+        lim->criterion = "acoustic: cfl h / (c0 + |v|max)";
+        lim->index = v2 > 0 ? iv : -1;
+        lim->element = false;
+    }
+    if (u->amax > 0 && 0.25 * sqrt(u->prm.h / u->amax) < dt) {
+        dt = 0.25 * sqrt(u->prm.h / u->amax);
+        if (lim) {
+            lim->criterion = "force: 0.25 sqrt(h / |a|max)";
+            lim->index = -1;
+        }
     }
     return dt;
 }

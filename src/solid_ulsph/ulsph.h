@@ -118,6 +118,8 @@ fsi_err fsi_ulsph_compute_output(fsi_ulsph *u);
 
 /** cfl * h / (c0 + max |v|), and the force criterion 0.25 sqrt(h / max |a|). */
 fsi_real fsi_ulsph_stable_dt(const fsi_ulsph *u, fsi_real cfl);
+/** The same step, and what sets it in *lim (NULL: not wanted). */
+fsi_real fsi_ulsph_stable_dt_limit(const fsi_ulsph *u, fsi_real cfl, struct fsi_dt_limit *lim);
 const struct fsi_ulsph_stats *fsi_ulsph_get_stats(const fsi_ulsph *u);
 /** Kinetic and stored elastic energy sum_i V_i (S:S / 4G + (p - p0)^2 / 2K). */
 void fsi_ulsph_compute_energy(const fsi_ulsph *u, struct fsi_ulsph_energy *e);

@@ -96,9 +96,10 @@ static int fe_memory(const struct fsi_body *b)
     (void)b;
     return FSI_MEM_HISTORY; /* plastic integration points */
 }
-static void fe_stable_dt(const struct fsi_body *b, fsi_real cfl, fsi_real *fast, fsi_real *slow)
+static void fe_stable_dt(const struct fsi_body *b, fsi_real cfl, fsi_real *fast, fsi_real *slow,
+                         struct fsi_dt_limit *lim)
 {
-    (void)b, (void)cfl, (void)slow;
+    (void)b, (void)cfl, (void)slow, (void)lim; /* lim: the controlling element */
     *fast = 1; /* cfl min_e l_e / c_e, and the bending term of beams and shells */
 }
 static void fe_constrain(struct fsi_body *b, fsi_real t)
