@@ -49,7 +49,7 @@ endif()
 find_package(SUNDIALS 6.4 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(YAML REQUIRED IMPORTED_TARGET yaml-0.1)
-pkg_check_modules(MATHEVAL REQUIRED IMPORTED_TARGET libmatheval)
+pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)
 pkg_check_modules(CMOCKA REQUIRED IMPORTED_TARGET cmocka)
 find_library(MATH_LIB m)
 

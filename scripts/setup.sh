@@ -6,7 +6,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 PKGS="cmake gcc make pkg-config libopenmpi-dev openmpi-bin libhdf5-openmpi-dev hdf5-tools
-libsundials-dev libyaml-dev libmatheval-dev libcmocka-dev python3-matplotlib python3-h5py
+libsundials-dev libyaml-dev libmuparser-dev libcmocka-dev python3-matplotlib python3-h5py
 python3-numpy clang libclang-rt-14-dev"
 missing=""
 for p in $PKGS; do

@@ -1,6 +1,8 @@
 /* SPDX-License-Identifier: MIT
- * core/expr.h - scalar expressions of x, y, z, t (GNU libmatheval), for initial velocity fields,
- * load ramps and prescribed motions given in the deck as strings. */
+ * core/expr.h - scalar expressions of x, y, z, t (muparser), for initial velocity fields, load
+ * ramps and prescribed motions given in the deck as strings. The functions, constants and
+ * operators are listed in docs/deck.md. An fsi_expr holds its variables: one must not be
+ * evaluated by two threads at once (none is: the deck and the driver evaluate on one thread). */
 #ifndef FSI_EXPR_H
 #define FSI_EXPR_H
 #include "core/err.h"
@@ -9,7 +11,8 @@
 typedef struct fsi_expr fsi_expr;
 
 /** Compile @p text; only the variables x, y, z, t are allowed. FSI_ERR_CONFIG on a syntax error
- *  or an unknown variable (the message names it). */
+ *  (the message gives muparser's reason and position), an unknown variable or function (the
+ *  message names it), an assignment or several comma-separated values. */
 fsi_err fsi_expr_create(const char *text, fsi_expr **out);
 void fsi_expr_destroy(fsi_expr **e);
 /** Value at (x, y, z, t). */

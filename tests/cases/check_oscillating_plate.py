@@ -36,8 +36,8 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 import plate_modes  # noqa: E402
 
 
-def matheval(expr, x, y=0.0, z=0.0, t=0.0):
-    """Evaluate a libmatheval expression of the deck (the functions the case uses)."""
+def deck_expr(expr, x, y=0.0, z=0.0, t=0.0):
+    """Evaluate an expression of the deck (docs/deck.md; the functions the case uses)."""
     ns = {n: getattr(math, n) for n in ("sin", "cos", "tan", "sinh", "cosh", "tanh", "exp",
                                          "sqrt", "log")}
     ns.update(abs=abs, step=lambda s: 0.0 if s < 0 else 1.0, x=x, y=y, z=z, t=t)
@@ -94,7 +94,7 @@ xc = b["regions"][b["constraints"][0]["region"]]["box"]["max"][0]
 L = box["max"][0] - xc
 K = E / (3 * (1 - 2 * nu))
 c0 = math.sqrt(K / rho)
-Vf = matheval(b["initial"]["velocity"][1], xc + L) / c0
+Vf = deck_expr(b["initial"]["velocity"][1], xc + L) / c0
 T_thin = plate_modes.thin_plate_period(L, H, E, nu, rho)
 omega = 2 * math.pi / T_thin
 print(f"info: dp = {b['spacing']} m, h_factor = {b['h_factor']}, kernel = {b['kernel']}, "

@@ -425,6 +425,33 @@ static void test_expr(void **state)
     fsi_err_clear();
     assert_int_equal(fsi_expr_create("3*(", &e), FSI_ERR_CONFIG);
     fsi_err_clear();
+    /* the libmatheval language the decks were written in: step(0) = 1, its constants */
+    assert_int_equal(fsi_expr_create("step(x)", &e), FSI_OK);
+    assert_true(fsi_expr_eval(e, 0, 0, 0, 0) == 1.0);
+    assert_true(fsi_expr_eval(e, -0.0, 0, 0, 0) == 1.0);
+    assert_true(fsi_expr_eval(e, -1e-300, 0, 0, 0) == 0.0);
+    fsi_expr_destroy(&e);
+    assert_int_equal(fsi_expr_create("pi + e + 1_pi + sqrt2 - 2*y*z + abs(-2)^3", &e), FSI_OK);
+    assert_true(fsi_expr_eval(e, 0, 1, 0.5, 0) == 3.14159265358979323846 + 2.7182818284590452354 +
+                                                      0.31830988618379067154 +
+                                                      1.41421356237309504880 - 1.0 + 8.0);
+    fsi_expr_destroy(&e);
+    assert_int_equal(fsi_expr_create("-2^2 + 2^3^2 + sech(0) + log(1)", &e), FSI_OK);
+    assert_true(fsi_expr_eval(e, 0, 0, 0, 0) == -4.0 + 512.0 + 1.0); /* ^ is right-associative */
+    fsi_expr_destroy(&e);
+    assert_int_equal(fsi_expr_create("stepp(x)", &e), FSI_ERR_CONFIG);
+    assert_non_null(strstr(fsi_err_first(), "unknown function 'stepp'"));
+    fsi_err_clear();
+    assert_int_equal(fsi_expr_create("x = 2", &e), FSI_ERR_CONFIG); /* no assignments */
+    fsi_err_clear();
+    assert_int_equal(fsi_expr_create("x, 2", &e), FSI_ERR_CONFIG); /* one value */
+    fsi_err_clear();
+    assert_int_equal(fsi_expr_create("_pi", &e), FSI_ERR_CONFIG); /* muparser's own constants */
+    fsi_err_clear();
+    assert_int_equal(fsi_expr_create("x <= 1", &e), FSI_OK);
+    assert_true(fsi_expr_eval(e, 1, 0, 0, 0) == 1.0 && fsi_expr_eval(e, 2, 0, 0, 0) == 0.0);
+    fsi_expr_destroy(&e);
+    assert_null(e);
 }
 
 static fsi_err inner(int v)
