@@ -4,7 +4,7 @@
 Runs the axisymmetric linear-elastic impact for each speed and mesh size, takes the contact force
 as the momentum's rate over 250 us windows (the penalty's node chatter averages out; the largest
 raw penalty sum is printed too), the contact time as first to last step with a penalty force, and
-writes one CSV row per run with both against Hertz's quasi-static formulas (BENCHMARKS.md 9a).
+writes one CSV row per run with both against Hertz's quasi-static formulas (Johnson, Contact Mechanics, 1985).
 usage: hertz_fe.py OUT.csv [--speeds 0.8 0.2] [--hc 8e-4 4e-4 2e-4] [--pen 1e10]
 Needs FreeFem++ (apt-get install freefem++)."""
 import argparse

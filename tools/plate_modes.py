@@ -1,10 +1,9 @@
 #!/usr/bin/python3
-"""Reference periods of the clamped plate of cases/oscillating_plate (BENCHMARKS.md 2).
+"""Reference periods of the clamped plate of cases/oscillating_plate (Gray, Monaghan & Swift 2001).
 
 thin_plate_period: plane-strain Euler-Bernoulli, omega^2 = E H^2 k^4 / (12 rho (1 - nu^2)),
-  k = kL / L, kL = 1.8751041 (first root of cos kL cosh kL = -1; T = 0.254032 s for the case,
-  BENCHMARKS.md's 0.25403; the initial profile uses the rounded 1.875 like PySPH, which would
-  give T 0.011 % longer).
+  k = kL / L, kL = 1.8751041 (first root of cos kL cosh kL = -1; T = 0.254032 s for the case;
+  the initial profile uses the rounded 1.875 like PySPH, which would give T 0.011 % longer).
 fe_period: first eigenperiod of the 2D plane-strain continuum (linear elasticity, small
   amplitude) of the L x H strip clamped (u = 0) on x = 0, by biquadratic (Q9) finite elements
   with consistent mass and 3x3 Gauss points. This is the exact target of a converged plane-strain

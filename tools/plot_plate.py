@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Plots and numbers for cases/oscillating_plate (see cases/README_plate.md).
+"""Plots and numbers for cases/oscillating_plate (see cases/README.md, oscillating_plate).
 
   plot_plate.py tip OUT [OUT ...] --png FILE [--labels a,b,..]
       tip u_y(t) of each run, with multiples of the thin-plate period T (and of the 2D

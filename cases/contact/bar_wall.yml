@@ -1,4 +1,4 @@
-# Elastic strip on a rigid wall (BENCHMARKS.md 9c): a steel strip L = 0.5 m long, H = 0.05 m thick
+# Elastic strip on a rigid wall (1D wave theory): a steel strip L = 0.5 m long, H = 0.05 m thick
 # (plane strain, free lateral edges: strip wave speed c = sqrt(E' / rho), E' = E / (1 - nu^2),
 # 5308.2 m/s) moves at v0 = 1 m/s onto a rigid plane 10 um ahead of its end face. 1D theory:
 # contact lasts exactly 2L/c = 1.8839e-4 s with the force rho c v0 H, then the strip leaves at -v0,

@@ -1,4 +1,4 @@
-# Hertz impact (BENCHMARKS.md 9a): an elastic sphere R = 0.05 m (E = 1e6 Pa, nu = 0.3, rho = 1000)
+# Hertz impact (Johnson, Contact Mechanics, 1985): an elastic sphere R = 0.05 m (E = 1e6 Pa, nu = 0.3, rho = 1000)
 # hits the rigid plane z = 0 at v = 0.2 m/s. Hertz: E* = E / (1 - nu^2), m = rho 4/3 pi R^3,
 # delta_max = (15 m v^2 / (16 E* R^0.5))^0.4 = 1.45 mm (delta/R = 0.029), F_max = 4/3 E* R^0.5
 # delta_max^1.5 = 18.07 N, t_c = 2.94328 delta_max / v = 21.3 ms. Hertz's formulas are the

@@ -1,4 +1,4 @@
-# Colliding rubber rings (Gray, Monaghan & Swift 2001; BENCHMARKS.md 3) with TLSPH and pinball
+# Colliding rubber rings (Gray, Monaghan & Swift 2001; PySPH's rings.py) with TLSPH and pinball
 # contact by Lagrange multipliers. Rings of inner radius 0.03 m and outer radius 0.04 m, centres
 # at x = +-0.041 m (gap 2 mm), E = 1e7 Pa, nu = 0.3975, rho = 1 kg/m^3 (the literature's scaled
 # units), each moving at 0.059 c0 = 237.9 m/s toward the other (c0 = sqrt(K / rho) = 4032 m/s).

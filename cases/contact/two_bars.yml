@@ -1,4 +1,4 @@
-# Two identical steel strips (BENCHMARKS.md 9d), plane strain, L = 0.25 m, H = 0.025 m: the
+# Two identical steel strips (1D wave theory), plane strain, L = 0.25 m, H = 0.025 m: the
 # striker moves at v0 = 1 m/s onto the target at rest, 10 um apart. 1D theory: contact lasts
 # 2L/c (c = sqrt(E' / rho) = 5308.2 m/s: 9.4197e-5 s) with interface stress rho c v0 / 2, then
 # the velocities are exchanged: the striker stops, the target leaves at v0. Momentum is exchanged

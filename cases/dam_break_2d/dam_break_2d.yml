@@ -1,6 +1,6 @@
 # 2D dam break (Martin & Moyce 1952, n^2 = 2; Koshizuka & Oka 1996): a water column a = 1 m
 # wide and 2a high at the left wall of a 4a x 3a tank collapses. Surge front Z = z/a against
-# T = n t sqrt(g/a) (BENCHMARKS.md 4a/4b). Front from the fluid's largest x plus dp/2.
+# T = n t sqrt(g/a) (data: reference/*.csv, cases/README.md dam_break_2d). Front from the fluid's largest x plus dp/2.
 title: 2D dam break, surge front
 dimension: 2
 gravity: [0, -9.81]

@@ -1,4 +1,4 @@
-# Dam break through an elastic gate (Antoci, Gallati & Sibilla 2007; BENCHMARKS.md 5). Plane
+# Dam break through an elastic gate (Antoci, Gallati & Sibilla 2007, Comput. Struct. 85). Plane
 # strain. A water column 0.1 m wide x 0.14 m high stands at the left wall of a tank 0.5 m long,
 # held by a rubber gate 0.005 m thick (x = 0.1 .. 0.105) whose upper part (y > 0.079 m) is
 # clamped and whose lower end is free at the floor: the water pushes the free end aside and runs

@@ -1,5 +1,5 @@
 # Dam break impacting an elastic obstacle (Walhorn et al. 2005, Idelsohn et al. 2008;
-# BENCHMARKS.md 7). Plane strain. A water column 0.146 m wide x 0.292 m high at the left wall of a
+# reference/*.csv). Plane strain. A water column 0.146 m wide x 0.292 m high at the left wall of a
 # tank 0.584 m long runs onto an elastic obstacle 0.012 m wide x 0.080 m high standing on the
 # floor (left face at x = 0.292 m), clamped in the floor over 4 spacings (the floor's wall
 # particles are cut away there). The surge bends the obstacle; reference: its tip's horizontal

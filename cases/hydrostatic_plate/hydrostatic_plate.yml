@@ -1,4 +1,4 @@
-# Hydrostatic water column on an elastic plate (BENCHMARKS.md 6; Fourey et al. 2017, O'Connor &
+# Hydrostatic water column on an elastic plate (cases/README.md; Fourey et al. 2017, O'Connor &
 # Rogers 2021, the SPHinXsys/TrixiParticles case). Plane strain. Water 1.0 m wide x 2.0 m deep
 # stands on an aluminium plate of span L = 1.0 m (x = 0 .. 1) and thickness t = 0.05 m
 # (y = -0.05 .. 0), clamped at both ends: the plate runs on 8 spacings beyond each end, where its

@@ -1,5 +1,5 @@
 # One perturbed particle in a steel strip under 3 GPa initial tension (seed fig. 11;
-# BENCHMARKS.md 10). Both ends are held; the initial second Piola-Kirchhoff stress
+# Swegle, Hicks & Attaway 1995). Both ends are held; the initial second Piola-Kirchhoff stress
 # S_xx = 3 GPa is in equilibrium. One particle near the middle is displaced by 1% of the
 # spacing across the strip. Eulerian-kernel SPH is unstable in tension (Swegle): the
 # perturbation grows. In TLSPH the kernel lives in the reference configuration and the

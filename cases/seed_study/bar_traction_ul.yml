@@ -1,8 +1,8 @@
 # Seed fig. 3/4 with the classic updated-Lagrangian SPH solid: the steel bar of
-# cases/bar_traction under the same linear traction ramp (BENCHMARKS.md 1). Pairs that were
+# cases/bar_traction under the same linear traction ramp (cases/README.md bar_traction). Pairs that were
 # neighbours at the start are watched: a pair stretched beyond 0.5 counts as a numerical fracture.
 #
-# Steel bar under a traction that grows linearly in time (seed paper, fig. 3; BENCHMARKS.md 1).
+# Steel bar under a traction that grows linearly in time (seed paper, fig. 3).
 # Square section a x a, length L; the x = 0 face slides on a roller (u_x = 0), the x = L face
 # carries the traction t(t) = t0 * t / tr. tr is 10 periods 4L/c of the first longitudinal mode,
 # so at t = tr the end displacement equals the static value t0 L' / E exactly in 1D theory

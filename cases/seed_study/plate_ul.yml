@@ -1,10 +1,10 @@
 # Seed fig. 8 and 10 with the classic updated-Lagrangian SPH solid: the oscillating cantilever
-# plate of cases/oscillating_plate (BENCHMARKS.md 2) as a ul_solid, h = 1.3 dp (the usual UL
+# plate of cases/oscillating_plate (Gray, Monaghan & Swift 2001) as a ul_solid, h = 1.3 dp (the usual UL
 # value; the TLSPH comparison runs use the same h). Pairs that were neighbours at the start are
 # watched: a pair stretched beyond 0.5 counts as a numerical fracture (it carries no force).
 # Select the stabilisation with --set bodies.0.stabilisation.type=... (and .alpha, .eta, .n).
 #
-# Oscillating cantilever plate (Gray, Monaghan & Swift 2001; BENCHMARKS.md 2). Plane strain.
+# Oscillating cantilever plate (Gray, Monaghan & Swift 2001, CMAME 190). Plane strain.
 # Free length L = 0.2 m (x = 0 .. 0.2), thickness H = 0.02 m (y = -0.01 .. 0.01); the plate runs
 # on into a clamp zone x = -0.05 .. 0 whose particles are held fixed (PySPH clamps L/4 = 0.05 m).
 # The free part starts with the first Euler-Bernoulli cantilever mode as a vertical velocity,
@@ -36,7 +36,7 @@ bodies:
     # 10 particles thick is dominated by the particles near the surfaces, where the first-order
     # corrected gradient sees a one-sided neighbourhood; the error grows with h: at dp = 0.002
     # the period error vs thin-plate theory is +2.7 % (h = 0.8 dp), +4.3 % (1.0), +6.0 % (1.3,
-    # the SPHinXsys/PySPH value), +12 % (2.0). README_plate.md has the study.
+    # the SPHinXsys/PySPH value), +12 % (2.0). cases/README.md (oscillating_plate) has the study.
     h_factor: 1.3
     kernel: wendland_c2
     material: {model: linear_elastic, density: 1000, young: 2.0e6, poisson: 0.3975}

@@ -1,4 +1,4 @@
-# SPHERIC Test 2 (Kleefsman et al. 2005; BENCHMARKS.md 4d): 3D dam break against a box.
+# SPHERIC Test 2 (Kleefsman et al. 2005; cases/README.md spheric_test2): 3D dam break against a box.
 # PySPH's mirrored geometry (pysph/examples/_db_geometry.py, DamBreak3DGeometry), z up:
 # closed tank 3.22 (x) x 1.0 (y, centred on y = 0) x 1.0 (z) m; water column 1.228 x 1.0 x 0.55 m
 # against the wall x = 0; box obstacle 0.16 x 0.4 x 0.161 m on the floor, centred on x = 2.5,

@@ -169,8 +169,8 @@ fsi_err fsi_contact_refresh(fsi_contact *c, int k)
     /* the test below assumes a lattice; shells refuse fracture (deck.c), so a generator's
      * surface is never refreshed (a packing-independent crack-face test is not written) */
     FSI_CHECK(!b->surface, FSI_ERR_ARG,
-              "contact body %d's pinballs are its generator's surface flags: they cannot be "
-              "refreshed from bonds yet", k);
+              "contact body %d's pinballs are its generator's surface flags: refreshing them "
+              "from bonds (fracture of a shell-packed body) is not supported", k);
     const int dim = c->dim, full = dim == 2 ? 8 : 26;
     const fsi_real rs = 1.01 * sqrt((fsi_real)dim) * b->dp;
     b->npin = 0;

@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: MIT
  * core/decomp.h - dynamic domain decomposition for particles that move through space (the
- * fluid and its walls; DESIGN.md section 8).
+ * fluid and its walls; docs/parallel.md).
  *
  * The domain is split into one region per rank by a recursive coordinate bisection tree built
  * collectively from the particles where they are now: each internal node cuts its region across

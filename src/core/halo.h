@@ -1,5 +1,5 @@
 /* SPDX-License-Identifier: MIT
- * core/halo.h - ghost exchange between ranks (DESIGN.md section 8).
+ * core/halo.h - ghost exchange between ranks (docs/parallel.md).
  *
  * A particle set holds its owned particles in [0, n_owned) and read-only copies of particles
  * other ranks own in [n_owned, n_owned + n_ghost) (core/particles.h). A halo is the plan that

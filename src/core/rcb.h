@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: MIT
  * core/rcb.h - recursive coordinate bisection: split weighted points into parts of nearly equal
- * weight, each a box of space (DESIGN.md section 8).
+ * weight, each a box of space (docs/parallel.md).
  *
  * A set of points and a number of parts k is cut across its longest extent at the weighted
  * position that gives the two sides floor(k/2) and ceil(k/2) parts' worth of weight, and each

@@ -641,8 +641,9 @@ fsi_err fsi_coupling_decompose(fsi_coupling *cp, MPI_Comm comm, const int64_t *w
     FSI_CHECK(cp && wall_builds && owners, FSI_ERR_ARG, "NULL argument");
     /* pinball: the layer's Gauss-Seidel sweeps become Jacobi between ranks, which converge to
      * the solver's tolerance, not to round-off, and its gap diagnostic would only see the solid
-     * particles each rank holds: one rank only so far */
-    FSI_CHECK(!cp->ct, FSI_ERR_ARG, "the pinball coupling runs on one rank only so far");
+     * particles each rank holds: one rank only */
+    FSI_CHECK(!cp->ct, FSI_ERR_ARG,
+              "the pinball coupling runs on one rank only: it is not supported on several ranks");
     cp->decomposed = true;
     cp->comm = comm;
     cp->wall_builds = wall_builds;

@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: MIT
  * coupling/coupling.h - fluid-structure coupling of a WCSPH fluid with TLSPH solids.
  *
- * Method `wall` (DESIGN.md section 6, second path): every particle of a coupled solid is mirrored
+ * Method `wall` (docs/coupling.md): every particle of a coupled solid is mirrored
  * as a moving wall particle of the fluid (fluid_sph/wcsph.h, Adami, Hu & Adams 2012: pressure
  * extrapolated from the fluid, no-slip velocity, the wall's acceleration in the pressure term),
  * with the mass rho0_f V_s (V_s = m_s/rho0_s, the solid particle's reference volume). The fluid
@@ -16,7 +16,7 @@
  * (velocity (x1 - x0)/dt, acceleration (v1 - v0)/dt), and its end-of-step one at their current
  * state. The mirrors occupy [first, first + n) of the wall set, after the tank's own walls.
  *
- * Method `pinball` (DESIGN.md section 6, first path): the fluid does not see the solids in its
+ * Method `pinball` (docs/coupling.md): the fluid does not see the solids in its
  * sums. Every fluid particle is a pinball of radius dp_f/2 and the solids' boundary particles
  * (contact/contact.h) pinballs of radius dp_s/2 in a contact layer of the coupling's own; after
  * the fluid's velocity correction, with the solids at the end of their substeps, impulses

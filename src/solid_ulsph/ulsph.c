@@ -404,7 +404,9 @@ static fsi_err measure_pairs(fsi_ulsph *u)
 fsi_err fsi_ulsph_decompose(fsi_ulsph *u, MPI_Comm comm)
 {
     FSI_CHECK(u && !u->decomposed, FSI_ERR_ARG, "a UL solid is decomposed once");
-    FSI_CHECK(u->sp.n == 0, FSI_ERR_ARG, "stress points run on one rank only so far");
+    FSI_CHECK(u->sp.n == 0, FSI_ERR_ARG,
+              "a UL solid's stress points run on one rank only: they are not supported on several "
+              "ranks");
     u->decomposed = true;
     u->comm = comm;
     /* the watched pairs again, across ranks: every initial neighbour pair once over all ranks,

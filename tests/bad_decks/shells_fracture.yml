@@ -1,4 +1,4 @@
-# expect: shells cannot be combined with fracture yet
+# expect: shells cannot be combined with fracture
 dimension: 2
 solver: {end_time: 1.0e-3}
 output: {snapshot_interval: 0}

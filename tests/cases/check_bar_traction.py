@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Steel bar under a linear traction ramp (seed fig. 3, BENCHMARKS.md 1).
+"""Steel bar under a linear traction ramp (seed fig. 3; cases/README.md bar_traction).
 
 The exact 1D response of the loaded end (fixed-free bar, ramp F0 t/tr) is
   u(t) = u_s [t/tr - sum_n 8/((2n-1)^2 pi^2) sin(w_n t)/(w_n tr)],  w_n = (2n-1) pi c / (2L'),

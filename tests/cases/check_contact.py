@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Pinball contact benchmarks (BENCHMARKS.md 9c, 9d), 2D plane-strain strips, c = sqrt(E'/rho),
+"""Pinball contact benchmarks (1D wave theory; cases/README.md contact), 2D plane-strain strips, c = sqrt(E'/rho),
 E' = E / (1 - nu^2).
 --case wall   strip on a rigid wall: contact duration (first to last probe row with an active
               pair, widened by one row each side) within 5 % of 2L/c; rebound velocity (momentum /

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Fluid-structure coupling cases (BENCHMARKS.md 5 and 6). Every case also checks, from the
+"""Fluid-structure coupling cases (cases/README.md coupled). Every case also checks, from the
 coupling probe, that no fluid particle came within --min-gap solid spacings of an interior solid
 particle (one not on the body's surface layer) over the whole run: none got inside the body
 beyond its surface layer (a particle between the first and second layers is within about

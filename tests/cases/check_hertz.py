@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Hertz impact (BENCHMARKS.md 9a, cases/contact/hertz.yml): an elastic sphere on a rigid plane.
+"""Hertz impact (Johnson 1985, cases/contact/hertz.yml): an elastic sphere on a rigid plane.
 Asserts the peak contact force (largest f_z of the contact probe) and the contact time
 (caselib.contact_span) each within --tol (default 10 %) of quasi-static Hertz computed from the
 resolved deck's radius, material and impact speed (caselib.hertz). Prints the rebound speed

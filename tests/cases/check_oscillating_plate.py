@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Oscillating cantilever plate (Gray, Monaghan & Swift 2001; BENCHMARKS.md 2).
+"""Oscillating cantilever plate (Gray, Monaghan & Swift 2001; cases/README.md).
 
 Everything is taken from the run's resolved deck: E, nu, rho of body 0, the plate box
 (thickness H = y extent), the clamp (x_c = x max of the region of the first constraint), the free

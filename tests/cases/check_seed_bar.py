@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Steel bar under a linear traction ramp in the seed study (seed fig. 3/4 and 7, BENCHMARKS.md 1).
+"""Steel bar under a linear traction ramp in the seed study (seed fig. 3/4 and 7; cases/README.md bar_traction).
 A = least-squares factor of the end displacement against the quasi-static u_s t/tr over the
 second half of the ramp (as check_bar_traction.py), u_s = t0 L' / E (E / (1 - nu^2) for a
 plane-strain strip); the bonds probe counts the

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""One perturbed particle in a strip under initial stress (seed fig. 5 and 11, BENCHMARKS.md 10).
+"""One perturbed particle in a strip under initial stress (seed fig. 5 and 11; Swegle et al. 1995).
 The kicked particle's transverse displacement u_y starts at u0. Modes:
   --expect grow     the perturbation grows: max |u_y| over the run >= 10 u0 (UL in tension)
   --expect bounded  it never exceeds 1.5 u0 and the energy is conserved to 1e-3 (UL in

@@ -37,7 +37,7 @@ fsi_add_case_test(contact_redundant_mismatched_pcg DECK cases/contact/two_bars.y
 # Fragments of a fractured strip collide: self-contact keeps them apart (>= 0.5 dp).
 fsi_add_case_test(contact_fragments DECK cases/contact/fragments.yml CHECK check_contact.py
   ARGS --case fragments)
-# Hertz impact of an elastic sphere on a rigid plane (BENCHMARKS.md 9a): peak force and contact
+# Hertz impact of an elastic sphere on a rigid plane (Johnson 1985; cases/contact/hertz.yml): peak force and contact
 # time within 10 % of quasi-static Hertz from the deck's values (deck as is: R/10, shell packing,
 # quadratic gradients; cases/README.md for R/20 and the lattice sphere).
 fsi_add_case_test(contact_hertz DECK cases/contact/hertz.yml CHECK check_hertz.py TIMEOUT 300)

@@ -1,4 +1,4 @@
-# Oscillating cantilever plate (BENCHMARKS.md 2, cases/README_plate.md).
+# Oscillating cantilever plate (Gray, Monaghan & Swift 2001; cases/README.md oscillating_plate).
 #
 # oscillating_plate_period: the deck as it is (dp = H/10 = 0.002, h = 0.8 dp, V_f = 0.001): T
 # within 3 % of thin-plate theory, 3rd tip peak >= 95 % of the 1st. It runs at FULL resolution

@@ -116,7 +116,7 @@ fsi_add_mpi_test(mpi_spheric_test2 DECK cases/spheric_test2/spheric_test2.yml
       "probes.0.point=[2.375,0,0.021]" "probes.1.point=[2.375,0,0.101]"
       solver.end_time=0.5 output.snapshot_interval=0.1)
 
-# What is not decomposed yet is refused on 2 ranks with exit status 2 and the deck's key, before
+# What is not decomposed is refused on 2 ranks with exit status 2 and the deck's key, before
 # anything is written.
 function(fsi_add_mpi_refusal name)
   cmake_parse_arguments(M "" "DECK;MATCH" "SET" ${ARGN})

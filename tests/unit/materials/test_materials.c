@@ -142,7 +142,7 @@ static const double K_STEEL = E_STEEL / (3 * (1 - 2 * NU_STEEL));
 
 /* ---- fsi_material_init ------------------------------------------------------------------- */
 
-/* Steel: derived constants match hand values and BENCHMARKS.md section 1 (c0 = 5875.10 m/s). */
+/* Steel: derived constants match hand values (c0 = sqrt((lambda + 2G)/rho) = 5875.10 m/s). */
 static void test_init_steel(void **state)
 {
     (void)state;
@@ -329,7 +329,7 @@ static void test_linear_rotation_not_objective(void **state)
 
 /* ---- St Venant-Kirchhoff ------------------------------------------------------------------ */
 
-/* Uniaxial stress (BENCHMARKS.md 1, "Large-strain check"): lateral stretch
+/* Uniaxial stress, exact at large strain for SVK: lateral stretch
  * lam_t = sqrt(1 - nu (lam^2 - 1)) gives E22 = E33 = -nu E11, S22 = S33 = 0 and
  * P11 = E lam (lam^2 - 1)/2, including the compressive limit point P11 = -E/(3 sqrt 3). */
 static void test_svk_uniaxial_stress(void **state)

@@ -3,7 +3,7 @@
  *
  * Bodies are built as the app builds them: a box lattice from fsi_lattice_fill, masses
  * rho0 dp^dim, h = 1.3 dp, then fsi_tlsph_create. Every expected value is derived by hand from
- * the formulation (docs: DESIGN.md section 3) or from an O(N^2) loop over reference pairs; the
+ * the formulation (solid_tlsph/tlsph.h) or from an O(N^2) loop over reference pairs; the
  * 3x3 algebra and the St Venant-Kirchhoff law used for checking are local to this file. Lattice
  * index k_d of a particle is (X_d / dp - 1/2); the body surface lies dp/2 outside the outer
  * layer. */
