@@ -5,19 +5,32 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
+# the build, the tests (cmocka; the checks' Python imports: numpy, h5py, matplotlib, yaml, scipy)
+# and the fuzzer (clang)
 PKGS="cmake gcc make pkg-config libopenmpi-dev openmpi-bin libhdf5-openmpi-dev hdf5-tools
 libsundials-dev libyaml-dev libmuparser-dev libcmocka-dev python3-matplotlib python3-h5py
-python3-numpy clang libclang-rt-14-dev"
-missing=""
-for p in $PKGS; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "ok installed" || missing="$missing $p"
-done
-if [ -n "$missing" ]; then
-  echo "setup: installing:$missing"
+python3-numpy python3-yaml python3-scipy clang libclang-rt-14-dev"
+# ParaView for the test xdmf_paraview (pvbatch; python3-paraview has paraview.simple), without
+# its recommends (paraview-doc, Mesa upgrades): 140 MB of archives, 799 MB installed, 162 s to
+# install on the 2-core machine (2026-12-21)
+PV_PKGS="paraview python3-paraview"
+missing() {
+  local m="" p
+  for p in "$@"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "ok installed" || m="$m $p"
+  done
+  echo "$m"
+}
+miss=$(missing $PKGS)
+miss_pv=$(missing $PV_PKGS)
+if [ -n "$miss$miss_pv" ]; then
+  echo "setup: installing:$miss$miss_pv"
   SUDO=""
   [ "$(id -u)" = 0 ] || SUDO="sudo"
   $SUDO apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq $missing
+  [ -z "$miss" ] || DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq $miss
+  [ -z "$miss_pv" ] ||
+    DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends $miss_pv
 fi
 
 BUILD=${FSI_BUILD_DIR:-build}

@@ -3,7 +3,8 @@
 # -Werror, then tests under AddressSanitizer + UndefinedBehaviorSanitizer, then the deck fuzzer
 # (tests/fuzz). Two tiers:
 #   CI tier (the default, what .ci/run runs; it must fit 30 minutes on this 2-core machine on a
-#   slow day - 2026-12-20 it ran the tests 2.3x slower than on 2026-12-12):
+#   slow day - 2026-12-20 it ran the tests 2.3x slower than on 2026-12-12; on a machine without
+#   ParaView, setup.sh's install of it adds about 3 minutes before the build):
 #     Release: every test but the label `long` (long case runs that a shorter test of the same
 #     case stands for, tests/cases/CMakeLists.txt), the MPI comparisons on 2 ranks only
 #     (FSI_CHECK_RANKS=2); sanitizers: the unit tests and the short case tests labelled `asan`;

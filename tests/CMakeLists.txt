@@ -50,16 +50,19 @@ add_test(NAME full_disk COMMAND ${FSI_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/io/che
 set_tests_properties(full_disk PROPERTIES LABELS "unit;io" TIMEOUT 300 SKIP_RETURN_CODE 77
                      ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 
-# ParaView reads the XDMF index as a time series (only where pvbatch is installed: Debian's
-# paraview + python3-paraview packages; scripts/setup.sh does not install them).
-find_program(FSI_PVBATCH pvbatch)
-if(FSI_PVBATCH)
-  add_test(NAME xdmf_paraview
-           COMMAND sh -c "rm -rf '${CMAKE_BINARY_DIR}/tests/xdmf_paraview' && \
+# ParaView reads the XDMF index as a time series: pvbatch (Debian's paraview, with
+# python3-paraview for paraview.simple; scripts/setup.sh installs both) opens it headless, no
+# display needed (--force-offscreen-rendering; tools/pv_open.py renders nothing). Always defined:
+# without pvbatch on PATH the test fails, it does not vanish. Label slow: the Release pass runs it
+# (7.6 s); under the sanitizers it took 70 s for little (pvbatch is not instrumented; the
+# snapshot and XDMF writers run there in test_snapshot and test_snapshot_xdmf).
+add_test(NAME xdmf_paraview
+         COMMAND sh -c "command -v pvbatch >/dev/null || { echo 'xdmf_paraview: pvbatch not found: \
+install Debian paraview and python3-paraview (scripts/setup.sh does)' >&2; exit 1; } && \
+rm -rf '${CMAKE_BINARY_DIR}/tests/xdmf_paraview' && \
 '$<TARGET_FILE:sphfsi>' run '${PROJECT_SOURCE_DIR}/cases/perturbed_bar/perturbed_bar.yml' \
 --out '${CMAKE_BINARY_DIR}/tests/xdmf_paraview' --quiet && \
-'${FSI_PVBATCH}' --force-offscreen-rendering '${PROJECT_SOURCE_DIR}/tools/pv_open.py' \
+pvbatch --force-offscreen-rendering '${PROJECT_SOURCE_DIR}/tools/pv_open.py' \
 '${CMAKE_BINARY_DIR}/tests/xdmf_paraview/snapshot.xdmf' 1000 11")
-  set_tests_properties(xdmf_paraview PROPERTIES LABELS "unit;io" TIMEOUT 300
-                       ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
-endif()
+set_tests_properties(xdmf_paraview PROPERTIES LABELS "unit;io;slow" TIMEOUT 300
+                     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
