@@ -26,6 +26,57 @@ endforeach()
 # The seed study's plate (cases/seed_study/plate_ul.yml): its first-mode velocity at the
 # paper's large amplitude V_f = 0.05 (tests/cases/seed_study.cmake, tests/mpi)
 set(_plate_vf005 "0.05 * 57.0266 * ((sin(1.875) + sinh(1.875)) * (cos(9.375 * x) - cosh(9.375 * x)) - (cos(1.875) + cosh(1.875)) * (sin(9.375 * x) - sinh(9.375 * x))) / (2 * (cos(1.875) * sinh(1.875) - sin(1.875) * cosh(1.875))) * step(x)")
+
+# The run manifest (tools/compare_runs.sh): every sphfsi run that a case, restart or MPI test
+# makes of a shipped deck is also one line of ${FSI_RUN_MANIFEST}, written at configure time from
+# the same SET lists the tests use, so that the restructuring guard runs exactly these command
+# lines without a copy of them. Tab-separated, one run a line:
+#   name  kind  labels  deck  set...
+# name: the test's name; kind: case | restart | mpi (the test's one-rank, uninterrupted run) |
+# capped (no test: a deck no default-tier test runs, or a bench deck, cut short; capped.cmake);
+# labels: the test's LABELS as ctest has them, comma-separated ("-" if none); deck: relative to
+# the repository; then each --set value in its own field (values hold no tab).
+# fsi_manifest_add(NAME KIND DECK [SET ...]) queues a test of the current directory; its labels
+# are read when fsi_manifest_flush() is called at the end of that directory (after every
+# set_property appending `long` or `asan`); a test-less row (kind capped) takes LABELS itself.
+set(FSI_RUN_MANIFEST ${CMAKE_BINARY_DIR}/tests/case_runs.tsv)
+file(WRITE ${FSI_RUN_MANIFEST} "# name\tkind\tlabels\tdeck\tset... (tests/CMakeLists.txt, tools/compare_runs.sh)\n")
+function(fsi_manifest_add name kind deck)
+  cmake_parse_arguments(M "" "" "SET;LABELS" ${ARGN})
+  list(JOIN M_SET "\t" sets)
+  if(NOT sets STREQUAL "")
+    set(sets "\t${sets}")
+  endif()
+  if(kind STREQUAL "capped")
+    list(JOIN M_LABELS "," labs)
+    if(labs STREQUAL "")
+      set(labs "-")
+    endif()
+    file(APPEND ${FSI_RUN_MANIFEST} "${name}\t${kind}\t${labs}\t${deck}${sets}\n")
+  else()
+    set_property(DIRECTORY APPEND PROPERTY FSI_MANIFEST_QUEUE ${name})
+    set_property(DIRECTORY PROPERTY FSI_MANIFEST_KIND_${name} "${kind}")
+    set_property(DIRECTORY PROPERTY FSI_MANIFEST_DECK_${name} "${deck}")
+    set_property(DIRECTORY PROPERTY FSI_MANIFEST_SETS_${name} "${sets}")
+  endif()
+endfunction()
+function(fsi_manifest_flush)
+  get_property(names DIRECTORY PROPERTY FSI_MANIFEST_QUEUE)
+  foreach(name ${names})
+    get_property(kind DIRECTORY PROPERTY FSI_MANIFEST_KIND_${name})
+    get_property(deck DIRECTORY PROPERTY FSI_MANIFEST_DECK_${name})
+    get_property(sets DIRECTORY PROPERTY FSI_MANIFEST_SETS_${name})
+    get_test_property(${name} LABELS labs)
+    list(REMOVE_ITEM labs "")
+    list(JOIN labs "," labs)
+    if(labs STREQUAL "")
+      set(labs "-")
+    endif()
+    file(APPEND ${FSI_RUN_MANIFEST} "${name}\t${kind}\t${labs}\t${deck}${sets}\n")
+  endforeach()
+  set_property(DIRECTORY PROPERTY FSI_MANIFEST_QUEUE "")
+endfunction()
+
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cases/CMakeLists.txt)
   add_subdirectory(cases)
 endif()

@@ -20,6 +20,15 @@ function(fsi_add_case_test name)
                    ${CMAKE_CURRENT_SOURCE_DIR}/${C_CHECK} ${sets} -- ${C_ARGS})
   set_tests_properties(${name} PROPERTIES LABELS "case;${C_LABELS}" TIMEOUT ${C_TIMEOUT}
                        ENVIRONMENT "FSI_PYTHON=${FSI_PYTHON}")
+  fsi_manifest_add(${name} case ${C_DECK} SET ${C_SET}) # the run manifest (tests/CMakeLists.txt)
+endfunction()
+
+# fsi_add_capped_run(NAME DECK d.yml SET k=v ...): no test; a run for tools/compare_runs.sh only
+# (the run manifest, kind capped), for a deck that no test of the default tier runs and for the
+# bench decks, cut short with solver.end_time (capped.cmake).
+function(fsi_add_capped_run name)
+  cmake_parse_arguments(C "" "DECK" "SET" ${ARGN})
+  fsi_manifest_add(${name} capped ${C_DECK} SET ${C_SET} LABELS capped)
 endfunction()
 
 file(GLOB FSI_CASE_LISTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cmake)
@@ -45,3 +54,5 @@ set_property(TEST cantilever_3d seed_fig3_bar_traction_ul_strip column_plate_3d
 set_property(TEST contact_bar_wall free_body hydrostatic_tank_2d hydrostatic_plate_2d_short
              hydrostatic_plate_2d_pinball_short seed_fig10_plate_large_ul
              APPEND PROPERTY LABELS asan)
+
+fsi_manifest_flush() # the run manifest's lines of these tests, with their labels as set above

@@ -30,6 +30,7 @@ function(fsi_add_mpi_test name)
   # three runs each (1, 2, 4 ranks): Release pass only
   set_tests_properties(${name} PROPERTIES LABELS "mpi;slow;${M_LABELS}" TIMEOUT 900
                        ENVIRONMENT "${env}" RUN_SERIAL TRUE)
+  fsi_manifest_add(${name} mpi ${M_DECK} SET ${M_SET}) # the run manifest: its one-rank run
 endfunction()
 
 # elastic vibration (strain, kinetic and hourglass energy, tip)
@@ -188,3 +189,5 @@ set_property(TEST mpi_refuse_pinball_coupling mpi_refuse_ul_stress_points APPEND
 set_property(TEST mpi_spheric_test2 mpi_contact_fragments mpi_column_plate_3d
              mpi_seed_bar_traction_ul mpi_bar_traction mpi_contact_redundant_pcg
              mpi_contact_rings_pcg APPEND PROPERTY LABELS long)
+
+fsi_manifest_flush() # the run manifest's lines of these tests, with their labels as set above

@@ -40,6 +40,8 @@ function(fsi_add_restart_test name)
   if(R_NP OR R_RESTART_NP)
     set_tests_properties(${name} PROPERTIES RUN_SERIAL TRUE) # its ranks take both cores
   endif()
+  # the run manifest (tests/CMakeLists.txt): the uninterrupted run, on one rank
+  fsi_manifest_add(${name} restart ${R_DECK} SET ${R_SET})
 endfunction()
 
 set(_gate bodies.0.spacing=0.0025 bodies.1.spacing=0.0025
@@ -132,3 +134,5 @@ set_property(TEST restart_rings_kill restart_notched_strip_kill restart_notched_
              restart_notched_strip_np1_to_np4 restart_dam_break_np2_term
              APPEND PROPERTY LABELS long)
 set_property(TEST restart_gate_term APPEND PROPERTY LABELS asan)
+
+fsi_manifest_flush() # the run manifest's lines of these tests, with their labels as set above
