@@ -9,6 +9,10 @@ fsi_add_capped_run(capped_cantilever_3d DECK cases/cantilever_3d/cantilever_3d.y
 # about 190 fluid steps of 1.07e-4 s (30631 particles, coupled)
 fsi_add_capped_run(capped_column_plate_3d DECK cases/column_plate_3d/column_plate_3d.yml
   SET solver.end_time=0.02 output.snapshot_interval=0.02)
+# the plane-strain strip with plain UL as shipped (its tests change the stabilisation): about
+# 3000 of its 11900 steps of 6.6e-7 s (1000 particles)
+fsi_add_capped_run(capped_seed_bar_traction_ul_2d DECK cases/seed_study/bar_traction_ul_2d.yml
+  SET solver.end_time=2e-3 output.snapshot_interval=2e-3)
 # 100 steps of 2e-7 s (33750 particles)
 fsi_add_capped_run(capped_bench_beam_3d DECK bench/beam_3d.yml
   SET solver.end_time=2e-5 output.snapshot_interval=2e-5)
