@@ -12,6 +12,8 @@
 #   --all-snapshots  compare every snapshot, not only the last one
 #   --rebuild  throw away the cached sources, builds and runs of OLD and NEW first
 #   --manifest-from REF  take the run list from REF's manifest (default: NEW's; see below)
+#   --exact    run the tests' command lines only (default: a run that writes no snapshot gets
+#              --set output.snapshot_interval=1e9, its first and final states; see 2.)
 #   --list     print the runs and their command lines, run nothing
 # Environment: FSI_CMP_DIR, the scratch folder (default /work/cmp; keep it outside the repository).
 #
@@ -28,18 +30,24 @@
 #    (tests/CMakeLists.txt fsi_manifest_add): every case test's run, the uninterrupted run of each
 #    restart test and the one-rank run of each MPI test, and the capped runs of
 #    tests/cases/capped.cmake (the decks of cases/ that only long or slow tests run, the bench
-#    decks; cut short). Rows with the same deck and --set values are one run (named after the first
-#    test; the others are listed with it). NEW's manifest is used for both commits, so both run
+#    decks; cut short). Rows with the same deck and --set values are one run (named after its
+#    first test of the default tier, else its first test; the others are listed with it). NEW's manifest is used for both commits, so both run
 #    the same command lines; a NEW that predates the manifest takes the manifest of the commit
 #    the script's repository has checked out (HEAD), and says so. Each run is
 #      (cd src-<sha> && build-<sha>/sphfsi run DECK --out runs-<sha>/<run>/out --quiet --set ...)
 #    on one rank, the deck by its path relative to the repository (deck.resolved.yml names it).
+#    A run whose snapshot interval is 0 (the last output.snapshot_interval of its sets, else the
+#    deck's, read from NEW's deck) writes no snapshot, so only its probes would be compared: the
+#    guard appends --set output.snapshot_interval=1e9 to it (the first and the final state;
+#    output times do not change the steps, the integrators stop at end_time only), unless
+#    --exact.
 # 3. Compared, per run: the set of files in OUT (a file on one side only is a difference),
 #    every probe CSV, deck.resolved.yml and the XDMF index byte for byte (cmp), and the last
 #    snapshot (by step) dataset for dataset and attribute for attribute with zero tolerance:
-#    h5diff without -d/-p (status 0 same, 1 differ, 2 error; NaN equals NaN, -0 differs from 0)
-#    plus `h5dump -H` (types, shapes, attributes' types, which h5diff does not compare). The
-#    HDF5 files themselves are not cmp'ed: their bytes carry time stamps.
+#    h5diff without -d/-p (status 0 same, 1 differ - values, attributes, an object in one file
+#    only -, 2 error; NaN equals NaN, -0 differs from 0) plus `h5dump -H` (datatypes and shapes:
+#    h5diff passes a float64 dataset against a float32 one holding the same values). The HDF5
+#    files themselves are not cmp'ed: their bytes carry time stamps.
 # 4. One line per run: OK, DIFF (which files, the first differing probe row and column, which
 #    datasets; details in $FSI_CMP_DIR/diff-<old>-<new>/<run>.*) or FAIL (the exit status of the
 #    side(s) that failed and the log). Exit status 0 only if every run is identical, 1 if any
@@ -68,7 +76,7 @@ fi
 usage() { sed -n '2,/^set -euo/p' "$0" | sed '$d; s/^# \{0,1\}//'; }
 die() { echo "compare_runs: error: $*" >&2; exit 2; }
 
-all=0 only="" jobs=2 tmo=1800 all_snaps=0 rebuild=0 manifest_from="" list=0
+all=0 only="" jobs=2 tmo=1800 all_snaps=0 rebuild=0 manifest_from="" list=0 exact=0
 pos=()
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -81,6 +89,7 @@ while [ $# -gt 0 ]; do
     --rebuild) rebuild=1 ;;
     --manifest-from) manifest_from=${2:?--manifest-from needs a value}; shift ;;
     --list) list=1 ;;
+    --exact) exact=1 ;;
     -h|--help) usage; exit 0 ;;
     -*) die "unknown option '$1' (--help)" ;;
     *) pos+=("$1") ;;
@@ -234,7 +243,34 @@ run_args() { # index -> NUL-separated argv of sphfsi into stdout, OUT=$2
     IFS=$'\t' read -r -a s <<<"${setss[$i]}"
     for x in "${s[@]}"; do printf '%s\0' --set "$x"; done
   fi
+  if [ $exact = 0 ] && [ "${finals[$i]}" = 1 ]; then
+    printf '%s\0' --set output.snapshot_interval=1e9
+  fi
 }
+
+snapshot_interval() { # index -> the run's snapshot interval as written (sets, else NEW's deck)
+  local i=$1 v="" x s
+  if [ -n "${setss[$i]}" ]; then
+    IFS=$'\t' read -r -a s <<<"${setss[$i]}"
+    for x in "${s[@]}"; do
+      case "$x" in output.snapshot_interval=*) v=${x#output.snapshot_interval=} ;; esac
+    done
+  fi
+  if [ -z "$v" ] && [ -f "$cmp/src-$new/${decks[$i]}" ]; then
+    v=$(awk '/^[^ #]/ { out = ($0 ~ /^output:/) } out && /^ +snapshot_interval:/ { print $2; exit }' \
+          "$cmp/src-$new/${decks[$i]}")
+  fi
+  echo "${v:-default}"
+}
+finals=()
+n_final=0
+for i in "${sel[@]}"; do
+  finals[$i]=0
+  if awk -v v="$(snapshot_interval "$i")" 'BEGIN { exit !(v ~ /^[-+0-9.eE]+$/ && v + 0 == 0) }'; then
+    finals[$i]=1
+    n_final=$((n_final + 1))
+  fi
+done
 
 if [ $list = 1 ]; then
   for i in "${sel[@]}"; do
@@ -419,6 +455,11 @@ if [ ${#skipped[@]} -gt 0 ]; then
 fi
 if [ ${#uncovered[@]} -gt 0 ]; then
   echo "not run (no selected run uses these decks of NEW): ${uncovered[*]}"
+fi
+if [ $exact = 1 ]; then
+  echo "--exact: $n_final runs write no snapshot (probes and resolved deck compared only)"
+else
+  echo "final snapshot added (output.snapshot_interval=1e9) to the $n_final runs that write none (--exact: not)"
 fi
 echo "compare_runs: $(short "$old") vs $(short "$new"): ${#sel[@]} runs: $n_ok OK, $n_diff DIFF, $n_fail FAIL"
 rmdir "$diffdir" 2>/dev/null || true
