@@ -51,6 +51,83 @@ fsi_err fsi_mpi_agree(MPI_Comm comm, const char *who, fsi_err e)
     return (fsi_err)all;
 }
 
+/* The peers (every rank we receive from or send to, in rank order) and each one's offsets in the
+ * send and receive lists, from the counts asked of each rank (@p nreq) and by it (@p nask). */
+static fsi_err halo_peers(fsi_halo *h, const int *nreq, const int *nask)
+{
+    h->npeer = 0;
+    for (int r = 0; r < h->size; r++) {
+        h->npeer += nreq[r] > 0 || nask[r] > 0;
+    }
+    h->peer = fsi_malloc("halo", (size_t)h->npeer + 1, sizeof(int));
+    h->soff = fsi_malloc("halo", (size_t)h->npeer + 1, sizeof(fsi_idx));
+    h->roff = fsi_malloc("halo", (size_t)h->npeer + 1, sizeof(fsi_idx));
+    h->req = fsi_malloc("halo", 2 * (size_t)h->npeer + 1, sizeof(MPI_Request));
+    FSI_CHECK(h->peer && h->soff && h->roff && h->req, FSI_ERR_MEM, "cannot allocate");
+    for (int r = 0, q = 0; r < h->size; r++) {
+        if (nreq[r] > 0 || nask[r] > 0) {
+            h->peer[q] = r;
+            h->soff[q + 1] = h->soff[q] + nask[r];
+            h->roff[q + 1] = h->roff[q] + nreq[r];
+            q++;
+        }
+    }
+    return FSI_OK;
+}
+
+/* The ghosts grouped by owner (stable: in slot order within an owner) into recv_slot and
+ * @p want; each owner told the gids we want of it, into @p asked. */
+static fsi_err halo_ask(fsi_halo *h, fsi_idx n_ghost, const fsi_gid *ghost_gid,
+                        const int *ghost_rank, fsi_gid *want, fsi_gid *asked, MPI_Request *rq)
+{
+    fsi_idx *fill = fsi_malloc("halo", (size_t)h->npeer + 1, sizeof(fsi_idx));
+    FSI_CHECK(fill, FSI_ERR_MEM, "cannot allocate");
+    for (fsi_idx k = 0; k < n_ghost; k++) {
+        int q = 0;
+        while (h->peer[q] != ghost_rank[k]) {
+            q++;
+        }
+        const fsi_idx pos = h->roff[q] + fill[q]++;
+        h->recv_slot[pos] = h->n_owned + k;
+        want[pos] = ghost_gid[k];
+    }
+    fsi_free(fill);
+    int nr = 0;
+    for (int q = 0; q < h->npeer; q++) {
+        const int ns = (int)(h->soff[q + 1] - h->soff[q]), nw = (int)(h->roff[q + 1] - h->roff[q]);
+        if (ns > 0) {
+            MPI_Irecv(asked + h->soff[q], ns, MPI_INT64_T, h->peer[q], 7, h->comm, &rq[nr++]);
+        }
+        if (nw > 0) {
+            MPI_Isend(want + h->roff[q], nw, MPI_INT64_T, h->peer[q], 7, h->comm, &rq[nr++]);
+        }
+    }
+    FSI_CHECK(MPI_Waitall(nr, rq, MPI_STATUSES_IGNORE) == MPI_SUCCESS, FSI_ERR_MPI,
+              "halo set-up messages failed");
+    return FSI_OK;
+}
+
+/* The gids asked of us as local indices into send_idx (@p own: scratch for n_owned). */
+static fsi_err halo_send_index(fsi_halo *h, const fsi_gid *owned_gid, const fsi_gid *asked,
+                               struct gid_idx *own)
+{
+    const fsi_idx n_owned = h->n_owned;
+    for (fsi_idx i = 0; i < n_owned; i++) {
+        own[i].gid = owned_gid[i];
+        own[i].idx = i;
+    }
+    qsort(own, (size_t)n_owned, sizeof(*own), cmp_gid);
+    for (fsi_idx s = 0; s < h->soff[h->npeer]; s++) {
+        const struct gid_idx key = {asked[s], 0};
+        const struct gid_idx *hit =
+            n_owned > 0 ? bsearch(&key, own, (size_t)n_owned, sizeof(*own), cmp_gid) : NULL;
+        FSI_CHECK(hit, FSI_ERR_ARG, "rank %d was asked for particle %lld, which it does not own",
+                  h->rank, (long long)asked[s]);
+        h->send_idx[s] = hit->idx;
+    }
+    return FSI_OK;
+}
+
 fsi_err fsi_halo_create(MPI_Comm comm, fsi_idx n_owned, const fsi_gid *owned_gid, fsi_idx n_ghost,
                         const fsi_gid *ghost_gid, const int *ghost_rank, fsi_halo **out)
 {
@@ -70,8 +147,8 @@ fsi_err fsi_halo_create(MPI_Comm comm, fsi_idx n_owned, const fsi_gid *owned_gid
     h->n_ghost = n_ghost;
     const int P = h->size;
     fsi_err e = FSI_OK;
-    int *nreq = fsi_malloc("halo", (size_t)P, sizeof(int));   /* ghosts asked of each rank */
-    int *nask = fsi_malloc("halo", (size_t)P, sizeof(int));   /* asked of us by each rank */
+    int *nreq = fsi_malloc("halo", (size_t)P, sizeof(int)); /* ghosts asked of each rank */
+    int *nask = fsi_malloc("halo", (size_t)P, sizeof(int)); /* asked of us by each rank */
     fsi_gid *want = fsi_malloc("halo", (size_t)n_ghost + 1, sizeof(fsi_gid));
     struct gid_idx *own = fsi_malloc("halo", (size_t)n_owned + 1, sizeof(*own));
     fsi_gid *asked = NULL;
@@ -90,77 +167,15 @@ out:
     }
     FSI_CHECK_GOTO(MPI_Alltoall(nreq, 1, MPI_INT, nask, 1, MPI_INT, h->comm) == MPI_SUCCESS, e,
                    FSI_ERR_MPI, done, "MPI_Alltoall failed");
-    /* peers: every rank we receive from or send to, in rank order */
-    h->npeer = 0;
-    for (int r = 0; r < P; r++) {
-        h->npeer += nreq[r] > 0 || nask[r] > 0;
-    }
-    h->peer = fsi_malloc("halo", (size_t)h->npeer + 1, sizeof(int));
-    h->soff = fsi_malloc("halo", (size_t)h->npeer + 1, sizeof(fsi_idx));
-    h->roff = fsi_malloc("halo", (size_t)h->npeer + 1, sizeof(fsi_idx));
-    h->req = fsi_malloc("halo", 2 * (size_t)h->npeer + 1, sizeof(MPI_Request));
-    FSI_CHECK_GOTO(h->peer && h->soff && h->roff && h->req, e, FSI_ERR_MEM, done,
-                   "cannot allocate");
-    for (int r = 0, q = 0; r < P; r++) {
-        if (nreq[r] > 0 || nask[r] > 0) {
-            h->peer[q] = r;
-            h->soff[q + 1] = h->soff[q] + nask[r];
-            h->roff[q + 1] = h->roff[q] + nreq[r];
-            q++;
-        }
-    }
-    /* ghosts grouped by owner (stable: in slot order within an owner) */
-    fsi_idx *fill = fsi_malloc("halo", (size_t)h->npeer + 1, sizeof(fsi_idx));
+    FSI_CALL_GOTO(halo_peers(h, nreq, nask), e, done);
     h->recv_slot = fsi_malloc("halo", (size_t)n_ghost + 1, sizeof(fsi_idx));
     h->send_idx = fsi_malloc("halo", (size_t)h->soff[h->npeer] + 1, sizeof(fsi_idx));
     asked = fsi_malloc("halo", (size_t)h->soff[h->npeer] + 1, sizeof(fsi_gid));
     rq = fsi_malloc("halo", 2 * (size_t)h->npeer + 1, sizeof(MPI_Request));
-    if (!fill || !h->recv_slot || !h->send_idx || !asked || !rq) {
-        fsi_free(fill);
-        FSI_CHECK_GOTO(0, e, FSI_ERR_MEM, done, "cannot allocate");
-    }
-    for (fsi_idx k = 0; k < n_ghost; k++) {
-        int q = 0;
-        while (h->peer[q] != ghost_rank[k]) {
-            q++;
-        }
-        const fsi_idx pos = h->roff[q] + fill[q]++;
-        h->recv_slot[pos] = n_owned + k;
-        want[pos] = ghost_gid[k];
-    }
-    fsi_free(fill);
-    int nr = 0;
-    for (int q = 0; q < h->npeer; q++) {
-        const int ns = (int)(h->soff[q + 1] - h->soff[q]), nw = (int)(h->roff[q + 1] - h->roff[q]);
-        if (ns > 0) {
-            MPI_Irecv(asked + h->soff[q], ns, MPI_INT64_T, h->peer[q], 7, h->comm, &rq[nr++]);
-        }
-        if (nw > 0) {
-            MPI_Isend(want + h->roff[q], nw, MPI_INT64_T, h->peer[q], 7, h->comm, &rq[nr++]);
-        }
-    }
-    FSI_CHECK_GOTO(MPI_Waitall(nr, rq, MPI_STATUSES_IGNORE) == MPI_SUCCESS, e, FSI_ERR_MPI, done,
-                   "halo set-up messages failed");
-    /* the asked gids as local indices */
-    for (fsi_idx i = 0; i < n_owned; i++) {
-        own[i].gid = owned_gid[i];
-        own[i].idx = i;
-    }
-    qsort(own, (size_t)n_owned, sizeof(*own), cmp_gid);
-    for (fsi_idx s = 0; s < h->soff[h->npeer] && e == FSI_OK; s++) {
-        const struct gid_idx key = {asked[s], 0};
-        const struct gid_idx *hit = n_owned > 0 ? bsearch(&key, own, (size_t)n_owned,
-                                                          sizeof(*own), cmp_gid)
-                                                : NULL;
-        if (!hit) {
-            fsi_err_set(FSI_ERR_ARG, __FILE__, __LINE__, __func__,
-                        "rank %d was asked for particle %lld, which it does not own", h->rank,
-                        (long long)asked[s]);
-            e = FSI_ERR_ARG;
-        } else {
-            h->send_idx[s] = hit->idx;
-        }
-    }
+    FSI_CHECK_GOTO(h->recv_slot && h->send_idx && asked && rq, e, FSI_ERR_MEM, done,
+                   "cannot allocate");
+    FSI_CALL_GOTO(halo_ask(h, n_ghost, ghost_gid, ghost_rank, want, asked, rq), e, done);
+    e = halo_send_index(h, owned_gid, asked, own);
     e = fsi_mpi_agree(h->comm, "halo set-up", e);
 done:
     fsi_free(nreq);
