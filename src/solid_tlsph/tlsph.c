@@ -105,8 +105,7 @@ static fsi_err build_bonds(fsi_tlsph *t)
     if (t->prm.quadratic) {
         b->gam = fsi_malloc("tlsph bonds", (size_t)nb * dim + 1, sizeof(fsi_real));
         b->rev = fsi_malloc("tlsph bonds", (size_t)nb + 1, sizeof(fsi_idx));
-        FSI_CHECK_GOTO(b->gam && b->rev, e, FSI_ERR_MEM, out, "cannot allocate %d bonds",
-                       (int)nb);
+        FSI_CHECK_GOTO(b->gam && b->rev, e, FSI_ERR_MEM, out, "cannot allocate %d bonds", (int)nb);
         /* the reverse of every bond: the lists are symmetric (same cutoff both ways) */
         for (fsi_idx i = 0; i < n; i++) {
             for (fsi_idx k = b->off[i]; k < b->off[i + 1]; k++) {
@@ -115,8 +114,8 @@ static fsi_err build_bonds(fsi_tlsph *t)
                 for (fsi_idx q = b->off[j]; q < b->off[j + 1] && r < 0; q++) {
                     r = b->j[q] == i ? q : -1;
                 }
-                FSI_CHECK_GOTO(r >= 0, e, FSI_ERR_INTERNAL, out,
-                               "bond %d -> %d has no reverse", (int)i, (int)j);
+                FSI_CHECK_GOTO(r >= 0, e, FSI_ERR_INTERNAL, out, "bond %d -> %d has no reverse",
+                               (int)i, (int)j);
                 b->rev[k] = r;
             }
         }
@@ -131,6 +130,98 @@ out:
 /* Stress points at the centres of the lattice cells whose 2^dim corners are all particles, their
  * reference weights G_sj, the transpose lists and the particle quadrature fractions q_i (see
  * tlsph_impl.h). */
+/* Stress point s's corrected, first-order complete gradient weights G over its support list
+ * (slots nl->offset[s] .. [s + 1]) and its partners j. */
+static fsi_err spoint_weights(struct tlsph_spoints *sp, const struct fsi_nlist *nl, fsi_idx s,
+                              int dim, const fsi_real *X, const fsi_real *vol,
+                              const struct fsi_kernel *kp)
+{
+    const struct fsi_kernel ker = *kp;
+    const fsi_real *Xs = sp->X + (size_t)s * dim;
+    fsi_real wsum = 0, Xt[FSI_MAXDIM] = {0, 0, 0};
+    for (fsi_idx k = nl->offset[s]; k < nl->offset[s + 1]; k++) {
+        const fsi_idx j = nl->nbr[k];
+        fsi_real r2 = 0;
+        for (int d = 0; d < dim; d++) {
+            fsi_real R = X[(size_t)j * dim + d] - Xs[d];
+            r2 += R * R;
+        }
+        const fsi_real w = vol[j] * fsi_kernel_w(&ker, sqrt(r2));
+        wsum += w;
+        for (int d = 0; d < dim; d++) {
+            Xt[d] += w * X[(size_t)j * dim + d];
+        }
+    }
+    for (int d = 0; d < dim; d++) {
+        Xt[d] /= wsum;
+    }
+    fsi_real M[9] = {0}, L[9], c[FSI_MAXDIM] = {0, 0, 0};
+    for (fsi_idx k = nl->offset[s]; k < nl->offset[s + 1]; k++) {
+        const fsi_idx j = nl->nbr[k];
+        fsi_real R[FSI_MAXDIM], r2 = 0;
+        for (int d = 0; d < dim; d++) {
+            R[d] = X[(size_t)j * dim + d] - Xs[d];
+            r2 += R[d] * R[d];
+        }
+        const fsi_real r = sqrt(r2);
+        const fsi_real dw = r > 0 ? fsi_kernel_dwdr(&ker, r) / r : 0;
+        sp->j[k] = j;
+        for (int a = 0; a < dim; a++) {
+            const fsi_real g = dw * R[a];
+            sp->G[(size_t)k * dim + a] = g; /* g_sj for now */
+            for (int b = 0; b < dim; b++) {
+                M[a * dim + b] += vol[j] * g * (X[(size_t)j * dim + b] - Xt[b]);
+            }
+        }
+    }
+    FSI_CHECK(fsi_mat_inv(dim, M, L) != 0, FSI_ERR_NUMERIC,
+              "stress point %d: singular moment matrix", (int)s);
+    for (fsi_idx k = nl->offset[s]; k < nl->offset[s + 1]; k++) {
+        fsi_real Lg[FSI_MAXDIM];
+        fsi_mat_vec(dim, L, sp->G + (size_t)k * dim, Lg);
+        for (int a = 0; a < dim; a++) {
+            sp->G[(size_t)k * dim + a] = vol[sp->j[k]] * Lg[a];
+            c[a] += sp->G[(size_t)k * dim + a];
+        }
+    }
+    for (fsi_idx k = nl->offset[s]; k < nl->offset[s + 1]; k++) {
+        const fsi_idx j = sp->j[k];
+        fsi_real r2 = 0;
+        for (int d = 0; d < dim; d++) {
+            fsi_real R = X[(size_t)j * dim + d] - Xs[d];
+            r2 += R * R;
+        }
+        const fsi_real phi = vol[j] * fsi_kernel_w(&ker, sqrt(r2)) / wsum;
+        for (int a = 0; a < dim; a++) {
+            sp->G[(size_t)k * dim + a] -= phi * c[a];
+        }
+    }
+    return FSI_OK;
+}
+
+/* The transpose of the support lists: for each particle the slots that reference it. */
+static void spoint_transpose(struct tlsph_spoints *sp, fsi_idx n, fsi_idx nb)
+{
+    memset(sp->toff, 0, sizeof(fsi_idx) * ((size_t)n + 1));
+    for (fsi_idx k = 0; k < nb; k++) {
+        sp->toff[sp->j[k] + 1]++;
+    }
+    for (fsi_idx i = 0; i < n; i++) {
+        sp->toff[i + 1] += sp->toff[i];
+    }
+    for (fsi_idx s = 0; s < sp->n; s++) {
+        for (fsi_idx k = sp->off[s]; k < sp->off[s + 1]; k++) {
+            const fsi_idx slot = sp->toff[sp->j[k]]++;
+            sp->tk[slot] = k;
+            sp->ts[slot] = s;
+        }
+    }
+    for (fsi_idx i = n; i > 0; i--) {
+        sp->toff[i] = sp->toff[i - 1];
+    }
+    sp->toff[0] = 0;
+}
+
 static fsi_err build_spoints(fsi_tlsph *t)
 {
     struct fsi_particles *ps = t->ps;
@@ -196,85 +287,9 @@ static fsi_err build_spoints(fsi_tlsph *t)
         sp->off[s] = nl.offset[s];
     }
     for (fsi_idx s = 0; s < sp->n; s++) {
-        const fsi_real *Xs = sp->X + (size_t)s * dim;
-        fsi_real wsum = 0, Xt[FSI_MAXDIM] = {0, 0, 0};
-        for (fsi_idx k = nl.offset[s]; k < nl.offset[s + 1]; k++) {
-            const fsi_idx j = nl.nbr[k];
-            fsi_real r2 = 0;
-            for (int d = 0; d < dim; d++) {
-                fsi_real R = X[(size_t)j * dim + d] - Xs[d];
-                r2 += R * R;
-            }
-            const fsi_real w = vol[j] * fsi_kernel_w(&ker, sqrt(r2));
-            wsum += w;
-            for (int d = 0; d < dim; d++) {
-                Xt[d] += w * X[(size_t)j * dim + d];
-            }
-        }
-        for (int d = 0; d < dim; d++) {
-            Xt[d] /= wsum;
-        }
-        fsi_real M[9] = {0}, L[9], c[FSI_MAXDIM] = {0, 0, 0};
-        for (fsi_idx k = nl.offset[s]; k < nl.offset[s + 1]; k++) {
-            const fsi_idx j = nl.nbr[k];
-            fsi_real R[FSI_MAXDIM], r2 = 0;
-            for (int d = 0; d < dim; d++) {
-                R[d] = X[(size_t)j * dim + d] - Xs[d];
-                r2 += R[d] * R[d];
-            }
-            const fsi_real r = sqrt(r2);
-            const fsi_real dw = r > 0 ? fsi_kernel_dwdr(&ker, r) / r : 0;
-            sp->j[k] = j;
-            for (int a = 0; a < dim; a++) {
-                const fsi_real g = dw * R[a];
-                sp->G[(size_t)k * dim + a] = g; /* g_sj for now */
-                for (int b = 0; b < dim; b++) {
-                    M[a * dim + b] += vol[j] * g * (X[(size_t)j * dim + b] - Xt[b]);
-                }
-            }
-        }
-        FSI_CHECK_GOTO(fsi_mat_inv(dim, M, L) != 0, e, FSI_ERR_NUMERIC, out,
-                       "stress point %d: singular moment matrix", (int)s);
-        for (fsi_idx k = nl.offset[s]; k < nl.offset[s + 1]; k++) {
-            fsi_real Lg[FSI_MAXDIM];
-            fsi_mat_vec(dim, L, sp->G + (size_t)k * dim, Lg);
-            for (int a = 0; a < dim; a++) {
-                sp->G[(size_t)k * dim + a] = vol[sp->j[k]] * Lg[a];
-                c[a] += sp->G[(size_t)k * dim + a];
-            }
-        }
-        for (fsi_idx k = nl.offset[s]; k < nl.offset[s + 1]; k++) {
-            const fsi_idx j = sp->j[k];
-            fsi_real r2 = 0;
-            for (int d = 0; d < dim; d++) {
-                fsi_real R = X[(size_t)j * dim + d] - Xs[d];
-                r2 += R * R;
-            }
-            const fsi_real phi = vol[j] * fsi_kernel_w(&ker, sqrt(r2)) / wsum;
-            for (int a = 0; a < dim; a++) {
-                sp->G[(size_t)k * dim + a] -= phi * c[a];
-            }
-        }
+        FSI_CALL_GOTO(spoint_weights(sp, &nl, s, dim, X, vol, &ker), e, out);
     }
-    /* transpose: for each particle the slots that reference it */
-    memset(sp->toff, 0, sizeof(fsi_idx) * ((size_t)n + 1));
-    for (fsi_idx k = 0; k < nb; k++) {
-        sp->toff[sp->j[k] + 1]++;
-    }
-    for (fsi_idx i = 0; i < n; i++) {
-        sp->toff[i + 1] += sp->toff[i];
-    }
-    for (fsi_idx s = 0; s < sp->n; s++) {
-        for (fsi_idx k = sp->off[s]; k < sp->off[s + 1]; k++) {
-            const fsi_idx slot = sp->toff[sp->j[k]]++;
-            sp->tk[slot] = k;
-            sp->ts[slot] = s;
-        }
-    }
-    for (fsi_idx i = n; i > 0; i--) {
-        sp->toff[i] = sp->toff[i - 1];
-    }
-    sp->toff[0] = 0;
+    spoint_transpose(sp, n, nb);
 out:
     fsi_free(cand);
     fsi_free(corners);
@@ -459,8 +474,8 @@ fsi_err fsi_tlsph_compute_accel(fsi_tlsph *t)
     if (t->halo) { /* the force on i reads P L, F and the failed flag of its ghost partners */
         const int dd = t->ps->dim * t->ps->dim;
         FSI_CALL(fsi_halo_forward(t->halo, t->B, dd, sizeof(fsi_real)));
-        FSI_CALL(fsi_halo_forward(t->halo, fsi_particles_real(t->ps, t->f_F), dd,
-                                  sizeof(fsi_real)));
+        FSI_CALL(
+            fsi_halo_forward(t->halo, fsi_particles_real(t->ps, t->f_F), dd, sizeof(fsi_real)));
         FSI_CALL(fsi_halo_forward(t->halo, t->failed, 1, 1));
     }
     struct tlsph_view w = view_of(t);
@@ -785,8 +800,8 @@ fsi_err fsi_tlsph_state(fsi_tlsph *t, const char *prefix, const char *set, struc
     FSI_CALL(fsi_state_mark_particles(s, set, (int)dd));
     FSI_CALL(fsi_state_add(s, prefix, "sp_F", FSI_S_REAL, sp->F, (size_t)sp->n * dd));
     FSI_CALL(fsi_state_add(s, prefix, "sp_P", FSI_S_REAL, sp->P, (size_t)sp->n * dd));
-    FSI_CALL(fsi_state_add(s, prefix, "sp_hist", FSI_S_REAL, sp->hist,
-                           (size_t)sp->n * FSI_MAT_NHIST));
+    FSI_CALL(
+        fsi_state_add(s, prefix, "sp_hist", FSI_S_REAL, sp->hist, (size_t)sp->n * FSI_MAT_NHIST));
     FSI_CALL(fsi_state_add(s, prefix, "n_broken_total", FSI_S_I64, &t->stats.n_broken_total, 1));
     FSI_CALL(fsi_state_mark(s, FSI_L_SUM));
     FSI_CALL(fsi_state_add(s, prefix, "max_stretch", FSI_S_REAL, &t->stats.max_stretch, 1));
