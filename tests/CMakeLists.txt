@@ -33,9 +33,9 @@ add_subdirectory(restart)
 add_subdirectory(mpi)
 
 # Malformed decks: exit status 2, a file:line:col message naming the key, no output written.
-# 84 sphfsi start-ups (check and run per deck): ~10 minutes under the sanitizers, so it runs in
-# the Release pass only (label slow); the reader itself runs under ASan + UBSan in the fuzz pass,
-# every one of these decks among its seeds.
+# 106 sphfsi start-ups (check and run per deck, and two more): ~10 minutes under the sanitizers,
+# so it runs in the Release pass only (label slow); the reader itself runs under ASan + UBSan in
+# the fuzz pass, every one of these decks among its seeds.
 add_test(NAME deck_errors COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bad_decks/run_bad_decks.sh
          $<TARGET_FILE:sphfsi> ${CMAKE_CURRENT_SOURCE_DIR}/bad_decks ${CMAKE_BINARY_DIR}/tests/bad_decks)
 set_tests_properties(deck_errors PROPERTIES LABELS "unit;deck;slow" TIMEOUT 900

@@ -61,18 +61,26 @@ static char *make_path(const fsi_pnode *parent, const char *key, int index)
     return s;
 }
 
+/* Free what @p n owns besides its children and value, then @p n. */
+static void node_free_own(fsi_pnode *n)
+{
+    for (int k = 0; k < n->nasked; k++) {
+        fsi_free(n->asked[k]);
+    }
+    fsi_free(n->asked);
+    fsi_free(n->taken_for);
+    fsi_free(n->taken_what);
+    fsi_free(n->key);
+    fsi_free(n->path);
+    fsi_free(n);
+}
+
 static void node_clear(fsi_pnode *n)
 {
     for (int i = 0; i < n->n; i++) {
         fsi_pnode *c = n->child[i];
         node_clear(c);
-        for (int k = 0; k < c->nasked; k++) {
-            fsi_free(c->asked[k]);
-        }
-        fsi_free(c->asked);
-        fsi_free(c->key);
-        fsi_free(c->path);
-        fsi_free(c);
+        node_free_own(c);
     }
     fsi_free(n->child);
     fsi_free(n->value);
@@ -87,13 +95,7 @@ void prm_node_free(fsi_pnode *n)
         return;
     }
     node_clear(n);
-    for (int k = 0; k < n->nasked; k++) {
-        fsi_free(n->asked[k]);
-    }
-    fsi_free(n->asked);
-    fsi_free(n->key);
-    fsi_free(n->path);
-    fsi_free(n);
+    node_free_own(n);
 }
 
 fsi_pnode *prm_node_add(fsi_pnode *parent, const char *key, const char *file, int line, int col)
@@ -133,6 +135,20 @@ fsi_pnode *prm_find_key(const fsi_pnode *map, const char *key)
     }
     for (int i = 0; i < map->n; i++) {
         if (strcmp(map->child[i]->key, key) == 0) {
+            return map->child[i];
+        }
+    }
+    return NULL;
+}
+
+fsi_pnode *prm_find_taken(const fsi_pnode *map, const char *key)
+{
+    if (!map || map->kind != PN_MAP) {
+        return NULL;
+    }
+    for (int i = 0; i < map->n; i++) {
+        const fsi_pnode *c = map->child[i];
+        if (c->taken_for && !c->refuted && strcmp(c->taken_for, key) == 0) {
             return map->child[i];
         }
     }
@@ -232,11 +248,11 @@ const fsi_pnode *fsi_pnode_child(const fsi_pnode *map, const char *key)
     }
     fsi_pnode *c = prm_find_key(map, key);
     if (c) {
-        c->used = 1;
-    } else {
-        note_asked((fsi_pnode *)map, key);
+        fsi_pnode_mark_used(c);
+        return c;
     }
-    return c;
+    note_asked((fsi_pnode *)map, key);
+    return prm_find_taken(map, key); /* a typo standing in for the key (params_get.c need()) */
 }
 
 int fsi_pnode_is_map(const fsi_pnode *n)
@@ -307,7 +323,9 @@ int fsi_pnode_col(const fsi_pnode *n)
 void fsi_pnode_mark_used(const fsi_pnode *n)
 {
     if (n) {
-        ((fsi_pnode *)n)->used = 1;
+        fsi_pnode *m = (fsi_pnode *)n;
+        m->used = 1;
+        m->refuted = m->refuted || m->taken_for != NULL; /* read as itself: no typo */
     }
 }
 

@@ -73,7 +73,18 @@ void fsi_pnode_mark_tree_used(const fsi_pnode *n);
 /* --- typed getters ------------------------------------------------------------------------
  * Required form: a missing key is an error located at @p map. The _opt form returns @p def when
  * the key is absent and inserts the default into the tree (marked used, located at @p map) so that
- * fsi_params_write shows it; a present key is checked as strictly as in the required form. */
+ * fsi_params_write shows it; a present key is checked as strictly as in the required form.
+ *
+ * A misspelt required key ("youngs:" for "young") is reported as the typo it is, once that is
+ * known: when a required key is missing and an unread entry of the same mapping is close to it
+ * (the did-you-mean rule of fsi_params_check_unused), that entry stands in for the key - the
+ * getter returns its value, and fsi_pnode_child(map, key) returns it too - so that the reading
+ * goes on and declares the mapping's other keys. The deck still fails: fsi_params_check_unused
+ * reports the entry as "unknown key '...youngs' (did you mean 'young'?)" at the typo's location;
+ * if the entry is read under its own name after all (it was a key, not a typo), that read fails
+ * with "missing required key '...young'"; and any other deck error raised while a stand-in is in
+ * use reports that missing key instead, as the reading would have without the stand-in. So a
+ * reader must call fsi_params_check_unused before it trusts what it read. */
 
 /** Finite real number (strtod syntax: 2e11, 2.0E+11, -1, .5); nan/inf rejected. */
 fsi_err fsi_params_real(const fsi_params *p, const fsi_pnode *map, const char *key, double *v);

@@ -68,6 +68,57 @@ fsi_err prm_perr(const char *sfile, int sline, const char *func, const char *fil
     return e;
 }
 
+/* The typo stand-in made first (params_get.c need()) in the tree below @p n, or @p best. */
+static const fsi_pnode *first_taken(const fsi_pnode *n, const fsi_pnode *best)
+{
+    for (int i = 0; i < n->n; i++) {
+        const fsi_pnode *c = n->child[i];
+        if (c->taken_for && (!best || c->taken_seq < best->taken_seq)) {
+            best = c;
+        }
+        best = first_taken(c, best);
+    }
+    return best;
+}
+
+/* The missing-key error of stand-in @p t, at its mapping. */
+static fsi_err taken_missing(const char *sfile, int sline, const char *func, const fsi_pnode *t)
+{
+    const fsi_pnode *map = t->parent;
+    char path[PARAMS_PATH];
+    prm_keypath(path, sizeof path, map, t->taken_for);
+    return prm_perr(sfile, sline, func, map->file, map->line, map->col,
+                    "missing required key '%s' (expected %s)", path, t->taken_what);
+}
+
+fsi_err prm_nerr(const char *sfile, int sline, const char *func, const fsi_pnode *n,
+                 const char *fmt, ...)
+{
+    const fsi_pnode *root = n;
+    while (root->parent) {
+        root = root->parent;
+    }
+    const fsi_pnode *t = first_taken(root, NULL);
+    if (t) {
+        return taken_missing(sfile, sline, func, t);
+    }
+    char prefix[PARAMS_PATH];
+    snprintf(prefix, sizeof prefix, "%s:%d:%d: ", n->file, n->line, n->col);
+    va_list ap;
+    va_start(ap, fmt);
+    const fsi_err e = prm_report(sfile, sline, func, prefix, fmt, ap);
+    va_end(ap);
+    return e;
+}
+
+fsi_err prm_missing(const char *sfile, int sline, const char *func, const fsi_pnode *map,
+                    const char *key, const char *what)
+{
+    char path[PARAMS_PATH];
+    prm_keypath(path, sizeof path, map, key);
+    return prm_nerr(sfile, sline, func, map, "missing required key '%s' (expected %s)", path, what);
+}
+
 /* --- did you mean -------------------------------------------------------------------------- */
 
 /* Optimal string alignment distance (edits incl. transpositions); large for long strings. */
@@ -117,6 +168,19 @@ const char *prm_closest(const char *word, const char *const *names, int n, const
     return best;
 }
 
+fsi_pnode *prm_typo_of(const fsi_pnode *map, const char *key)
+{
+    fsi_pnode *t = NULL;
+    int bestd = INT_MAX;
+    for (int i = 0; i < map->n; i++) {
+        fsi_pnode *c = map->child[i];
+        if (!c->used && !c->taken_for && prm_closest(c->key, &key, 1, NULL, &bestd)) {
+            t = c;
+        }
+    }
+    return t;
+}
+
 /* --- unknown keys -------------------------------------------------------------------------- */
 
 struct unused {
@@ -125,21 +189,8 @@ struct unused {
     int count, shown;
 };
 
-static void note_unused(struct unused *u, const fsi_pnode *map, const fsi_pnode *c)
+static void note_line(struct unused *u, const char *line)
 {
-    int bestd = INT_MAX;
-    const char *best = NULL;
-    for (int i = 0; i < map->n; i++) {
-        if (map->child[i]->used) {
-            const char *name = map->child[i]->key;
-            best = prm_closest(c->key, &name, 1, best, &bestd);
-        }
-    }
-    best = prm_closest(c->key, (const char *const *)map->asked, map->nasked, best, &bestd);
-    char line[PARAMS_MSG / 2];
-    snprintf(line, sizeof line, "%s%s:%d:%d: unknown key '%s'%s%s%s", u->count ? "\n" : "",
-             c->kfile, c->kline, c->kcol, c->path, best ? " (did you mean '" : "", best ? best : "",
-             best ? "'?)" : "");
     const size_t ll = strlen(line);
     if (u->shown == u->count && u->len + ll < sizeof u->msg) {
         memcpy(u->msg + u->len, line, ll + 1);
@@ -149,15 +200,50 @@ static void note_unused(struct unused *u, const fsi_pnode *map, const fsi_pnode 
     u->count++;
 }
 
+/* Entry @p c of @p map was never read: "unknown key", with the closest key read or asked for -
+ * or, for a typo stand-in (params_get.c need()), the missing key it stood in for. */
+static void note_unused(struct unused *u, const fsi_pnode *map, const fsi_pnode *c)
+{
+    const char *best = c->taken_for;
+    if (!best) {
+        int bestd = INT_MAX;
+        for (int i = 0; i < map->n; i++) {
+            if (map->child[i]->used) {
+                const char *name = map->child[i]->key;
+                best = prm_closest(c->key, &name, 1, best, &bestd);
+            }
+        }
+        best = prm_closest(c->key, (const char *const *)map->asked, map->nasked, best, &bestd);
+    }
+    char line[PARAMS_MSG / 2];
+    snprintf(line, sizeof line, "%s%s:%d:%d: unknown key '%s'%s%s%s", u->count ? "\n" : "",
+             c->kfile, c->kline, c->kcol, c->path, best ? " (did you mean '" : "", best ? best : "",
+             best ? "'?)" : "");
+    note_line(u, line);
+}
+
+/* A typo stand-in that was read under its own name after all: its key is missing. */
+static void note_refuted(struct unused *u, const fsi_pnode *map, const fsi_pnode *c)
+{
+    char path[PARAMS_PATH], line[PARAMS_MSG];
+    prm_keypath(path, sizeof path, map, c->taken_for);
+    snprintf(line, sizeof line, "%s%s:%d:%d: missing required key '%s' (expected %s)",
+             u->count ? "\n" : "", map->file, map->line, map->col, path, c->taken_what);
+    note_line(u, line);
+}
+
 static void scan_unused(struct unused *u, const fsi_pnode *n)
 {
     for (int i = 0; i < n->n; i++) {
         const fsi_pnode *c = n->child[i];
         if (n->kind == PN_MAP && !c->used) {
             note_unused(u, n, c);
-        } else {
-            scan_unused(u, c);
+            continue;
         }
+        if (c->refuted) {
+            note_refuted(u, n, c);
+        }
+        scan_unused(u, c);
     }
 }
 

@@ -12,6 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "core/mem.h"
 #include "io/params_impl.h"
 
 /* --- scalar conversion --------------------------------------------------------------------- */
@@ -181,18 +182,43 @@ static fsi_err lookup(const fsi_params *p, const fsi_pnode *map, const char *key
                     prm_label(map, l, sizeof l), key, prm_describe(map, d, sizeof d));
     }
     *out = fsi_pnode_child(map, key);
+    if (*out && (*out)->refuted) { /* a typo stand-in read as itself: see need() */
+        return NERR(*out, "key '%s' was read for the missing '%s'", (*out)->path,
+                    (*out)->taken_for);
+    }
     return FSI_OK;
 }
 
+/* A required key: a missing one is an error - unless an unread entry of the mapping is close to
+ * it (the did-you-mean rule of the unknown-key check). Whether that entry is a misspelling or a
+ * key the application reads later, only the rest of the reading can tell, and a missing key
+ * stops it; so the entry stands in for the key (the value the user most likely meant) and the
+ * reading goes on. The deck fails all the same: fsi_params_check_unused, once every key has been
+ * asked for, reports the entry as the unknown key it is, with the did-you-mean of the missing
+ * key; if instead the entry is read under its own name (it was no typo), that read fails with
+ * the missing key. Any other deck error meanwhile reports the missing key too (prm_nerr), as the
+ * reading would have without the stand-in. */
 static fsi_err need(const fsi_params *p, const fsi_pnode *map, const char *key, const char *what,
                     const fsi_pnode **out)
 {
     FSI_CALL(lookup(p, map, key, out));
-    if (!*out) {
-        char path[PARAMS_PATH];
-        prm_keypath(path, sizeof path, map, key);
-        return NERR(map, "missing required key '%s' (expected %s)", path, what);
+    if (*out) {
+        return FSI_OK;
     }
+    fsi_pnode *t = prm_typo_of(map, key);
+    if (!t) {
+        return prm_missing(__FILE__, __LINE__, __func__, map, key, what);
+    }
+    t->taken_for = prm_dup(key);
+    t->taken_what = prm_dup(what);
+    if (!t->taken_for || !t->taken_what) {
+        fsi_free(t->taken_for);
+        fsi_free(t->taken_what);
+        t->taken_for = t->taken_what = NULL;
+        FSI_CHECK(0, FSI_ERR_MEM, "cannot allocate the deck's typo record");
+    }
+    t->taken_seq = ++((fsi_params *)p)->ntaken; /* bookkeeping, as the used flags */
+    *out = t;
     return FSI_OK;
 }
 

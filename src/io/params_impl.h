@@ -47,12 +47,20 @@ struct fsi_pnode {
     char **asked; /* keys looked up here but absent: candidates for "did you mean" */
     int nasked, capasked;
     fsi_pnode *parent;
+    /* typo recovery (params_get.c need()): this unread entry stands in for the missing required
+     * key taken_for of the same mapping, the taken_seq-th stand-in of the deck; refuted once the
+     * entry is read under its own name (then it was no typo and taken_for is really missing) */
+    char *taken_for;
+    char *taken_what; /* what taken_for expected ("a number"), for its missing-key message */
+    int taken_seq;
+    int refuted;
 };
 
 struct fsi_params {
     char *file;
     fsi_pnode *root;
-    int nset; /* --set calls so far (their ordinal is the line of their nodes) */
+    int nset;   /* --set calls so far (their ordinal is the line of their nodes) */
+    int ntaken; /* typo stand-ins so far */
 };
 
 /* --- params.c: memory and the tree --------------------------------------------------------- */
@@ -69,6 +77,8 @@ void prm_node_free(fsi_pnode *n);
 fsi_pnode *prm_find_key(const fsi_pnode *map, const char *key);
 /** Replace the value of @p dst by the detached tree @p src (freed). Key and path of dst stay. */
 fsi_err prm_node_move(fsi_pnode *dst, fsi_pnode *src);
+/** The entry of @p map standing in for its missing key @p key (not refuted), or NULL. */
+fsi_pnode *prm_find_taken(const fsi_pnode *map, const char *key);
 
 /* --- params_yaml.c: parsing ---------------------------------------------------------------- */
 
@@ -100,6 +110,19 @@ fsi_err prm_report(const char *sfile, int sline, const char *func, const char *p
 /** Record the deck error "<file>:<line>:<col>: <message>" (FSI_ERR_CONFIG). */
 fsi_err prm_perr(const char *sfile, int sline, const char *func, const char *file, int line,
                  int col, const char *fmt, ...) __attribute__((format(printf, 7, 8)));
+/** Record the deck error "<file>:<line>:<col>: <message>" about node @p n (at its value) - or,
+ *  while a typo stand-in is in use (params_get.c need()), the missing-key error of the first
+ *  one instead: until the whole deck has been read the stand-in may have been wrong, and the
+ *  error a reader without stand-ins would have stopped at comes first. */
+fsi_err prm_nerr(const char *sfile, int sline, const char *func, const fsi_pnode *n,
+                 const char *fmt, ...) __attribute__((format(printf, 5, 6)));
+/** The error "missing required key '<path>' (expected <what>)" at mapping @p map (through
+ *  prm_nerr's rule). */
+fsi_err prm_missing(const char *sfile, int sline, const char *func, const fsi_pnode *map,
+                    const char *key, const char *what);
+/** The unread entry of @p map that is most likely a misspelling of its missing key @p key
+ *  (the did-you-mean rule, as for unknown keys), or NULL. */
+fsi_pnode *prm_typo_of(const fsi_pnode *map, const char *key);
 /** Closest of names[0..n) to @p word within 2 edits (and fewer edits than the word has letters)
  *  and closer than *bestd (updated), else @p best: the did-you-mean rule. */
 const char *prm_closest(const char *word, const char *const *names, int n, const char *best,
@@ -108,6 +131,6 @@ const char *prm_closest(const char *word, const char *const *names, int n, const
 /* A deck error at a location / at the value of node n; evaluates to FSI_ERR_CONFIG. */
 #define PERR(file, line, col, ...)                                                                 \
     prm_perr(__FILE__, __LINE__, __func__, (file), (line), (col), __VA_ARGS__)
-#define NERR(n, ...) PERR((n)->file, (n)->line, (n)->col, __VA_ARGS__)
+#define NERR(n, ...) prm_nerr(__FILE__, __LINE__, __func__, (n), __VA_ARGS__)
 
 #endif /* FSI_PARAMS_IMPL_H */

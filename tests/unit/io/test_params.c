@@ -509,6 +509,84 @@ static void test_unknown_keys(void **state)
 
 /* ---- --set -------------------------------------------------------------------------------- */
 
+/* A misspelt required key is reported as the unknown key it is, at the typo, with the missing
+ * key as its did-you-mean - but only once the reading is complete: until then the close entry
+ * might be a key read later (min/max), so it stands in for the missing key meanwhile. */
+static void test_misspelt_required(void **state)
+{
+    (void)state;
+    fsi_params *p = load("material:\n"       /* 1 */
+                         "  density: 1000\n" /* 2 */
+                         "  youngs: 2.0e9\n" /* 3 */
+                         "  poisson: 0.3\n"  /* 4 */
+                         "  pisson: 1\n");   /* 5 */
+    const fsi_pnode *r = fsi_params_root(p), *m;
+    double rho, E, nu;
+    OK(fsi_params_map(p, r, "material", &m));
+    OK(fsi_params_real(p, m, "density", &rho));
+    OK(fsi_params_real(p, m, "young", &E)); /* the typo stands in: the reading goes on */
+    assert_true(E == 2.0e9);
+    const fsi_pnode *y = fsi_pnode_child(m, "young");
+    assert_non_null(y);
+    assert_string_equal(fsi_pnode_path(y), "material.youngs");
+    OK(fsi_params_real(p, m, "young", &E)); /* read twice: the same stand-in */
+    OK(fsi_params_require(p, m, "young", E > 0, "must be > 0"));
+    OK(fsi_params_real(p, m, "poisson", &nu));
+    ERR(fsi_params_check_unused(p), FSI_ERR_CONFIG,
+        "deck.yml:3:3: unknown key 'material.youngs' (did you mean 'young'?)\n"
+        "deck.yml:5:3: unknown key 'material.pisson' (did you mean 'poisson'?)",
+        NULL);
+    fsi_params_destroy(&p);
+
+    /* the close entry is a key read later: then the required key is missing after all */
+    p = load("box:\n"            /* 1 */
+             "  max: [1, 2]\n"); /* 2 */
+    r = fsi_params_root(p);
+    double lo[2], hi[2];
+    OK(fsi_params_map(p, r, "box", &m));
+    OK(fsi_params_vec(p, m, "min", 2, lo));
+    ERR(fsi_params_vec(p, m, "max", 2, hi), FSI_ERR_CONFIG,
+        "deck.yml:2:3: missing required key 'box.min' (expected a sequence of 2 numbers)", NULL);
+    ERR(fsi_params_check_unused(p), FSI_ERR_CONFIG,
+        "deck.yml:2:3: missing required key 'box.min' (expected a sequence of 2 numbers)", NULL);
+    fsi_params_destroy(&p);
+
+    /* read by name without a getter (fsi_pnode_child): the check reports the missing key */
+    p = load("solver:\n"    /* 1 */
+             "  dtt: 1\n"); /* 2 */
+    const fsi_pnode *sv = fsi_pnode_child(fsi_params_root(p), "solver");
+    double dt;
+    OK(fsi_params_real(p, sv, "dt", &dt));
+    assert_non_null(fsi_pnode_child(sv, "dtt"));
+    ERR(fsi_params_check_unused(p), FSI_ERR_CONFIG,
+        "deck.yml:2:3: missing required key 'solver.dt' (expected a number)", NULL);
+    fsi_params_destroy(&p);
+
+    /* another deck error while a stand-in is in use: the missing key, as without stand-ins */
+    p = load("m:\n"               /* 1 */
+             "  densty: 1000\n"   /* 2 */
+             "  yuong: stiff\n"   /* 3 */
+             "  poisson: 0.7\n"); /* 4 */
+    m = fsi_pnode_child(fsi_params_root(p), "m");
+    OK(fsi_params_real(p, m, "density", &rho));
+    ERR(fsi_params_real(p, m, "young", &E), FSI_ERR_CONFIG,
+        "deck.yml:2:3: missing required key 'm.density' (expected a number)", NULL);
+    OK(fsi_params_real(p, m, "poisson", &nu));
+    ERR(fsi_params_require(p, m, "poisson", nu < 0.5, "must be < 0.5"), FSI_ERR_CONFIG,
+        "deck.yml:2:3: missing required key 'm.density' (expected a number)", NULL);
+    ERR(fsi_params_int(p, m, "n", &(int){0}), FSI_ERR_CONFIG,
+        "deck.yml:2:3: missing required key 'm.density'", NULL);
+    fsi_params_destroy(&p);
+
+    /* nothing close (and a one-letter key is never a typo of another): missing at once */
+    p = load("a:\n"       /* 1 */
+             "  m: 1\n"); /* 2 */
+    int n;
+    ERR(fsi_params_int(p, fsi_pnode_child(fsi_params_root(p), "a"), "n", &n), FSI_ERR_CONFIG,
+        "deck.yml:2:3: missing required key 'a.n' (expected an integer)", NULL);
+    fsi_params_destroy(&p);
+}
+
 static void test_set(void **state)
 {
     (void)state;
@@ -845,6 +923,7 @@ int main(void)
         cmocka_unit_test(test_bodies_paths),
         cmocka_unit_test(test_navigation),
         cmocka_unit_test(test_unknown_keys),
+        cmocka_unit_test(test_misspelt_required),
         cmocka_unit_test(test_set),
         cmocka_unit_test(test_defaults_write_reload),
         cmocka_unit_test(test_malformed),
