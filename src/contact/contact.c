@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "contact/contact_impl.h"
+#include "core/comm.h"
 #include "core/mem.h"
 #include "core/nlist.h"
 #include "core/particles.h"
@@ -453,10 +454,9 @@ fsi_err fsi_contact_enforce_step(fsi_contact *c, fsi_real drift, fsi_real dt)
         FSI_CALL(contact_solve_pcg(c, drift));
         FSI_CALL(sync_ghosts(c)); /* the ghosts' impulses to their owners */
     } else {
-        int mine = c->ncons > 0, any = mine; /* ranks with no constraint sweep with the others */
+        int any = c->ncons > 0; /* ranks with no constraint sweep with the others */
         if (c->comm != MPI_COMM_NULL) {
-            FSI_CHECK(MPI_Allreduce(&mine, &any, 1, MPI_INT, MPI_MAX, c->comm) == MPI_SUCCESS,
-                      FSI_ERR_MPI, "MPI_Allreduce failed");
+            FSI_CALL(fsi_comm_max_int(c->comm, &any, 1));
         }
         for (int it = 0; it < c->prm.max_iter && any > 0; it++) {
             fsi_real res = 0;
@@ -500,11 +500,7 @@ fsi_err fsi_contact_enforce_step(fsi_contact *c, fsi_real drift, fsi_real dt)
             }
             FSI_CALL(sync_ghosts(c)); /* the ghosts' impulses to their owners */
             if (c->comm != MPI_COMM_NULL) { /* every rank sweeps until all have converged */
-                fsi_real all = res;
-                FSI_CHECK(MPI_Allreduce(&res, &all, 1, MPI_DOUBLE, MPI_MAX, c->comm) ==
-                              MPI_SUCCESS,
-                          FSI_ERR_MPI, "MPI_Allreduce failed");
-                res = all;
+                FSI_CALL(fsi_comm_max_real(c->comm, &res, 1));
             }
             c->st.iterations = it + 1;
             c->st.residual = res;

@@ -15,6 +15,7 @@
 #include <string.h>
 
 #include "contact/contact_impl.h"
+#include "core/comm.h"
 #include "core/mem.h"
 #include "core/particles.h"
 
@@ -39,7 +40,7 @@ static fsi_err grow(void **p, size_t *cap, size_t need, size_t size, const char 
 static fsi_err alltoall(fsi_contact *c, const int *sn, const int *rn, int per)
 {
     int size;
-    MPI_Comm_size(c->comm, &size);
+    FSI_CALL(fsi_comm_size(c->comm, &size));
     int *sc = fsi_malloc("contact ghosts", 4 * (size_t)size, sizeof(int));
     FSI_CHECK(sc, FSI_ERR_MEM, "cannot allocate");
     int *so = sc + size, *rc = so + size, *ro = rc + size;
@@ -51,10 +52,9 @@ static fsi_err alltoall(fsi_contact *c, const int *sn, const int *rn, int per)
         s += sc[q];
         r += rc[q];
     }
-    const int ok = MPI_Alltoallv(c->sbuf, sc, so, MPI_DOUBLE, c->rbuf, rc, ro, MPI_DOUBLE,
-                                 c->comm) == MPI_SUCCESS;
+    const fsi_err e = fsi_comm_alltoallv_real(c->comm, c->sbuf, sc, so, c->rbuf, rc, ro);
     fsi_free(sc);
-    FSI_CHECK(ok, FSI_ERR_MPI, "MPI_Alltoallv of contact ghosts failed");
+    FSI_CALL(e);
     return FSI_OK;
 }
 
@@ -62,8 +62,8 @@ fsi_err contact_ghosts(fsi_contact *c, fsi_real rc)
 {
     const int dim = c->dim;
     int size, rank;
-    MPI_Comm_size(c->comm, &size);
-    MPI_Comm_rank(c->comm, &rank);
+    FSI_CALL(fsi_comm_size(c->comm, &size));
+    FSI_CALL(fsi_comm_rank(c->comm, &rank));
     if (!c->ex_n) {
         c->ex_n = fsi_malloc("contact ghosts", 4 * (size_t)size, sizeof(int));
         FSI_CHECK(c->ex_n, FSI_ERR_MEM, "cannot allocate");
@@ -81,9 +81,10 @@ fsi_err contact_ghosts(fsi_contact *c, fsi_real rc)
     }
     double *boxes = fsi_malloc("contact ghosts", 6 * (size_t)size, sizeof(double));
     FSI_CHECK(boxes, FSI_ERR_MEM, "cannot allocate");
-    if (MPI_Allgather(box, 6, MPI_DOUBLE, boxes, 6, MPI_DOUBLE, c->comm) != MPI_SUCCESS) {
+    const fsi_err eg = fsi_comm_allgather_real(c->comm, box, 6, boxes);
+    if (eg != FSI_OK) {
         fsi_free(boxes);
-        FSI_CHECK(false, FSI_ERR_MPI, "MPI_Allgather of contact boxes failed");
+        FSI_CALL(eg);
     }
     /* exports: my pinballs inside another rank's box */
     c->n_ex = 0;
@@ -111,8 +112,7 @@ fsi_err contact_ghosts(fsi_contact *c, fsi_real rc)
     }
     fsi_free(boxes);
     FSI_CALL(e);
-    FSI_CHECK(MPI_Alltoall(c->ex_n, 1, MPI_INT, c->im_n, 1, MPI_INT, c->comm) == MPI_SUCCESS,
-              FSI_ERR_MPI, "MPI_Alltoall of contact ghost counts failed");
+    FSI_CALL(fsi_comm_alltoall_int(c->comm, c->ex_n, c->im_n));
     c->n_im = 0;
     for (int q = 0; q < size; q++) {
         c->im_off[q] = c->n_im;

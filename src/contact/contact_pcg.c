@@ -21,6 +21,7 @@
 #include <sunlinsol/sunlinsol_pcg.h>
 
 #include "contact/contact_impl.h"
+#include "core/comm.h"
 #include "core/mem.h"
 
 #define PCG_REG 1e-8 /* relative regularisation of W_AA while the active set is sought */
@@ -132,8 +133,7 @@ static fsi_err reduce(const fsi_contact *c, void *v, MPI_Datatype t, MPI_Op op)
     if (c->comm == MPI_COMM_NULL) {
         return FSI_OK;
     }
-    FSI_CHECK(MPI_Allreduce(MPI_IN_PLACE, v, 1, t, op, c->comm) == MPI_SUCCESS, FSI_ERR_MPI,
-              "MPI_Allreduce failed in the contact PCG");
+    FSI_CALL(fsi_comm_allreduce(c->comm, MPI_IN_PLACE, v, 1, t, op));
     return FSI_OK;
 }
 

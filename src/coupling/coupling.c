@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "contact/contact.h"
+#include "core/comm.h"
 #include "core/halo.h"
 #include "core/mem.h"
 #include "core/nlist.h"
@@ -384,9 +385,7 @@ static fsi_err check_balance(fsi_coupling *cp)
         }
     }
     if (cp->decomposed) {
-        FSI_CHECK(MPI_Allreduce(MPI_IN_PLACE, sum, 4, MPI_DOUBLE, MPI_SUM, cp->comm) ==
-                      MPI_SUCCESS,
-                  FSI_ERR_MPI, "MPI_Allreduce failed");
+        FSI_CALL(fsi_comm_sum_real(cp->comm, sum, 4));
     }
     const fsi_real r = sqrt(sum[0] * sum[0] + sum[1] * sum[1] + sum[2] * sum[2]);
     st->balance = sum[3] > 0 ? r / sum[3] : 0;
@@ -673,7 +672,7 @@ static fsi_err refresh_plans(fsi_coupling *cp)
     const fsi_gid *gw = fsi_particles_gid(w, w->f_gid);
     const int32_t *fs = fsi_particles_int(w, cp->f_solid);
     int rank;
-    MPI_Comm_rank(cp->comm, &rank);
+    FSI_CALL(fsi_comm_rank(cp->comm, &rank));
     for (int k = 0; k < cp->n_solids; k++) {
         struct solid *s = &cp->solids[k];
         fsi_halo_destroy(&s->plan);
@@ -819,10 +818,8 @@ static fsi_err coupling_reduce_stats(fsi_coupling *cp, fsi_real *d2min, fsi_real
     struct fsi_coupling_stats *st = &cp->stats;
     fsi_real sum[4] = {st->force[0], st->force[1], st->force[2], (fsi_real)st->n_loaded};
     fsi_real mn[3] = {*d2min, *d2int, *dpmin};
-    FSI_CHECK(MPI_Allreduce(MPI_IN_PLACE, sum, 4, MPI_DOUBLE, MPI_SUM, cp->comm) == MPI_SUCCESS &&
-                  MPI_Allreduce(MPI_IN_PLACE, mn, 3, MPI_DOUBLE, MPI_MIN, cp->comm) ==
-                      MPI_SUCCESS,
-              FSI_ERR_MPI, "MPI_Allreduce failed");
+    FSI_CALL(fsi_comm_sum_real(cp->comm, sum, 4));
+    FSI_CALL(fsi_comm_min_real(cp->comm, mn, 3));
     memcpy(st->force, sum, sizeof st->force);
     st->n_loaded = (fsi_idx)sum[3];
     *d2min = mn[0];

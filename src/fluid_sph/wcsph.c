@@ -5,6 +5,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "core/comm.h"
 #include "core/mem.h"
 #include "core/timer.h"
 #include "core/particles.h"
@@ -377,9 +378,9 @@ static fsi_err refresh_lists(fsi_wcsph *w, bool *rebuilt)
     if (w->decomposed) { /* the ranks rebuild together (ghosts and plans change with the lists) */
         int b = build;
         fsi_timer_start(FSI_TIMER_HALO); /* communication, and the wait for the slowest rank */
-        const int rc = MPI_Allreduce(MPI_IN_PLACE, &b, 1, MPI_INT, MPI_MAX, w->dd.comm);
+        const fsi_err e = fsi_comm_max_int(w->dd.comm, &b, 1);
         fsi_timer_stop(FSI_TIMER_HALO);
-        FSI_CHECK(rc == MPI_SUCCESS, FSI_ERR_MPI, "MPI_Allreduce failed");
+        FSI_CALL(e);
         build = b;
     }
     if (!build) {
@@ -513,11 +514,8 @@ static fsi_err agree_bad(fsi_wcsph *w)
     }
     struct fsi_wcsph_stats *st = &w->stats;
     int64_t n = st->n_bad, g = st->first_bad >= 0 ? st->first_bad : INT64_MAX;
-    FSI_CHECK(MPI_Allreduce(MPI_IN_PLACE, &n, 1, MPI_INT64_T, MPI_SUM, w->dd.comm) ==
-                      MPI_SUCCESS &&
-                  MPI_Allreduce(MPI_IN_PLACE, &g, 1, MPI_INT64_T, MPI_MIN, w->dd.comm) ==
-                      MPI_SUCCESS,
-              FSI_ERR_MPI, "MPI_Allreduce failed");
+    FSI_CALL(fsi_comm_sum_i64(w->dd.comm, &n, 1));
+    FSI_CALL(fsi_comm_min_i64(w->dd.comm, &g, 1));
     st->n_bad = (fsi_idx)n;
     st->first_bad = g == INT64_MAX ? -1 : (fsi_gid)g;
     return FSI_OK;

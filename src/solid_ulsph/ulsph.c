@@ -4,6 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "core/comm.h"
 #include "core/decomp.h"
 #include "core/mem.h"
 #include "core/particles.h"
@@ -144,9 +145,7 @@ static fsi_err search(fsi_ulsph *u, bool force)
         build = 4.0 * d2 > s * s * (1.0 - 1e-9) || !(d2 == d2);
     }
     if (u->decomposed) { /* the ranks rebuild together (the ghosts change with the lists) */
-        FSI_CHECK(MPI_Allreduce(MPI_IN_PLACE, &build, 1, MPI_INT, MPI_MAX, u->comm) ==
-                      MPI_SUCCESS,
-                  FSI_ERR_MPI, "MPI_Allreduce failed");
+        FSI_CALL(fsi_comm_max_int(u->comm, &build, 1));
     }
     if (!build) {
         if (u->decomposed) {
@@ -446,9 +445,7 @@ fsi_err fsi_ulsph_compute_stress(fsi_ulsph *u, fsi_real dt)
             FSI_CALL(fsi_halo_forward(u->halo, u->R, dd, sizeof(fsi_real)));
         }
         int64_t nbad = u->stats.n_bad; /* all ranks stop together */
-        FSI_CHECK(MPI_Allreduce(MPI_IN_PLACE, &nbad, 1, MPI_INT64_T, MPI_SUM, u->comm) ==
-                      MPI_SUCCESS,
-                  FSI_ERR_MPI, "MPI_Allreduce failed");
+        FSI_CALL(fsi_comm_sum_i64(u->comm, &nbad, 1));
         if (nbad > 0 && u->stats.n_bad == 0) {
             u->stats.n_bad = (fsi_idx)nbad; /* first_bad stays -1: another rank's */
         }

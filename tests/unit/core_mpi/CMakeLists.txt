@@ -23,3 +23,13 @@ foreach(np 2 3 4)
   set_tests_properties(mpi_decomp_np${np} PROPERTIES LABELS "mpi;unit" TIMEOUT 120
                        ENVIRONMENT "${halo_env}")
 endforeach()
+
+# the checked MPI wrappers (core/comm.h): results and the error path on 1, 2 and 3 ranks
+fsi_add_unit_test(test_comm SOURCES test_comm.c LIBS fsi_core)
+set_tests_properties(test_comm PROPERTIES ENVIRONMENT "${halo_env}")
+foreach(np 2 3)
+  add_test(NAME mpi_comm_np${np}
+           COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe -np ${np} $<TARGET_FILE:test_comm>)
+  set_tests_properties(mpi_comm_np${np} PROPERTIES LABELS "mpi;unit" TIMEOUT 120
+                       ENVIRONMENT "${halo_env}")
+endforeach()
