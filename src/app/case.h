@@ -76,11 +76,12 @@ struct fsi_case {
 fsi_err fsi_case_create(const char *deck, int nsets, char *const *sets, struct fsi_case **out);
 void fsi_case_destroy(struct fsi_case **c);
 /** Particles in all bodies, owned on all ranks (collective when decomposed). */
-fsi_idx fsi_case_particles(const struct fsi_case *c);
+fsi_err fsi_case_particles(const struct fsi_case *c, fsi_idx *n);
 /** Smallest stable dt over bodies (solver.dt when set). */
-fsi_real fsi_case_stable_dt(const struct fsi_case *c);
+fsi_err fsi_case_stable_dt(const struct fsi_case *c, fsi_real *dt);
 /** The same, and separately the smallest over the solids and over the fluids (INFINITY: none;
  *  both solver.dt when set). */
-fsi_real fsi_case_stable_dt_parts(const struct fsi_case *c, fsi_real *dt_solid, fsi_real *dt_fluid);
+fsi_err fsi_case_stable_dt_parts(const struct fsi_case *c, fsi_real *dt, fsi_real *dt_solid,
+                                 fsi_real *dt_fluid);
 
 #endif /* FSI_CASE_H */

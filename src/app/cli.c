@@ -6,6 +6,7 @@
 
 #include "app/cli.h"
 #include "app/driver.h"
+#include "core/comm.h"
 #include "core/mem.h"
 
 #include <mpi.h>
@@ -37,7 +38,7 @@ static void print_limit(const struct fsi_case *c, int k, const struct fsi_dt_lim
 
 /* The stable step of each partition and the body (and particle) that sets it; the coupling's
  * substeps; the steps to the end time. On several ranks each rank names its own. */
-static void print_steps(const struct fsi_case *c)
+static fsi_err print_steps(const struct fsi_case *c)
 {
     fsi_real dt_p[2] = {INFINITY, INFINITY};
     int who[2] = {-1, -1};
@@ -57,8 +58,8 @@ static void print_steps(const struct fsi_case *c)
             lim[q] = l;
         }
     }
-    fsi_real ds, df;
-    const fsi_real dt = fsi_case_stable_dt_parts(c, &ds, &df);
+    fsi_real dt, ds, df;
+    FSI_CALL(fsi_case_stable_dt_parts(c, &dt, &ds, &df));
     fsi_real dt_loop = dt;
     int k_sub = 1;
     if (c->coupling) {
@@ -87,6 +88,7 @@ static void print_steps(const struct fsi_case *c)
     const double steps = ceil(c->solver.end_time / dt_loop);
     printf("steps: about %.0f to the end time %.6e s (the loop's step %.6e s at the start)\n",
            steps, c->solver.end_time, dt_loop);
+    return FSI_OK;
 }
 
 /* A "Key:  N kB" line of /proc/self/status [bytes] (0 where it is missing). */
@@ -120,19 +122,21 @@ size_t fsi_cli_resident_peak(void)
  * timed steps (particles, models, neighbour lists, contact and coupling pairs: what a run's
  * size scales with), per particle; summed over the ranks, and the largest rank's; or (--np) an
  * even split over the ranks a run would have. The labelled allocations' peak beside it. */
-static void print_memory(const struct fsi_case *c, size_t rss0, int np)
+static fsi_err print_memory(const struct fsi_case *c, size_t rss0, int np)
 {
     const double peak = (double)fsi_cli_resident_peak(), grown = fmax(0, peak - (double)rss0);
     double v[3] = {grown, peak, (double)fsi_mem_peak()}, all[3] = {grown, peak, v[2]}, top = grown;
     if (c->nranks > 1) {
-        MPI_Allreduce(v, all, 3, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
-        MPI_Allreduce(&grown, &top, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+        memcpy(all, v, sizeof all);
+        FSI_CALL(fsi_comm_sum_real(MPI_COMM_WORLD, all, 3));
+        FSI_CALL(fsi_comm_max_real(MPI_COMM_WORLD, &top, 1));
     }
-    const double n = (double)fsi_case_particles(c);
+    fsi_idx n;
+    FSI_CALL(fsi_case_particles(c, &n));
     printf("memory: %.2f MiB resident after the timed steps, %.2f MiB of it grown since the "
            "start: %.0f bytes/particle at most (the program's own pages are in it and weigh "
            "most in small runs; labelled allocations %.2f MiB at their peak)\n",
-           all[1] / 1048576.0, all[0] / 1048576.0, all[0] / fmax(1, n), all[2] / 1048576.0);
+           all[1] / 1048576.0, all[0] / 1048576.0, all[0] / fmax(1, (double)n), all[2] / 1048576.0);
     if (c->nranks > 1) {
         printf("memory per rank: %.2f MiB grown on the largest of %d ranks\n", top / 1048576.0,
                c->nranks);
@@ -141,6 +145,7 @@ static void print_memory(const struct fsi_case *c, size_t rss0, int np)
                "not counted) above the program's %.2f MiB\n",
                np, all[0] / np / 1048576.0, (all[1] - all[0]) / 1048576.0);
     }
+    return FSI_OK;
 }
 
 int fsi_cli_check(struct fsi_case *c, int np, size_t rss0)
@@ -169,18 +174,28 @@ int fsi_cli_check(struct fsi_case *c, int np, size_t rss0)
         }
         printf("\n");
     }
-    printf("particles: %d\n", (int)fsi_case_particles(c));
-    print_steps(c);
+    fsi_idx np_all;
+    fsi_err e = fsi_case_particles(c, &np_all);
+    if (e != FSI_OK) {
+        return fsi_cli_report(e);
+    }
+    printf("particles: %d\n", (int)np_all);
+    e = print_steps(c);
+    if (e != FSI_OK) {
+        return fsi_cli_report(e);
+    }
     /* time real steps (no output) for the run-time estimate: at least 20, for 2 s of wall
      * clock (neighbour-list rebuilds and the first steps' cost averaged in) */
     struct fsi_run_stats st = {0};
     const struct fsi_run_opts ro = {
         .max_steps = 5000, .max_wall = 2.0, .min_steps = 20, .quiet = true};
-    fsi_err e = fsi_run(c, &ro, &st);
+    e = fsi_run(c, &ro, &st);
+    if (e == FSI_OK) {
+        e = print_memory(c, rss0, np);
+    }
     if (e != FSI_OK) {
         return fsi_cli_report(e);
     }
-    print_memory(c, rss0, np);
     if (st.steps > 0 && st.t_end > 0) {
         /* the wall clock per simulated second, times the end time: the loop's own step (a
          * coupled fluid step with its solid substeps, an adaptive step) is what was timed */

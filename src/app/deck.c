@@ -8,6 +8,7 @@
 #include <mpi.h>
 
 #include "app/deck_impl.h"
+#include "core/comm.h"
 #include "app/integrator.h"
 #include "core/mem.h"
 
@@ -158,8 +159,8 @@ static fsi_err read_bodies(struct fsi_case *c, fsi_params *p)
  * refused here rather than found out at max_steps. */
 static fsi_err check_steps(struct fsi_case *c, fsi_params *p)
 {
-    fsi_real dt_s, dt_f;
-    const fsi_real dt = fsi_case_stable_dt_parts(c, &dt_s, &dt_f);
+    fsi_real dt, dt_s, dt_f;
+    FSI_CALL(fsi_case_stable_dt_parts(c, &dt, &dt_s, &dt_f));
     const fsi_real dt_loop = c->coupling && isfinite(dt_f) ? dt_f : dt;
     const double steps = c->solver.end_time / dt_loop;
     return fsi_params_require(p, fsi_pnode_child(fsi_params_root(p), "solver"), "end_time",
@@ -226,14 +227,12 @@ fsi_err fsi_case_create(const char *deck, int nsets, char *const *sets, struct f
     FSI_CHECK(c, FSI_ERR_MEM, "cannot allocate the case");
     c->fluid_body = -1;
     c->nranks = 1;
-    int mpi_on = 0;
-    MPI_Initialized(&mpi_on);
-    if (mpi_on) {
-        MPI_Comm_rank(MPI_COMM_WORLD, &c->rank);
-        MPI_Comm_size(MPI_COMM_WORLD, &c->nranks);
-    }
     snprintf(c->deck, sizeof c->deck, "%s", deck);
     fsi_err e;
+    if (fsi_comm_active()) {
+        FSI_CALL_GOTO(fsi_comm_rank(MPI_COMM_WORLD, &c->rank), e, fail);
+        FSI_CALL_GOTO(fsi_comm_size(MPI_COMM_WORLD, &c->nranks), e, fail);
+    }
     FSI_CALL_GOTO(fsi_params_load(deck, &c->params), e, fail);
     FSI_CALL_GOTO(read_case(c, nsets, sets), e, fail);
     *out = c;
@@ -281,21 +280,17 @@ void fsi_case_destroy(struct fsi_case **cp)
     *cp = NULL;
 }
 
-fsi_idx fsi_case_particles(const struct fsi_case *c)
+fsi_err fsi_case_particles(const struct fsi_case *c, fsi_idx *n)
 {
-    fsi_idx n = 0;
+    *n = 0;
     for (int b = 0; b < c->n_bodies; b++) {
-        n += c->bodies[b].ps->n_owned;
+        *n += c->bodies[b].ps->n_owned;
     }
-    if (c->nranks > 1) {
-        fsi_idx all = 0;
-        MPI_Allreduce(&n, &all, 1, MPI_INT32_T, MPI_SUM, MPI_COMM_WORLD);
-        n = all;
-    }
-    return n;
+    return c->nranks > 1 ? fsi_comm_sum_idx(MPI_COMM_WORLD, n, 1) : FSI_OK;
 }
 
-fsi_real fsi_case_stable_dt_parts(const struct fsi_case *c, fsi_real *dt_solid, fsi_real *dt_fluid)
+fsi_err fsi_case_stable_dt_parts(const struct fsi_case *c, fsi_real *dt, fsi_real *dt_solid,
+                                 fsi_real *dt_fluid)
 {
     fsi_real ds = INFINITY, df = INFINITY;
     for (int b = 0; b < c->n_bodies; b++) {
@@ -305,10 +300,10 @@ fsi_real fsi_case_stable_dt_parts(const struct fsi_case *c, fsi_real *dt_solid, 
         }
     }
     if (c->nranks > 1) { /* one step for all ranks */
-        fsi_real mine[2] = {ds, df}, all[2];
-        MPI_Allreduce(mine, all, 2, MPI_DOUBLE, MPI_MIN, MPI_COMM_WORLD);
-        ds = all[0];
-        df = all[1];
+        fsi_real both[2] = {ds, df};
+        FSI_CALL(fsi_comm_min_real(MPI_COMM_WORLD, both, 2));
+        ds = both[0];
+        df = both[1];
     }
     if (c->solver.dt > 0) {
         ds = df = c->solver.dt;
@@ -319,10 +314,11 @@ fsi_real fsi_case_stable_dt_parts(const struct fsi_case *c, fsi_real *dt_solid, 
     if (dt_fluid) {
         *dt_fluid = df;
     }
-    return fmin(ds, df);
+    *dt = fmin(ds, df);
+    return FSI_OK;
 }
 
-fsi_real fsi_case_stable_dt(const struct fsi_case *c)
+fsi_err fsi_case_stable_dt(const struct fsi_case *c, fsi_real *dt)
 {
-    return fsi_case_stable_dt_parts(c, NULL, NULL);
+    return fsi_case_stable_dt_parts(c, dt, NULL, NULL);
 }

@@ -6,6 +6,7 @@
 #include <mpi.h>
 
 #include "app/deck_impl.h"
+#include "core/comm.h"
 #include "core/fields.h"
 #include "core/mem.h"
 
@@ -38,10 +39,11 @@ static fsi_err nearest_particle(const struct fsi_case *c, const struct fsi_body 
         }
     }
     if (c->nranks > 1) {
-        fsi_real all;
-        MPI_Allreduce(&best, &all, 1, MPI_DOUBLE, MPI_MIN, MPI_COMM_WORLD);
-        int64_t mine = best == all && *out >= 0 ? gid[*out] : INT64_MAX, pick;
-        MPI_Allreduce(&mine, &pick, 1, MPI_INT64_T, MPI_MIN, MPI_COMM_WORLD);
+        fsi_real all = best;
+        FSI_CALL(fsi_comm_min_real(MPI_COMM_WORLD, &all, 1));
+        const int64_t mine = best == all && *out >= 0 ? gid[*out] : INT64_MAX;
+        int64_t pick = mine;
+        FSI_CALL(fsi_comm_min_i64(MPI_COMM_WORLD, &pick, 1));
         if (mine != pick) {
             *out = -1;
         }

@@ -6,6 +6,7 @@
 #include <mpi.h>
 
 #include "app/deck_impl.h"
+#include "core/comm.h"
 #include "core/fields.h"
 #include "core/mem.h"
 
@@ -49,8 +50,7 @@ static fsi_err read_regions(struct fsi_case *c, fsi_params *p, const fsi_pnode *
             cnt += fsi_deck_in_region(b, r, x + (size_t)i * dim, dim);
         }
         if (c->nranks > 1) {
-            fsi_idx local = cnt;
-            MPI_Allreduce(&local, &cnt, 1, MPI_INT32_T, MPI_SUM, MPI_COMM_WORLD);
+            FSI_CALL(fsi_comm_sum_idx(MPI_COMM_WORLD, &cnt, 1));
         }
         FSI_CALL(
             fsi_params_require(p, regs, rname, cnt > 0, "region '%s' selects no particle", rname));
@@ -144,8 +144,7 @@ static fsi_err read_loads(struct fsi_case *c, fsi_params *p, const fsi_pnode *no
             ld->count += fsi_deck_in_region(b, ld->region, x + (size_t)i * dim, dim);
         }
         if (c->nranks > 1) { /* a total force is shared by the region's particles on all ranks */
-            fsi_idx local = ld->count;
-            MPI_Allreduce(&local, &ld->count, 1, MPI_INT32_T, MPI_SUM, MPI_COMM_WORLD);
+            FSI_CALL(fsi_comm_sum_idx(MPI_COMM_WORLD, &ld->count, 1));
         }
     }
     return FSI_OK;

@@ -212,11 +212,14 @@ static fsi_err start(struct fsi_run_ctx *r, int64_t **probe_bytes)
         }
     }
     FSI_CALL(fsi_run_halo(c, true));
+    fsi_real dt;
     if (c->coupling) { /* the solids start under the fluid's initial load */
-        FSI_CALL(fsi_run_forces(r, 0, fsi_case_stable_dt(c), FSI_FORCES_SLOW));
+        FSI_CALL(fsi_case_stable_dt(c, &dt));
+        FSI_CALL(fsi_run_forces(r, 0, dt, FSI_FORCES_SLOW));
         FSI_CALL(fsi_run_coupling_gather(c));
     }
-    FSI_CALL(fsi_run_forces(r, 0, fsi_case_stable_dt(c), FSI_FORCES_ALL));
+    FSI_CALL(fsi_case_stable_dt(c, &dt));
+    FSI_CALL(fsi_run_forces(r, 0, dt, FSI_FORCES_ALL));
     if (!o->restart) {
         return FSI_OK;
     }
@@ -240,9 +243,8 @@ fsi_err fsi_run(struct fsi_case *c, const struct fsi_run_opts *o, struct fsi_run
     FSI_CHECK(c && o, FSI_ERR_ARG, "NULL case or options");
     const struct fsi_integrator_ops *in = fsi_integrators[c->solver.integrator];
     const char *outdir = o->outdir;
-    struct fsi_progress pg = {.tty = isatty(STDOUT_FILENO),
-                              .quiet = o->quiet || c->rank != 0,
-                              .np = fsi_case_particles(c)};
+    struct fsi_progress pg = {.tty = isatty(STDOUT_FILENO), .quiet = o->quiet || c->rank != 0};
+    FSI_CALL(fsi_case_particles(c, &pg.np));
     struct fsi_run_ctx r = {.c = c,
                             .outdir = outdir,
                             .last_snap = -1,

@@ -10,9 +10,9 @@
 #define FSI_RUN_PATH 4200 /* longest checkpoint path */
 
 struct fsi_run_opts {
-    const char *outdir;  /* created by the caller; NULL: a dry timing run with no output */
-    long max_steps;      /* > 0: stop after this many steps (estimates, benchmarks) */
-    double max_wall;     /* > 0: stop once this many wall seconds and min_steps have passed */
+    const char *outdir; /* created by the caller; NULL: a dry timing run with no output */
+    long max_steps;     /* > 0: stop after this many steps (estimates, benchmarks) */
+    double max_wall;    /* > 0: stop once this many wall seconds and min_steps have passed */
     long min_steps;
     bool quiet;          /* no progress lines */
     const char *restart; /* continue from this checkpoint (NULL: start at t = 0) */

@@ -84,8 +84,10 @@ static fsi_err run_erk(struct fsi_run_ctx *r, long max_steps)
     }
     /* explicit RK on an elastic body is stability-limited: cap the step at a few times the
      * leapfrog CFL step so the controller does not waste rejected steps finding it */
-    FSI_CHECK_GOTO(ERKStepSetMaxStep(mem, 4 * fsi_case_stable_dt(c)) == ARK_SUCCESS, e,
-                   FSI_ERR_SUNDIALS, out, "ERKStepSetMaxStep failed");
+    fsi_real dt_cfl;
+    FSI_CALL_GOTO(fsi_case_stable_dt(c, &dt_cfl), e, out);
+    FSI_CHECK_GOTO(ERKStepSetMaxStep(mem, 4 * dt_cfl) == ARK_SUCCESS, e, FSI_ERR_SUNDIALS, out,
+                   "ERKStepSetMaxStep failed");
     fsi_real next_probe = c->output.probe_interval, next_snap = c->output.snapshot_interval;
     sunrealtype tret = 0;
     while (fsi_run_continues(r, max_steps)) {

@@ -19,7 +19,7 @@ static fsi_err steps(struct fsi_run_ctx *r, long max_steps)
         FSI_CHECK(r->step < c->solver.max_steps, FSI_ERR_NUMERIC,
                   "max_steps = %ld reached at t = %.6e s", c->solver.max_steps, r->t);
         fsi_real dt_s, dt_f;
-        dt = fsi_case_stable_dt_parts(c, &dt_s, &dt_f);
+        FSI_CALL(fsi_case_stable_dt_parts(c, &dt, &dt_s, &dt_f));
         int k_sub = 1;
         if (c->coupling) {
             k_sub = fsi_coupling_substeps(c->coupling, dt_f, dt_s, &dt);

@@ -136,8 +136,11 @@ static int mri_evolve(MRIStepInnerStepper stepper, sunrealtype t0, sunrealtype t
     }
     /* the solids: leapfrog substeps with the forcing in fext */
     fsi_run_state_copy(c, yp, true);
-    fsi_real ds, df;
-    fsi_case_stable_dt_parts(c, &ds, &df);
+    fsi_real dt, ds, df;
+    if (fsi_case_stable_dt_parts(c, &dt, &ds, &df) != FSI_OK) {
+        m->nforcing = 0;
+        return -1;
+    }
     const sunrealtype span = tout - t0;
     const long ns = span > 0 ? (long)ceil(span / ds * (1 - 1e-12)) : 0;
     if (ns > 0) {
@@ -244,8 +247,8 @@ static fsi_err run_mri(struct fsi_run_ctx *r, long max_steps)
     sunrealtype tret = 0;
     fsi_real dt = 0;
     while (fsi_run_continues(r, max_steps)) {
-        fsi_real ds, df;
-        fsi_case_stable_dt_parts(c, &ds, &df);
+        fsi_real dt_all, ds, df;
+        FSI_CALL_GOTO(fsi_case_stable_dt_parts(c, &dt_all, &ds, &df), e, out);
         dt = fmin(df, c->solver.end_time - r->t);
         FSI_CHECK_GOTO(MRIStepSetFixedStep(mem, dt) == ARK_SUCCESS, e, FSI_ERR_SUNDIALS, out,
                        "MRIStepSetFixedStep failed");

@@ -14,6 +14,7 @@
 
 #include "app/cli.h"
 #include "app/driver.h"
+#include "core/comm.h"
 #include "core/log.h"
 #include "core/mem.h"
 #include "core/timer.h"
@@ -193,9 +194,13 @@ static void summary(const struct fsi_case *c, const struct fsi_run_stats *st, fs
         for (int k = 0; k < FSI_TIMER_HALO; k++) {
             mine += fsi_timer_get(k);
         }
-        MPI_Allreduce(&mine, &busy[0], 1, MPI_DOUBLE, MPI_MIN, MPI_COMM_WORLD);
-        MPI_Allreduce(&mine, &busy[1], 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
-        MPI_Allreduce(&mine, &busy[2], 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+        busy[0] = busy[1] = busy[2] = mine;
+        if (fsi_comm_min_real(MPI_COMM_WORLD, &busy[0], 1) != FSI_OK ||
+            fsi_comm_max_real(MPI_COMM_WORLD, &busy[1], 1) != FSI_OK ||
+            fsi_comm_sum_real(MPI_COMM_WORLD, &busy[2], 1) != FSI_OK) {
+            fsi_err_clear(); /* the summary goes without the load balance */
+            busy[0] = busy[1] = busy[2] = 0;
+        }
         if (getenv("FSI_RANK_TIMERS")) {
             fprintf(stderr, "rank %d:", c->rank);
             for (int k = 0; k <= FSI_TIMER_HALO; k++) {
@@ -282,7 +287,11 @@ static int cmd_run(struct fsi_case *c, struct cli *a, int rank)
     if (e != FSI_OK) {
         return fsi_cli_report(e);
     }
-    const fsi_idx np_all = fsi_case_particles(c); /* collective when decomposed */
+    fsi_idx np_all;
+    e = fsi_case_particles(c, &np_all); /* collective when decomposed */
+    if (e != FSI_OK) {
+        return fsi_cli_report(e);
+    }
     const bool quiet = a->quiet || rank != 0;
     if (!quiet) {
         printf("sphfsi: %s: %d bodies, %d particles, dimension %d, %d rank%s, output in %s\n",
@@ -334,9 +343,11 @@ static int command(struct cli *a, int rank)
 
 int main(int argc, char **argv)
 {
-    MPI_Init(&argc, &argv);
     int rank = 0, status = 0;
-    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    if (fsi_comm_init(&argc, &argv) != FSI_OK || fsi_comm_rank(MPI_COMM_WORLD, &rank) != FSI_OK) {
+        fprintf(stderr, "sphfsi: error: %s", fsi_err_message());
+        return 1;
+    }
     fsi_log_set_rank(rank);
     if (rank != 0 && !freopen("/dev/null", "w", stdout)) { /* rank 0 reports; errors stay */
         fprintf(stderr, "sphfsi: rank %d: cannot silence its standard output\n", rank);
@@ -359,6 +370,6 @@ int main(int argc, char **argv)
         }
         free(a.sets);
     }
-    MPI_Finalize();
+    fsi_comm_finalize();
     return status;
 }

@@ -8,6 +8,7 @@
 #include <mpi.h>
 
 #include "app/run.h"
+#include "core/comm.h"
 #include "core/fields.h"
 #include "core/mem.h"
 #include "core/timer.h"
@@ -101,8 +102,9 @@ fsi_err fsi_run_guard_finite(struct fsi_run_ctx *r)
 {
     fsi_err e = guard_finite_local(r);
     if (r->c->nranks > 1) {
-        int mine = (int)e, all = 0;
-        MPI_Allreduce(&mine, &all, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+        const int mine = (int)e;
+        int all = mine;
+        FSI_CALL(fsi_comm_max_int(MPI_COMM_WORLD, &all, 1));
         FSI_CHECK(all == FSI_OK || mine != FSI_OK, (fsi_err)all,
                   "step %ld (t = %.6e s): a non-finite state on another rank", r->step, r->t);
     }

@@ -6,6 +6,7 @@
 #include <mpi.h>
 
 #include "app/run.h"
+#include "core/comm.h"
 #include "core/fields.h"
 #include "core/mem.h"
 
@@ -18,8 +19,8 @@ static const char *const axes[] = {"x", "y", "z"};
 struct probe_kind {
     int (*columns)(const struct fsi_case *c, const struct fsi_probe *pr, char (*cols)[16]);
     int (*values)(const struct fsi_run_ctx *r, const struct fsi_probe *pr, fsi_real *val);
-    void (*reduce)(const struct fsi_run_ctx *r, const struct fsi_probe *pr, int n,
-                   const fsi_real *val, fsi_real *all);
+    fsi_err (*reduce)(const struct fsi_run_ctx *r, const struct fsi_probe *pr, int n,
+                      const fsi_real *val, fsi_real *all);
     bool reduced; /* the values are already the same on every rank */
 };
 
@@ -39,9 +40,9 @@ static int named_cols(const char *const *names, int k, char (*cols)[16], int n)
     return n;
 }
 
-static void reduce_max(const fsi_real *val, fsi_real *all, int first, int count)
+static fsi_err reduce_max(const fsi_real *val, fsi_real *all, int first, int count)
 {
-    MPI_Allreduce(&val[first], &all[first], count, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+    return fsi_comm_allreduce(MPI_COMM_WORLD, &val[first], &all[first], count, MPI_DOUBLE, MPI_MAX);
 }
 
 /* --- point: the particle nearest a point (reference configuration) ---------------------------- */
@@ -164,13 +165,13 @@ static int bonds_values(const struct fsi_run_ctx *r, const struct fsi_probe *pr,
     return 2;
 }
 
-static void bonds_reduce(const struct fsi_run_ctx *r, const struct fsi_probe *pr, int n,
-                         const fsi_real *val, fsi_real *all)
+static fsi_err bonds_reduce(const struct fsi_run_ctx *r, const struct fsi_probe *pr, int n,
+                            const fsi_real *val, fsi_real *all)
 {
     (void)r;
     (void)pr;
     (void)n;
-    reduce_max(val, all, 1, 1);
+    return reduce_max(val, all, 1, 1);
 }
 
 /* --- momentum: linear and angular (about the origin) ----------------------------------------- */
@@ -238,16 +239,17 @@ static int pressure_values(const struct fsi_run_ctx *r, const struct fsi_probe *
     return 1;
 }
 
-static void pressure_reduce(const struct fsi_run_ctx *r, const struct fsi_probe *pr, int n,
-                            const fsi_real *val, fsi_real *all)
+static fsi_err pressure_reduce(const struct fsi_run_ctx *r, const struct fsi_probe *pr, int n,
+                               const fsi_real *val, fsi_real *all)
 {
     (void)n;
     (void)val;
     const struct fsi_body *b = &r->c->bodies[pr->body];
-    fsi_real sums[2], tot[2]; /* the Shepard sums, then p */
-    b->ops->pressure_sums(b, pr->point, sums);
-    MPI_Allreduce(sums, tot, 2, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+    fsi_real tot[2]; /* the Shepard sums, then p */
+    b->ops->pressure_sums(b, pr->point, tot);
+    FSI_CALL(fsi_comm_sum_real(MPI_COMM_WORLD, tot, 2));
     all[0] = tot[1] > 0 ? tot[0] / tot[1] : 0.0;
+    return FSI_OK;
 }
 
 /* --- front: the largest x . dir of the fluid (the maximum) and mass ----------------------------
@@ -268,13 +270,13 @@ static int front_values(const struct fsi_run_ctx *r, const struct fsi_probe *pr,
     return 1;
 }
 
-static void front_reduce(const struct fsi_run_ctx *r, const struct fsi_probe *pr, int n,
-                         const fsi_real *val, fsi_real *all)
+static fsi_err front_reduce(const struct fsi_run_ctx *r, const struct fsi_probe *pr, int n,
+                            const fsi_real *val, fsi_real *all)
 {
     (void)r;
     (void)pr;
     (void)n;
-    reduce_max(val, all, 0, 1);
+    return reduce_max(val, all, 0, 1);
 }
 
 static int mass_cols(const struct fsi_case *c, const struct fsi_probe *pr, char (*cols)[16])
@@ -322,13 +324,13 @@ static int contact_values(const struct fsi_run_ctx *r, const struct fsi_probe *p
     return n;
 }
 
-static void contact_reduce(const struct fsi_run_ctx *r, const struct fsi_probe *pr, int n,
-                           const fsi_real *val, fsi_real *all)
+static fsi_err contact_reduce(const struct fsi_run_ctx *r, const struct fsi_probe *pr, int n,
+                              const fsi_real *val, fsi_real *all)
 {
     (void)pr;
     (void)n;
-    reduce_max(val, all, 2, 2);             /* sweeps, residual */
-    reduce_max(val, all, 4 + r->c->dim, 1); /* penetration */
+    FSI_CALL(reduce_max(val, all, 2, 2));          /* sweeps, residual */
+    return reduce_max(val, all, 4 + r->c->dim, 1); /* penetration */
 }
 
 /* --- coupling: the fluid's force on the solids, gaps, substeps, action = reaction --------------
@@ -427,9 +429,9 @@ fsi_err fsi_run_write_probes(struct fsi_run_ctx *r)
         const int n = pk->values(r, pr, val);
         if (c->nranks > 1 && !pk->reduced) { /* each rank holds its particles' share */
             fsi_real all[PROBE_COLS];
-            MPI_Allreduce(val, all, n, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+            FSI_CALL(fsi_comm_allreduce(MPI_COMM_WORLD, val, all, n, MPI_DOUBLE, MPI_SUM));
             if (pk->reduce) {
-                pk->reduce(r, pr, n, val, all);
+                FSI_CALL(pk->reduce(r, pr, n, val, all));
             }
             memcpy(val, all, sizeof(fsi_real) * (size_t)n);
         }

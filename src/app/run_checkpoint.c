@@ -11,6 +11,7 @@
 #include <mpi.h>
 
 #include "app/run.h"
+#include "core/comm.h"
 #include "core/mem.h"
 #include "core/state.h"
 #include "core/timer.h"
@@ -129,7 +130,7 @@ static fsi_err write_checkpoint(struct fsi_run_ctx *r)
                         link, leaf, strerror(errno));
         }
     }
-    MPI_Bcast(&ok, 1, MPI_INT, 0, MPI_COMM_WORLD);
+    FSI_CALL_GOTO(fsi_comm_bcast(MPI_COMM_WORLD, &ok, 1, MPI_INT, 0), e, out);
     FSI_CHECK_GOTO(ok, e, FSI_ERR_IO, out, "rank 0 could not update '%s'", link);
     const int keep = c->output.checkpoint_keep < 16 ? c->output.checkpoint_keep : 16;
     if (r->n_kept == 0 || strcmp(r->ck_kept[r->n_kept - 1], path) != 0) {
@@ -225,8 +226,7 @@ fsi_err fsi_run_step_checkpoint(struct fsi_run_ctx *r, bool can_write)
     all[0] = v[0];
     all[1] = v[1];
     if (c->nranks > 1) { /* the ranks decide together (one signalled rank stops them all) */
-        FSI_CHECK(MPI_Allreduce(v, all, 2, MPI_INT, MPI_MAX, MPI_COMM_WORLD) == MPI_SUCCESS,
-                  FSI_ERR_MPI, "MPI_Allreduce failed");
+        FSI_CALL(fsi_comm_max_int(MPI_COMM_WORLD, all, 2));
     }
     if ((all[0] || all[1]) && can_write && r->outdir) {
         FSI_CALL(write_checkpoint(r));

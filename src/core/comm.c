@@ -146,3 +146,22 @@ fsi_err fsi_comm_barrier(MPI_Comm comm)
     COMM_CHECK("MPI_Barrier", MPI_Barrier(comm));
     return FSI_OK;
 }
+
+fsi_err fsi_comm_init(int *argc, char ***argv)
+{
+    FSI_CHECK(MPI_Init(argc, argv) == MPI_SUCCESS, FSI_ERR_MPI, "MPI_Init failed");
+    return fsi_comm_return_errors(MPI_COMM_WORLD);
+}
+
+void fsi_comm_finalize(void)
+{
+    MPI_Finalize();
+}
+
+bool fsi_comm_active(void)
+{
+    int on = 0, off = 0;
+    MPI_Initialized(&on);
+    MPI_Finalized(&off);
+    return on && !off;
+}

@@ -15,10 +15,18 @@
 #ifndef FSI_COMM_H
 #define FSI_COMM_H
 #include <mpi.h>
+#include <stdbool.h>
 #include <stdint.h>
 
 #include "core/err.h"
 #include "core/types.h"
+
+/** MPI_Init, then MPI_ERRORS_RETURN on MPI_COMM_WORLD (the program's start: app/main.c). */
+fsi_err fsi_comm_init(int *argc, char ***argv);
+/** MPI_Finalize (the program's end). */
+void fsi_comm_finalize(void);
+/** MPI is initialised and not finalised (library code run without MPI_Init stays serial). */
+bool fsi_comm_active(void);
 
 /** Make MPI calls on @p comm return error codes (MPI_ERRORS_RETURN) instead of aborting. */
 fsi_err fsi_comm_return_errors(MPI_Comm comm);
