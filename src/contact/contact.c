@@ -20,8 +20,9 @@ fsi_err fsi_contact_create(const struct fsi_contact_params *prm, int dim, fsi_co
               "friction >= 0, iterations > 0 and tolerance > 0 needed");
     FSI_CHECK(prm->method != FSI_CONTACT_PENALTY || prm->penalty_k > 0, FSI_ERR_ARG,
               "the penalty method needs a stiffness > 0");
-    FSI_CHECK(prm->solver == FSI_CONTACT_PGS || (prm->solver == FSI_CONTACT_PCG && prm->friction == 0),
-              FSI_ERR_ARG, "the PCG contact solver is frictionless: use Gauss-Seidel with friction");
+    FSI_CHECK(
+        prm->solver == FSI_CONTACT_PGS || (prm->solver == FSI_CONTACT_PCG && prm->friction == 0),
+        FSI_ERR_ARG, "the PCG contact solver is frictionless: use Gauss-Seidel with friction");
     fsi_contact *c = fsi_malloc("contact", 1, sizeof(*c));
     FSI_CHECK(c, FSI_ERR_MEM, "cannot allocate the contact layer");
     c->prm = *prm;
@@ -105,11 +106,10 @@ fsi_err fsi_contact_add_fluid(fsi_contact *c, struct fsi_particles *ps, fsi_real
     return FSI_OK;
 }
 
-fsi_err fsi_contact_add_body(fsi_contact *c, struct fsi_particles *ps, fsi_real dp,
-                             fsi_real radius, const uint8_t *rigid)
+fsi_err fsi_contact_add_body(fsi_contact *c, struct fsi_particles *ps, fsi_real dp, fsi_real radius,
+                             const uint8_t *rigid)
 {
-    FSI_CHECK(c && ps && ps->dim == c->dim && dp > 0 && radius > 0, FSI_ERR_ARG,
-              "bad arguments");
+    FSI_CHECK(c && ps && ps->dim == c->dim && dp > 0 && radius > 0, FSI_ERR_ARG, "bad arguments");
     const int f_ref = fsi_particles_find(ps, "reference");
     FSI_CHECK(f_ref >= 0, FSI_ERR_ARG, "a contact body needs reference positions");
     struct cbody *b;
@@ -171,7 +171,8 @@ fsi_err fsi_contact_refresh(fsi_contact *c, int k)
      * surface is never refreshed (a packing-independent crack-face test is not written) */
     FSI_CHECK(!b->surface, FSI_ERR_ARG,
               "contact body %d's pinballs are its generator's surface flags: refreshing them "
-              "from bonds (fracture of a shell-packed body) is not supported", k);
+              "from bonds (fracture of a shell-packed body) is not supported",
+              k);
     const int dim = c->dim, full = dim == 2 ? 8 : 26;
     const fsi_real rs = 1.01 * sqrt((fsi_real)dim) * b->dp;
     b->npin = 0;
@@ -263,7 +264,40 @@ static fsi_err push_cons(fsi_contact *c, const struct ccons *k)
 }
 
 /* Pinball positions into px, then the candidate constraints. */
-static fsi_err search(fsi_contact *c)
+/* Pinballs a and b (a owned; b owned or a ghost) form no candidate pair: each pair once and none
+ * between two ghosts; a ghost's owner keeps the pair; a layer with a fluid pairs fluid with
+ * solid only; within a body, only unbonded pinballs (self-contact). */
+static bool pair_skipped(const fsi_contact *c, fsi_idx a, fsi_idx b)
+{
+    if (b <= a || a >= c->nloc) {
+        return true; /* each pair once; none between two ghosts */
+    }
+    if (b >= c->nloc && !(c->pkey[a] < c->pkey[b])) {
+        return true; /* the ghost's owner keeps this pair */
+    }
+    if (c->fluids && !c->bodies[c->pbody[a]].every && !c->bodies[c->pbody[b]].every) {
+        return true; /* a layer with a fluid forms fluid-solid pairs only */
+    }
+    if (c->pbody[a] == c->pbody[b]) { /* self-contact: unbonded pairs only */
+        const struct cbody *bd = &c->bodies[c->pbody[a]];
+        if (!bd->bonded) {
+            return true;
+        }
+        if (b >= c->nloc) { /* a ghost: asked by its global id */
+            const fsi_gid gb = (fsi_gid)(c->pkey[b] - c->pbody[b] * KEY_BODY);
+            if (!bd->bonded_gid || bd->bonded_gid(bd->bctx, c->ppart[a], gb)) {
+                return true;
+            }
+        } else if (bd->bonded(bd->bctx, c->ppart[a], c->ppart[b])) {
+            return true;
+        }
+    }
+    return false;
+}
+
+/* The pinballs of every body (owned particles; a decomposed fluid's list follows its particles)
+ * into px, pkey, pbody, ppart; *rmax the largest radius. */
+static fsi_err gather_pinballs(fsi_contact *c, fsi_real *rmax_out)
 {
     const int dim = c->dim;
     fsi_idx np = 0;
@@ -312,49 +346,22 @@ static fsi_err search(fsi_contact *c)
             c->ppart[c->npin++] = i;
         }
     }
-    c->nloc = c->npin;
-    c->st.n_pinballs = c->npin;
-    c->ncons = 0;
-    c->st.max_penetration = 0;
-    /* margin: a pair further apart than the radii plus one radius cannot close in one step
-     * unless it moves faster than r / dt, which the CFL limit excludes */
-    const fsi_real margin = rmax;
-    bool self = false;
-    for (int k = 0; k < c->nb; k++) {
-        self = self || c->bodies[k].bonded;
-    }
-    const fsi_real rc = 2 * rmax + margin;
-    if (c->comm != MPI_COMM_NULL && (c->nb > 1 || self)) {
-        FSI_CALL(contact_ghosts(c, rc)); /* the other ranks' pinballs near mine */
-    }
+    *rmax_out = rmax;
+    return FSI_OK;
+}
+
+/* Candidate pairs between pinballs within rc whose gap is below @p margin. */
+static fsi_err pair_candidates(fsi_contact *c, bool self, fsi_real rc, fsi_real margin)
+{
+    const int dim = c->dim;
     if ((c->nb > 1 || self) && c->npin > 0) {
         FSI_CALL(fsi_cellgrid_build(&c->grid, dim, c->px, c->npin, rc));
         FSI_CALL(fsi_nlist_build(&c->nl, &c->grid, c->px, c->npin, c->px, rc, true));
         for (fsi_idx a = 0; a < c->npin; a++) {
             for (fsi_idx s = c->nl.offset[a]; s < c->nl.offset[a + 1]; s++) {
                 const fsi_idx b = c->nl.nbr[s];
-                if (b <= a || a >= c->nloc) {
-                    continue; /* each pair once; none between two ghosts */
-                }
-                if (b >= c->nloc && !(c->pkey[a] < c->pkey[b])) {
-                    continue; /* the ghost's owner keeps this pair */
-                }
-                if (c->fluids && !c->bodies[c->pbody[a]].every && !c->bodies[c->pbody[b]].every) {
-                    continue; /* a layer with a fluid forms fluid-solid pairs only */
-                }
-                if (c->pbody[a] == c->pbody[b]) { /* self-contact: unbonded pairs only */
-                    const struct cbody *bd = &c->bodies[c->pbody[a]];
-                    if (!bd->bonded) {
-                        continue;
-                    }
-                    if (b >= c->nloc) { /* a ghost: asked by its global id */
-                        const fsi_gid gb = (fsi_gid)(c->pkey[b] - c->pbody[b] * KEY_BODY);
-                        if (!bd->bonded_gid || bd->bonded_gid(bd->bctx, c->ppart[a], gb)) {
-                            continue;
-                        }
-                    } else if (bd->bonded(bd->bctx, c->ppart[a], c->ppart[b])) {
-                        continue;
-                    }
+                if (pair_skipped(c, a, b)) {
+                    continue;
                 }
                 struct ccons k = {.a = a, .b = b};
                 fsi_real r2 = 0;
@@ -377,6 +384,13 @@ static fsi_err search(fsi_contact *c)
             }
         }
     }
+    return FSI_OK;
+}
+
+/* Candidates between the owned pinballs and the rigid planes. */
+static fsi_err plane_candidates(fsi_contact *c, fsi_real margin)
+{
+    const int dim = c->dim;
     for (int p = 0; p < c->np; p++) {
         const struct cplane *pl = &c->planes[p];
         for (fsi_idx a = 0; a < c->nloc; a++) {
@@ -392,6 +406,30 @@ static fsi_err search(fsi_contact *c)
             FSI_CALL(push_cons(c, &k));
         }
     }
+    return FSI_OK;
+}
+
+static fsi_err search(fsi_contact *c)
+{
+    fsi_real rmax = 0;
+    FSI_CALL(gather_pinballs(c, &rmax));
+    c->nloc = c->npin;
+    c->st.n_pinballs = c->npin;
+    c->ncons = 0;
+    c->st.max_penetration = 0;
+    /* margin: a pair further apart than the radii plus one radius cannot close in one step
+     * unless it moves faster than r / dt, which the CFL limit excludes */
+    const fsi_real margin = rmax;
+    bool self = false;
+    for (int k = 0; k < c->nb; k++) {
+        self = self || c->bodies[k].bonded;
+    }
+    const fsi_real rc = 2 * rmax + margin;
+    if (c->comm != MPI_COMM_NULL && (c->nb > 1 || self)) {
+        FSI_CALL(contact_ghosts(c, rc)); /* the other ranks' pinballs near mine */
+    }
+    FSI_CALL(pair_candidates(c, self, rc, margin));
+    FSI_CALL(plane_candidates(c, margin));
     c->st.n_candidates = c->ncons;
     for (fsi_idx q = 0; q < c->ncons; q++) {
         c->st.max_penetration = fmax(c->st.max_penetration, -c->cons[q].g);
@@ -498,7 +536,7 @@ fsi_err fsi_contact_enforce_step(fsi_contact *c, fsi_real drift, fsi_real dt)
                 apply(c, k, J);
                 res = fmax(res, fabs(dl) * k->w);
             }
-            FSI_CALL(sync_ghosts(c)); /* the ghosts' impulses to their owners */
+            FSI_CALL(sync_ghosts(c));       /* the ghosts' impulses to their owners */
             if (c->comm != MPI_COMM_NULL) { /* every rank sweeps until all have converged */
                 FSI_CALL(fsi_comm_max_real(c->comm, &res, 1));
             }
