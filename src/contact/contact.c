@@ -455,99 +455,101 @@ fsi_err fsi_contact_enforce(fsi_contact *c, fsi_real dt)
     return fsi_contact_enforce_step(c, dt, dt);
 }
 
-fsi_err fsi_contact_enforce_step(fsi_contact *c, fsi_real drift, fsi_real dt)
+/* One projected Gauss-Seidel update of constraint k: the normal multiplier from the predicted
+ * gap rate, then (mu > 0) the tangential one capped by the friction cone; the impulse applied;
+ * *res the largest change so far. */
+static void gs_update(fsi_contact *c, struct ccons *k, fsi_real mu, fsi_real drift, fsi_real *res)
 {
-    FSI_CHECK(c && dt > 0 && drift > 0, FSI_ERR_ARG, "bad arguments");
     const int dim = c->dim;
-    FSI_CALL(search(c));
-    for (int k = 0; k < c->nb; k++) {
-        struct cbody *b = &c->bodies[k];
-        memset(fsi_particles_real(b->ps, b->f_force), 0,
-               (size_t)b->ps->n_owned * dim * sizeof(fsi_real));
+    fsi_real w[3], u = 0;
+    rel_vel(c, k, w);
+    for (int d = 0; d < dim; d++) {
+        u += w[d] * k->n[d];
     }
+    const fsi_real r = k->g / drift + u; /* predicted gap rate: >= 0 wanted */
+    const fsi_real lam = fmax(0.0, k->lam - r / k->w);
+    const fsi_real dl = lam - k->lam;
+    k->lam = lam;
+    fsi_real J[3] = {0, 0, 0};
+    for (int d = 0; d < dim; d++) {
+        J[d] = dl * k->n[d];
+    }
+    if (mu > 0) {
+        /* tangential relative velocity after the normal update */
+        fsi_real un = u + dl * k->w, t[3], lt[3], nt = 0;
+        for (int d = 0; d < dim; d++) {
+            t[d] = w[d] + dl * k->w * k->n[d] - un * k->n[d];
+            lt[d] = k->lt[d] - t[d] / k->w;
+            nt += lt[d] * lt[d];
+        }
+        const fsi_real cap = mu * k->lam;
+        const fsi_real s = nt > cap * cap ? cap / sqrt(nt) : 1.0;
+        for (int d = 0; d < dim; d++) {
+            lt[d] *= s;
+            J[d] += lt[d] - k->lt[d];
+            *res = fmax(*res, fabs(lt[d] - k->lt[d]) * k->w);
+            k->lt[d] = lt[d];
+        }
+    }
+    apply(c, k, J);
+    *res = fmax(*res, fabs(dl) * k->w);
+}
+
+/* Penalty: each penetrating constraint's impulse k g dt along its normal. */
+static fsi_err solve_penalty(fsi_contact *c, fsi_real dt)
+{
+    const int dim = c->dim;
     for (fsi_idx q = 0; q < c->ncons; q++) {
         struct ccons *k = &c->cons[q];
-        k->w = inv_mass(c, k->a) + (k->b >= 0 ? inv_mass(c, k->b) : 0);
-        k->lam = 0;
-        memset(k->lt, 0, sizeof k->lt);
+        if (k->g >= 0 || k->w == 0) {
+            continue;
+        }
+        k->lam = c->prm.penalty_k * (-k->g) * dt;
+        fsi_real J[3];
+        for (int d = 0; d < dim; d++) {
+            J[d] = k->lam * k->n[d];
+        }
+        apply(c, k, J);
     }
+    FSI_CALL(sync_ghosts(c));
+    return FSI_OK;
+}
+
+/* Lagrange multipliers by projected Gauss-Seidel sweeps until the largest change is below the
+ * tolerance (every rank sweeps until all have converged). */
+static fsi_err solve_gauss_seidel(fsi_contact *c, fsi_real drift)
+{
     const fsi_real mu = c->prm.friction;
-    c->st.iterations = 0;
-    c->st.residual = 0;
-    if (c->prm.method == FSI_CONTACT_PENALTY) {
+    int any = c->ncons > 0; /* ranks with no constraint sweep with the others */
+    if (c->comm != MPI_COMM_NULL) {
+        FSI_CALL(fsi_comm_max_int(c->comm, &any, 1));
+    }
+    for (int it = 0; it < c->prm.max_iter && any > 0; it++) {
+        fsi_real res = 0;
         for (fsi_idx q = 0; q < c->ncons; q++) {
             struct ccons *k = &c->cons[q];
-            if (k->g >= 0 || k->w == 0) {
-                continue;
+            if (k->w != 0) {
+                gs_update(c, k, mu, drift, &res);
             }
-            k->lam = c->prm.penalty_k * (-k->g) * dt;
-            fsi_real J[3];
-            for (int d = 0; d < dim; d++) {
-                J[d] = k->lam * k->n[d];
-            }
-            apply(c, k, J);
         }
-        FSI_CALL(sync_ghosts(c));
-    } else if (c->prm.solver == FSI_CONTACT_PCG) {
-        FSI_CALL(contact_solve_pcg(c, drift));
-        FSI_CALL(sync_ghosts(c)); /* the ghosts' impulses to their owners */
-    } else {
-        int any = c->ncons > 0; /* ranks with no constraint sweep with the others */
-        if (c->comm != MPI_COMM_NULL) {
-            FSI_CALL(fsi_comm_max_int(c->comm, &any, 1));
+        FSI_CALL(sync_ghosts(c));       /* the ghosts' impulses to their owners */
+        if (c->comm != MPI_COMM_NULL) { /* every rank sweeps until all have converged */
+            FSI_CALL(fsi_comm_max_real(c->comm, &res, 1));
         }
-        for (int it = 0; it < c->prm.max_iter && any > 0; it++) {
-            fsi_real res = 0;
-            for (fsi_idx q = 0; q < c->ncons; q++) {
-                struct ccons *k = &c->cons[q];
-                if (k->w == 0) {
-                    continue;
-                }
-                fsi_real w[3], u = 0;
-                rel_vel(c, k, w);
-                for (int d = 0; d < dim; d++) {
-                    u += w[d] * k->n[d];
-                }
-                const fsi_real r = k->g / drift + u; /* predicted gap rate: >= 0 wanted */
-                const fsi_real lam = fmax(0.0, k->lam - r / k->w);
-                const fsi_real dl = lam - k->lam;
-                k->lam = lam;
-                fsi_real J[3] = {0, 0, 0};
-                for (int d = 0; d < dim; d++) {
-                    J[d] = dl * k->n[d];
-                }
-                if (mu > 0) {
-                    /* tangential relative velocity after the normal update */
-                    fsi_real un = u + dl * k->w, t[3], lt[3], nt = 0;
-                    for (int d = 0; d < dim; d++) {
-                        t[d] = w[d] + dl * k->w * k->n[d] - un * k->n[d];
-                        lt[d] = k->lt[d] - t[d] / k->w;
-                        nt += lt[d] * lt[d];
-                    }
-                    const fsi_real cap = mu * k->lam;
-                    const fsi_real s = nt > cap * cap ? cap / sqrt(nt) : 1.0;
-                    for (int d = 0; d < dim; d++) {
-                        lt[d] *= s;
-                        J[d] += lt[d] - k->lt[d];
-                        res = fmax(res, fabs(lt[d] - k->lt[d]) * k->w);
-                        k->lt[d] = lt[d];
-                    }
-                }
-                apply(c, k, J);
-                res = fmax(res, fabs(dl) * k->w);
-            }
-            FSI_CALL(sync_ghosts(c));       /* the ghosts' impulses to their owners */
-            if (c->comm != MPI_COMM_NULL) { /* every rank sweeps until all have converged */
-                FSI_CALL(fsi_comm_max_real(c->comm, &res, 1));
-            }
-            c->st.iterations = it + 1;
-            c->st.residual = res;
-            if (res < c->prm.tol) {
-                break;
-            }
+        c->st.iterations = it + 1;
+        c->st.residual = res;
+        if (res < c->prm.tol) {
+            break;
         }
     }
-    /* forces, work */
+    return FSI_OK;
+}
+
+/* The multipliers' forces on the pinballs' particles (the ghosts' go to their owners later), the
+ * planes' total push, the number of active constraints and the contact work. */
+static void contact_forces(fsi_contact *c, fsi_real drift, fsi_real dt)
+{
+    const int dim = c->dim;
     c->st.n_active = 0;
     fsi_real F[3] = {0, 0, 0};
     for (fsi_idx q = 0; q < c->ncons; q++) {
@@ -585,6 +587,35 @@ fsi_err fsi_contact_enforce_step(fsi_contact *c, fsi_real drift, fsi_real dt)
     for (int d = 0; d < 3; d++) {
         c->st.force[d] = F[d];
     }
+}
+
+fsi_err fsi_contact_enforce_step(fsi_contact *c, fsi_real drift, fsi_real dt)
+{
+    FSI_CHECK(c && dt > 0 && drift > 0, FSI_ERR_ARG, "bad arguments");
+    const int dim = c->dim;
+    FSI_CALL(search(c));
+    for (int k = 0; k < c->nb; k++) {
+        struct cbody *b = &c->bodies[k];
+        memset(fsi_particles_real(b->ps, b->f_force), 0,
+               (size_t)b->ps->n_owned * dim * sizeof(fsi_real));
+    }
+    for (fsi_idx q = 0; q < c->ncons; q++) {
+        struct ccons *k = &c->cons[q];
+        k->w = inv_mass(c, k->a) + (k->b >= 0 ? inv_mass(c, k->b) : 0);
+        k->lam = 0;
+        memset(k->lt, 0, sizeof k->lt);
+    }
+    c->st.iterations = 0;
+    c->st.residual = 0;
+    if (c->prm.method == FSI_CONTACT_PENALTY) {
+        FSI_CALL(solve_penalty(c, dt));
+    } else if (c->prm.solver == FSI_CONTACT_PCG) {
+        FSI_CALL(contact_solve_pcg(c, drift));
+        FSI_CALL(sync_ghosts(c)); /* the ghosts' impulses to their owners */
+    } else {
+        FSI_CALL(solve_gauss_seidel(c, drift));
+    }
+    contact_forces(c, drift, dt);
     if (c->n_ex > 0) {
         contact_ghost_forces(c, dt);
     }
