@@ -432,7 +432,11 @@ static fsi_err search(fsi_contact *c)
     FSI_CALL(plane_candidates(c, margin));
     c->st.n_candidates = c->ncons;
     for (fsi_idx q = 0; q < c->ncons; q++) {
-        c->st.max_penetration = fmax(c->st.max_penetration, -c->cons[q].g);
+        /* not fmax: its sign for equal zeros is the compiler's, and a touching pair (g = 0)
+         * printed -0 or 0 as the code around it changed */
+        if (-c->cons[q].g > c->st.max_penetration) {
+            c->st.max_penetration = -c->cons[q].g;
+        }
     }
     return FSI_OK;
 }
