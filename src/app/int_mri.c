@@ -209,8 +209,8 @@ static int mri_reset(MRIStepInnerStepper stepper, sunrealtype tR, N_Vector yR)
     return 0; /* the inner stepper keeps no state of its own */
 }
 
-/* Fixed slow steps of the fluid's stable step (MRI-GARK ERK33a, third order); the solids
- * sub-stepped inside each slow stage by mri_evolve. */
+/* Fixed slow steps of the fluid's stable step (MRI-GARK ERK33a, third order, 3 slow evaluations a
+ * step); the solids sub-stepped inside each slow stage by mri_evolve. */
 static fsi_err run_mri(struct fsi_run_ctx *r, long max_steps)
 {
     struct fsi_case *c = r->c;
@@ -236,6 +236,15 @@ static fsi_err run_mri(struct fsi_run_ctx *r, long max_steps)
     r->forcing_ctx = &m;
     mem = MRIStepCreate(mri_slow, NULL, 0.0, y, inner, ctx);
     FSI_CHECK_GOTO(mem, e, FSI_ERR_SUNDIALS, out, "MRIStepCreate failed");
+    /* the slow table: MRI-GARK ERK33a, set here (SUNDIALS 6.4's default for an explicit slow
+     * partition at order 3, MIS-KW3, let the gate's clamped face go unstable at the deck's
+     * resolution; docs/coupling.md) */
+    MRIStepCoupling table = MRIStepCoupling_LoadTable(ARKODE_MRI_GARK_ERK33a);
+    FSI_CHECK_GOTO(table, e, FSI_ERR_SUNDIALS, out, "cannot load the MRIStep table ERK33a");
+    const int set = MRIStepSetCoupling(mem, table); /* MRIStep keeps its own copy */
+    MRIStepCoupling_Free(table);
+    FSI_CHECK_GOTO(set == ARK_SUCCESS, e, FSI_ERR_SUNDIALS, out,
+                   "MRIStepSetCoupling(ARKODE_MRI_GARK_ERK33a) failed");
     FSI_CHECK_GOTO(MRIStepSetUserData(mem, r) == ARK_SUCCESS &&
                        MRIStepSetMaxNumSteps(mem, -1) == ARK_SUCCESS &&
                        MRIStepSetStopTime(mem, c->solver.end_time) == ARK_SUCCESS,
