@@ -142,20 +142,11 @@ static fsi_err tl_output(struct fsi_body *b)
 
 static int tl_energy(const struct fsi_body *b, char (*cols)[16], fsi_real *val)
 {
-    static const char *const names[] = {"kinetic", "strain", "hourglass", "external_work", "total"};
-    for (int k = 0; cols && k < 5; k++) {
-        snprintf(cols[k], 16, "%s", names[k]);
-    }
+    struct fsi_tlsph_energy e = {0, 0, 0};
     if (val) {
-        struct fsi_tlsph_energy e = {0, 0, 0};
         fsi_tlsph_compute_energy(tl_of(b)->tl, &e);
-        val[0] = e.kinetic;
-        val[1] = e.strain;
-        val[2] = e.hourglass;
-        val[3] = b->ext_work;
-        val[4] = e.kinetic + e.strain + e.hourglass - b->ext_work;
     }
-    return 5;
+    return fsi_solid_energy(b, cols, val, e.kinetic, e.strain, e.hourglass);
 }
 
 static void tl_bonds(const struct fsi_body *b, fsi_real val[2])

@@ -153,21 +153,11 @@ static fsi_err ul_output(struct fsi_body *b)
 /* The TLSPH columns (no hourglass energy: 0) so that the two solids' probes read alike. */
 static int ul_energy(const struct fsi_body *b, char (*cols)[16], fsi_real *val)
 {
-    static const char *const names[] = {"kinetic", "strain", "hourglass", "external_work", "total"};
-    for (int k = 0; cols && k < 5; k++) {
-        snprintf(cols[k], 16, "%s", names[k]);
-    }
+    struct fsi_ulsph_energy eu = {0, 0};
     if (val) {
-        struct fsi_ulsph_energy eu;
         fsi_ulsph_compute_energy(ul_of(b)->ul, &eu);
-        const fsi_real hourglass = 0;
-        val[0] = eu.kinetic;
-        val[1] = eu.strain;
-        val[2] = hourglass;
-        val[3] = b->ext_work;
-        val[4] = eu.kinetic + eu.strain + hourglass - b->ext_work;
     }
-    return 5;
+    return fsi_solid_energy(b, cols, val, eu.kinetic, eu.strain, 0);
 }
 
 static void ul_bonds(const struct fsi_body *b, fsi_real val[2])

@@ -4,6 +4,8 @@
 
 #include "core/fields.h"
 
+#include <stdio.h>
+
 static fsi_real ramp_at(const struct fsi_load *ld, fsi_real t)
 {
     return ld->ramp ? fsi_expr_eval(ld->ramp, 0, 0, 0, t) : 1.0;
@@ -160,4 +162,21 @@ void fsi_solid_state(const struct fsi_body *b, struct fsi_body_state *st)
     st->field[1] = ps->f_v;
     st->rate[1] = fsi_particles_find(ps, FSI_FLD_ACC);
     st->ncomp[0] = st->ncomp[1] = ps->dim;
+}
+
+int fsi_solid_energy(const struct fsi_body *b, char (*cols)[16], fsi_real *val, fsi_real kinetic,
+                     fsi_real strain, fsi_real hourglass)
+{
+    static const char *const names[] = {"kinetic", "strain", "hourglass", "external_work", "total"};
+    for (int k = 0; cols && k < 5; k++) {
+        snprintf(cols[k], 16, "%s", names[k]);
+    }
+    if (val) {
+        val[0] = kinetic;
+        val[1] = strain;
+        val[2] = hourglass;
+        val[3] = b->ext_work;
+        val[4] = kinetic + strain + hourglass - b->ext_work;
+    }
+    return 5;
 }

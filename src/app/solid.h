@@ -21,6 +21,10 @@ void fsi_solid_constrain_accel(struct fsi_body *b, fsi_real t, fsi_real dt);
 void fsi_solid_kick(struct fsi_body *b, fsi_real h, fsi_real t_after, bool work);
 void fsi_solid_drift(struct fsi_body *b, fsi_real h);
 void fsi_solid_add_work(struct fsi_body *b, fsi_real h);
+/** A solid's energy probe: the column names (when @p cols) and the values (when @p val) kinetic,
+ *  strain, hourglass, the external work and their balance; returns the count (5). */
+int fsi_solid_energy(const struct fsi_body *b, char (*cols)[16], fsi_real *val, fsi_real kinetic,
+                     fsi_real strain, fsi_real hourglass);
 /** x and v, their rates v and a (SUNDIALS). */
 void fsi_solid_state(const struct fsi_body *b, struct fsi_body_state *st);
 
