@@ -1,4 +1,4 @@
 file(GLOB FSI_FL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.c)
 add_library(fsi_fluid_sph STATIC ${FSI_FL_SOURCES})
 target_include_directories(fsi_fluid_sph PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(fsi_fluid_sph PUBLIC fsi_core)
+target_link_libraries(fsi_fluid_sph PUBLIC fsi_core MPI::MPI_C) # wcsph.h includes <mpi.h>

@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: MIT
 # io/checkpoint: exact-restart files (round trip bit for bit, refusals, atomic writes).
-fsi_add_unit_test(test_checkpoint SOURCES test_checkpoint.c LIBS fsi_io)
+fsi_add_unit_test(test_checkpoint SOURCES test_checkpoint.c LIBS fsi_io MPI::MPI_C)
 set(checkpoint_env "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 if(FSI_SANITIZE)
   list(APPEND checkpoint_env

@@ -20,13 +20,13 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "core/fields.h"
 #include "core/geometry.h"
 #include "core/mem.h"
 #include "core/particles.h"
 #include "solid_ulsph/ulsph.h"
 #include "solid_ulsph/ulsph_impl.h" /* ulsph_art_stress */
 #include "materials/material.h"
-#include "solid_tlsph/tlsph.h"    /* field names */
 
 #define DP 0.01
 #define RHO0 7800.0
@@ -172,7 +172,7 @@ static void test_corrected_linear_field(void **state)
         const double dt = 1e-9, G = p.mat.mu;
         assert_int_equal(fsi_ulsph_compute_stress(u, dt), FSI_OK);
         const fsi_real *S = fsi_particles_real(ps, fsi_particles_find(ps, FSI_ULSPH_F_DEV));
-        const fsi_real *rho = fsi_particles_real(ps, fsi_particles_find(ps, FSI_TLSPH_F_RHO));
+        const fsi_real *rho = fsi_particles_real(ps, fsi_particles_find(ps, FSI_FLD_DENSITY));
         double trA = 0;
         for (int d = 0; d < dim; d++) {
             trA += A[d * dim + d];
@@ -225,7 +225,7 @@ static void test_kernel_gradient(void **state)
         const struct fsi_kernel k = fsi_kernel_make(p.kernel, dim, p.h);
         const double dt = 1e-9;
         assert_int_equal(fsi_ulsph_compute_stress(u, dt), FSI_OK);
-        const fsi_real *rho = fsi_particles_real(ps, fsi_particles_find(ps, FSI_TLSPH_F_RHO));
+        const fsi_real *rho = fsi_particles_real(ps, fsi_particles_find(ps, FSI_FLD_DENSITY));
         for (fsi_idx i = 0; i < n; i++) {
             double drho = 0, scale = 0;
             for (fsi_idx j = 0; j < n; j++) {
@@ -276,7 +276,7 @@ static void test_momentum(void **state)
             }
             fsi_real *v = fsi_particles_real(ps, ps->f_v), *m = fsi_particles_real(ps, ps->f_m);
             fsi_real *S = fsi_particles_real(ps, fsi_particles_find(ps, FSI_ULSPH_F_DEV));
-            fsi_real *rho = fsi_particles_real(ps, fsi_particles_find(ps, FSI_TLSPH_F_RHO));
+            fsi_real *rho = fsi_particles_real(ps, fsi_particles_find(ps, FSI_FLD_DENSITY));
             for (fsi_idx i = 0; i < n; i++) {
                 for (int d = 0; d < dim; d++) {
                     v[i * dim + d] = 10 * srand1();
@@ -296,7 +296,7 @@ static void test_momentum(void **state)
             }
             assert_int_equal(fsi_ulsph_compute_stress(u, 1e-8), FSI_OK);
             assert_int_equal(fsi_ulsph_compute_accel(u), FSI_OK);
-            const fsi_real *a = fsi_particles_real(ps, fsi_particles_find(ps, FSI_TLSPH_F_ACC));
+            const fsi_real *a = fsi_particles_real(ps, fsi_particles_find(ps, FSI_FLD_ACC));
             for (fsi_idx i = 0; i < n; i++) {
                 for (int d = 0; d < dim; d++) {
                     p1[d] += m[i] * v[i * dim + d];
@@ -374,13 +374,13 @@ static void test_verlet_lists(void **state)
                     fsi_real *x = fsi_particles_real(ps[c], ps[c]->f_x);
                     fsi_real *v = fsi_particles_real(ps[c], ps[c]->f_v);
                     const fsi_real *a =
-                        fsi_particles_real(ps[c], fsi_particles_find(ps[c], FSI_TLSPH_F_ACC));
+                        fsi_particles_real(ps[c], fsi_particles_find(ps[c], FSI_FLD_ACC));
                     for (size_t q = 0; q < (size_t)n * dim; q++) {
                         v[q] += dt * a[q];
                         x[q] += dt * v[q];
                     }
                 }
-                const int fa = fsi_particles_find(ps[0], FSI_TLSPH_F_ACC);
+                const int fa = fsi_particles_find(ps[0], FSI_FLD_ACC);
                 const int fS = fsi_particles_find(ps[0], FSI_ULSPH_F_DEV);
                 assert_memory_equal(fsi_particles_real(ps[0], fa), fsi_particles_real(ps[1], fa),
                                     (size_t)n * dim * sizeof(fsi_real));
@@ -420,7 +420,7 @@ static void test_energy_dt_and_args(void **state)
     assert_close(e.kinetic, 0, 0);
     assert_close(fsi_ulsph_stable_dt(u, 0.3), 0.3 * p.h / p.mat.c0, 1e-15);
     assert_int_equal(fsi_ulsph_compute_output(u), FSI_OK);
-    const fsi_real *sig = fsi_particles_real(ps, fsi_particles_find(ps, FSI_TLSPH_F_STRESS));
+    const fsi_real *sig = fsi_particles_real(ps, fsi_particles_find(ps, FSI_FLD_STRESS));
     assert_close(sig[0], 1e8, 1e-6);
     assert_close(sig[4], 0, 1e-6);
     fsi_ulsph_destroy(&u);
