@@ -38,16 +38,25 @@ static inline struct fsi_kernel fsi_kernel_make(int kind, int dim, fsi_real h)
     return k;
 }
 
+/* The shapes below are the q-dependent factors, each written once; fsi_kernel_w/dwdr multiply
+ * them by the norm. The scaled forms (a factor s multiplied first) are for the pair loops that
+ * fold their constant norms in, f = W'(r)/r = (norm/h^2) w'(q)/q: the order of the products is
+ * part of each caller's numbers. Clamps are exact and free of branches (fsi_kernel_pos): a
+ * compiler must not speculate a conditional floating-point expression, and a branch on a pair
+ * quantity near the support's edge is mispredicted about every other pair. */
+
+/** max(t, 0), exact (t + |t| is 2t or 0 exactly), without a branch. */
+static inline fsi_real fsi_kernel_pos(fsi_real t)
+{
+    return 0.5 * (t + fabs(t));
+}
+
+/** The cubic shape w(q): 0 from q = 2 on. */
 static inline fsi_real fsi_cubic_w(fsi_real q)
 {
-    if (q < 1.0) {
-        return 1.0 - 1.5 * q * q + 0.75 * q * q * q;
-    }
-    if (q < 2.0) {
-        fsi_real t = 2.0 - q;
-        return 0.25 * t * t * t;
-    }
-    return 0.0;
+    const fsi_real t = 2.0 - q;
+    const fsi_real outer = q < 2.0 ? 0.25 * t * t * t : 0.0;
+    return q < 1.0 ? 1.0 - 1.5 * q * q + 0.75 * q * q * q : outer;
 }
 
 /* d/dq of the cubic shape. */
@@ -63,23 +72,57 @@ static inline fsi_real fsi_cubic_dwdq(fsi_real q)
     return 0.0;
 }
 
-static inline fsi_real fsi_wendland_w(fsi_real q)
+/** s w'(q)/q of the cubic (finite at q = 0: -3 s), 0 from q = 2 on. */
+static inline fsi_real fsi_cubic_sfq(fsi_real s, fsi_real q)
 {
-    if (q >= 2.0) {
-        return 0.0;
+    if (q < 1.0) {
+        return s * (-3.0 + 2.25 * q);
     }
-    fsi_real t = 1.0 - 0.5 * q;
-    fsi_real t2 = t * t;
-    return t2 * t2 * (1.0 + 2.0 * q);
+    const fsi_real t = 2.0 - q;
+    return q < 2.0 ? -0.75 * s * t * t / q : 0.0;
 }
 
+/** s w(q) of Wendland C2, s (1 - q/2)^4 (1 + 2q), s multiplied first; 0 from q = 2 on. */
+static inline fsi_real fsi_wendland_sw(fsi_real s, fsi_real q)
+{
+    const fsi_real t = fsi_kernel_pos(1.0 - 0.5 * q), t2 = t * t;
+    return s * (t2 * t2) * (1.0 + 2.0 * q);
+}
+
+/** s w'(q)/q of Wendland C2, -5 s (1 - q/2)^3, (-5 s) multiplied first (no division, finite at
+ * q = 0); 0 from q = 2 on. */
+static inline fsi_real fsi_wendland_sfq(fsi_real s, fsi_real q)
+{
+    const fsi_real t = fsi_kernel_pos(1.0 - 0.5 * q);
+    return -5.0 * s * t * t * t;
+}
+
+/** The Wendland C2 shape w(q). */
+static inline fsi_real fsi_wendland_w(fsi_real q)
+{
+    return fsi_wendland_sw(1.0, q);
+}
+
+/** d/dq of the Wendland C2 shape: q (w'(q)/q). */
 static inline fsi_real fsi_wendland_dwdq(fsi_real q)
 {
     if (q >= 2.0) {
         return 0.0;
     }
-    fsi_real t = 1.0 - 0.5 * q;
-    return -5.0 * q * t * t * t;
+    return fsi_wendland_sfq(q, q);
+}
+
+/** s w(q) of kernel @p kind (enum fsi_kernel_kind; a constant in a per-kind loop folds it). */
+static inline fsi_real fsi_kernel_shape_sw(int kind, fsi_real s, fsi_real q)
+{
+    return kind == FSI_KERNEL_WENDLAND_C2 ? fsi_wendland_sw(s, q) : s * fsi_cubic_w(q);
+}
+
+/** s w'(q)/q of kernel @p kind: with s = norm/h^2 this is f(r) = W'(r)/r, so that
+ * grad_i W_ij = f (x_i - x_j); finite at r = 0. */
+static inline fsi_real fsi_kernel_shape_sfq(int kind, fsi_real s, fsi_real q)
+{
+    return kind == FSI_KERNEL_WENDLAND_C2 ? fsi_wendland_sfq(s, q) : fsi_cubic_sfq(s, q);
 }
 
 /** W(r) [1/m^dim]. */

@@ -18,22 +18,15 @@
 
 /* Kernel factors for the stage loops. With q = r/h,
  *   W(r) = norm w(q),   f(r) = W'(r)/r = (norm/h^2) w'(q)/q,
- * w the shape of core/kernel.h. Both vanish exactly for r >= 2h, so a Verlet-list entry beyond
- * the support adds nothing, and f needs no division for Wendland C2 (w'(q)/q = -5 (1 - q/2)^3).
- * Clamps are written as wcsph_pos2/wcsph_neg, exact and free of branches: a compiler must not
- * speculate a conditional floating-point expression, and a branch on the sign of a pair quantity
- * is mispredicted about every other pair. */
+ * w the shape of core/kernel.h (its scaled forms, the norms folded in). Both vanish exactly for
+ * r >= 2h, so a Verlet-list entry beyond the support adds nothing, and f needs no division for
+ * Wendland C2 (w'(q)/q = -5 (1 - q/2)^3). The viscous clamp is wcsph_neg, exact and free of
+ * branches (as the kernel's, core/kernel.h says why). */
 struct wcsph_kfac {
-    fsi_real h, inv_h, inv_2h; /* smoothing length [m], 1/h and 1/(2h) [1/m] */
-    fsi_real norm;             /* the kernel's norm [1/m^dim] */
-    fsi_real fnorm;            /* norm/h^2 [1/m^(dim+2)] */
+    fsi_real h, inv_h; /* smoothing length [m] and 1/h [1/m] */
+    fsi_real norm;     /* the kernel's norm [1/m^dim] */
+    fsi_real fnorm;    /* norm/h^2 [1/m^(dim+2)] */
 };
-
-/** 2 max(t, 0), exact (t + t and t - t are exact), without a branch. */
-static inline fsi_real wcsph_pos2(fsi_real t)
-{
-    return t + fabs(t);
-}
 
 /** min(t, 0), exact, without a branch. */
 static inline fsi_real wcsph_neg(fsi_real t)
@@ -43,37 +36,20 @@ static inline fsi_real wcsph_neg(fsi_real t)
 
 static inline struct wcsph_kfac wcsph_kfac_make(const struct fsi_kernel *k)
 {
-    struct wcsph_kfac f = {k->h, 1.0 / k->h, 0.5 / k->h, k->norm, k->norm / (k->h * k->h)};
+    struct wcsph_kfac f = {k->h, 1.0 / k->h, k->norm, k->norm / (k->h * k->h)};
     return f;
 }
 
 /** W(r) [1/m^dim] of kernel @p kind (a compile-time constant in the stages). */
 static inline fsi_real wcsph_kernel_w(int kind, const struct wcsph_kfac *k, fsi_real r)
 {
-    if (kind == FSI_KERNEL_WENDLAND_C2) {
-        /* t2 = 2 (1 - q/2)^+, so (1 - q/2)^4 = t2^4 / 16 (exact scaling) */
-        const fsi_real u = r * k->inv_2h, t2 = wcsph_pos2(1.0 - u), t4 = t2 * t2 * (t2 * t2);
-        return 0.0625 * k->norm * t4 * (1.0 + 4.0 * u);
-    }
-    const fsi_real q = r * k->inv_h;
-    const fsi_real t = 2.0 - q;
-    const fsi_real wo = q < 2.0 ? 0.25 * t * t * t : 0.0;
-    return k->norm * (q < 1.0 ? 1.0 - 1.5 * q * q + 0.75 * q * q * q : wo);
+    return fsi_kernel_shape_sw(kind, k->norm, r * k->inv_h);
 }
 
 /** f(r) = W'(r)/r [1/m^(dim+2)] of kernel @p kind, so that grad_i W_ij = f dx; finite at r = 0. */
 static inline fsi_real wcsph_kernel_f(int kind, const struct wcsph_kfac *k, fsi_real r)
 {
-    if (kind == FSI_KERNEL_WENDLAND_C2) {
-        const fsi_real t2 = wcsph_pos2(1.0 - r * k->inv_2h); /* 2 (1 - q/2)^+ */
-        return -0.625 * k->fnorm * t2 * t2 * t2;             /* -5 fnorm (t2/2)^3 */
-    }
-    const fsi_real q = r * k->inv_h;
-    if (q < 1.0) {
-        return k->fnorm * (-3.0 + 2.25 * q);
-    }
-    const fsi_real t = 2.0 - q;
-    return q < 2.0 ? -0.75 * k->fnorm * t * t / q : 0.0;
+    return fsi_kernel_shape_sfq(kind, k->fnorm, r * k->inv_h);
 }
 
 /* Borrowed pointers for one stage call. Fluid arrays span owned + ghost particles (indices from

@@ -29,8 +29,7 @@ static inline bool UL_FN(pair)(const struct ulsph_view *w, fsi_idx i, fsi_idx j,
     const fsi_real r = sqrt(r2), q = r * w->inv_h;
     fsi_real f;
     if (w->ker.kind == FSI_KERNEL_WENDLAND_C2) {
-        const fsi_real t = 1.0 - 0.5 * q;
-        f = w->gnorm * (-5.0 * t * t * t);
+        f = w->gnorm * fsi_wendland_sfq(1.0, q);
     } else {
         f = q > 0 ? w->gnorm * fsi_cubic_dwdq(q) / q : 0;
     }

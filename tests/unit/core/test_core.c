@@ -68,6 +68,41 @@ static void test_kernel_derivative(void **state)
     assert_true(fabs(fsi_kernel_w(&c3, 0) - 1.0 / (M_PI * 8.0)) < 1e-15);
 }
 
+/* The shapes of core/kernel.h: the scaled forms with s = 1 are the plain shapes bit for bit,
+ * w'(q)/q is dW/dq / q (and finite at q = 0), everything is exactly 0 from q = 2 on, and the clamp
+ * is exact. */
+static void test_kernel_shapes(void **state)
+{
+    (void)state;
+    assert_true(fsi_kernel_pos(0.3) == 0.3 && fsi_kernel_pos(-0.3) == 0.0);
+    assert_true(fsi_kernel_pos(0.0) == 0.0 && !signbit(fsi_kernel_pos(-0.0)));
+    for (int kind = 0; kind < 2; kind++) {
+        const bool wc2 = kind == FSI_KERNEL_WENDLAND_C2;
+        const double s = 3.7;
+        for (int i = 0; i <= 500; i++) {
+            const double q = 2.5 * i / 500.0;
+            const double w = wc2 ? fsi_wendland_w(q) : fsi_cubic_w(q);
+            const double dwdq = wc2 ? fsi_wendland_dwdq(q) : fsi_cubic_dwdq(q);
+            assert_true(fsi_kernel_shape_sw(kind, 1.0, q) == w);
+            assert_true(fabs(fsi_kernel_shape_sw(kind, s, q) - s * w) <= 1e-15 * s);
+            if (q > 0) {
+                const double fq = fsi_kernel_shape_sfq(kind, s, q);
+                assert_true(fabs(fq - s * dwdq / q) <= 1e-13 * s * (1 + fabs(dwdq / q)));
+            }
+            if (q >= 2.0) {
+                assert_true(w == 0.0 && dwdq == 0.0 && fsi_kernel_shape_sfq(kind, s, q) == 0.0);
+            }
+        }
+        /* w'(q)/q at q -> 0: -3 (cubic), -5 (Wendland C2) */
+        assert_true(fsi_kernel_shape_sfq(kind, 1.0, 0.0) == (wc2 ? -5.0 : -3.0));
+        assert_true(fsi_kernel_shape_sw(kind, 1.0, 0.0) == 1.0);
+    }
+    /* dW/dq = q (w'(q)/q) for Wendland C2, bit for bit */
+    for (double q = 0.01; q < 2.0; q += 0.037) {
+        assert_true(fsi_wendland_dwdq(q) == fsi_wendland_sfq(q, q));
+    }
+}
+
 /* The corrected gradient of a linear field is exact at every lattice point, boundary included */
 static void test_corrected_gradient_linear(void **state)
 {
@@ -478,6 +513,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_kernel_normalisation),
         cmocka_unit_test(test_kernel_derivative),
+        cmocka_unit_test(test_kernel_shapes),
         cmocka_unit_test(test_corrected_gradient_linear),
         cmocka_unit_test(test_nlist_bruteforce),
         cmocka_unit_test(test_particles_registry),

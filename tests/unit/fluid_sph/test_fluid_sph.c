@@ -384,8 +384,7 @@ static void test_kernel_factors(void **state)
             assert_close(wcsph_kernel_w(kind, &kf, 0.0), fsi_kernel_w(&k, 0.0), 1e-14 * k.norm);
         }
     }
-    /* the exact clamps */
-    assert_true(wcsph_pos2(0.3) == 0.6 && wcsph_pos2(-0.3) == 0.0 && wcsph_pos2(0.0) == 0.0);
+    /* the exact clamp (the kernel's is core/kernel.h's, tests/unit/core) */
     assert_true(wcsph_neg(-0.3) == -0.3 && wcsph_neg(0.3) == 0.0 && wcsph_neg(0.0) == 0.0);
     /* the integer power of the EOS against pow */
     for (int n = 1; n <= 16; n++) {
