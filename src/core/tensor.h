@@ -4,6 +4,7 @@
 #ifndef FSI_TENSOR_H
 #define FSI_TENSOR_H
 #include <math.h>
+#include <stdbool.h>
 
 #include "core/types.h"
 
@@ -120,6 +121,59 @@ static inline fsi_real fsi_mat_trace(int dim, const fsi_real *a)
         t += a[d * dim + d];
     }
     return t;
+}
+
+/* The conditioned inverse of a moment matrix (the corrected-gradient or renormalisation matrix
+ * of a particle, M = sum_j V_j grad W_ij (x) (x_j - x_i) or its transpose or negative): M is near
+ * sign m I with m > 0 inside a full support, and near singular or badly conditioned where the
+ * neighbourhood is thin (a free surface, a fragment, a detached droplet). What the caller does
+ * then is its own choice, so it is a parameter. */
+enum fsi_inv_fallback {
+    FSI_INV_FALLBACK_IDENTITY,  /* inv = I: the uncorrected gradient (UL solid) */
+    FSI_INV_FALLBACK_ISOTROPIC, /* inv = (sign I m)^-1 = sign I / m, m = sign tr/dim, or sign I
+                                 * when sign tr <= 0 (TLSPH: -I/m) */
+    FSI_INV_FALLBACK_ZERO,      /* inv = 0 (WCSPH: no density gradient, plain diffusion) */
+};
+
+/* When M is accepted: sign tr M > 0 and det M (sign^dim det M if signed_det, |det M| if not) >
+ * rtol (|tr M|/dim)^dim, the value it has for a multiple of I scaled by rtol. */
+struct fsi_inv_cond {
+    int sign;        /* +1 or -1: the sign of M's diagonal inside a full support */
+    bool signed_det; /* demand the determinant's sign of sign I too (rejects indefinite M) */
+    fsi_real rtol;   /* e.g. 0.05 */
+    int fallback;    /* enum fsi_inv_fallback */
+};
+
+/** inv = M^-1 (dim x dim) if M passes the test of @p c, returning true; otherwise inv = the
+ * fallback of @p c, returning false. With a constant dim and c in a per-dimension kernel the test
+ * and the fallback fold. */
+static inline bool fsi_mat_inv_cond(int dim, const fsi_real *m, struct fsi_inv_cond c,
+                                    fsi_real *inv)
+{
+    const fsi_real tr = fsi_mat_trace(dim, m), det = fsi_mat_det(dim, m);
+    const fsi_real str = c.sign * tr;
+    const fsi_real trd = fabs(tr) / dim;
+    fsi_real trd_pow = trd, sdet = det;
+    for (int d = 1; d < dim; d++) {
+        trd_pow *= trd;
+        sdet *= c.sign;
+    }
+    sdet = c.signed_det ? c.sign * sdet : fabs(det);
+    if (str > 0 && sdet > c.rtol * trd_pow && fsi_mat_inv(dim, m, inv) != 0) {
+        return true;
+    }
+    if (c.fallback == FSI_INV_FALLBACK_ZERO) {
+        fsi_mat_zero(dim, inv);
+    } else if (c.fallback == FSI_INV_FALLBACK_ISOTROPIC) {
+        const fsi_real s = c.sign / (str > 0 ? str / dim : 1.0);
+        fsi_mat_identity(dim, inv);
+        for (int k = 0; k < dim * dim; k++) {
+            inv[k] *= s;
+        }
+    } else {
+        fsi_mat_identity(dim, inv);
+    }
+    return false;
 }
 
 /** Von Mises equivalent of a symmetric 3x3 stress (plane strain passes its 3x3 completion). */

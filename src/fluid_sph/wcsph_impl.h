@@ -8,6 +8,7 @@
 #include "core/halo.h"
 #include "core/kernel.h"
 #include "core/nlist.h"
+#include "core/tensor.h"
 #include "fluid_sph/wcsph.h"
 #include "fluid_sph/wcsph_eos.h"
 
@@ -77,6 +78,13 @@ struct wcsph_view {
     fsi_real *restrict gsum; /* WCSPH_NGSUM(dim) per owned fluid particle (pair stage) */
     bool walls;
 };
+
+/* The renormalisation matrix A of the density gradient (wcsph_stages.h) is inverted where it is
+ * near I: a positive trace and determinant, det A > 0.05 (tr A/dim)^dim; elsewhere the gradient
+ * is zero. */
+#define WCSPH_A_COND                                                                               \
+    ((struct fsi_inv_cond){                                                                        \
+        .sign = 1, .signed_det = true, .rtol = 0.05, .fallback = FSI_INV_FALLBACK_ZERO})
 
 /* Gradient sums per particle held back by the pair stage: the upper triangle of the tensor and
  * the vector, 3 + 2 in 2D, 6 + 3 in 3D. */

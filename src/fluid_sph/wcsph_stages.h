@@ -190,13 +190,7 @@ fsi_idx WC_FN(wcsph_pairs)(const struct wcsph_view *w)
         }
         fsi_real *g = grad + (size_t)i * D;
         fsi_real Ainv[D * D];
-        const fsi_real tr = fsi_mat_trace(D, A);
-        const fsi_real det = fsi_mat_det(D, A);
-        fsi_real trd = tr / D, trd_pow = trd;
-        for (int d = 1; d < D; d++) {
-            trd_pow *= trd;
-        }
-        if (tr > 0 && det > 0.05 * trd_pow && fsi_mat_inv(D, A, Ainv) != 0) {
+        if (fsi_mat_inv_cond(D, A, WCSPH_A_COND, Ainv)) {
             fsi_mat_vec(D, Ainv, sv, g);
         } else {
             memset(g, 0, sizeof(fsi_real) * D);

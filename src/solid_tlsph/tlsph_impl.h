@@ -5,6 +5,7 @@
 #define FSI_TLSPH_IMPL_H
 #include <math.h>
 
+#include "core/tensor.h"
 #include "solid_tlsph/tlsph.h"
 
 /* Reference bonds, CSR over owned particles (j: local index, ghosts allowed). */
@@ -115,5 +116,11 @@ void tlsph_sp_stress_3d(struct tlsph_view *w, struct fsi_tlsph_stats *st);
 void tlsph_sp_forces_2d(struct tlsph_view *w);
 void tlsph_sp_forces_3d(struct tlsph_view *w);
 fsi_real tlsph_forces_3d(struct tlsph_view *w);
+
+/* The moment matrix of tlsph_correction is inverted where it is near -I (a negative trace,
+ * |det M| > 0.05 (|tr M|/dim)^dim); elsewhere L falls back to -I/m, m = -tr M/dim (or -I). */
+#define TLSPH_L_COND                                                                               \
+    ((struct fsi_inv_cond){                                                                        \
+        .sign = -1, .signed_det = false, .rtol = 0.05, .fallback = FSI_INV_FALLBACK_ISOTROPIC})
 
 #endif /* FSI_TLSPH_IMPL_H */

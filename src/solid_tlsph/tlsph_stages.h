@@ -11,9 +11,6 @@
 #define D FSI_DIM
 #define DD (FSI_DIM * FSI_DIM)
 
-/* L_i = (sum_j V0_j g_ij (x) R_ij)^-1 over intact bonds, for particles with which[i] != 0 (all
- * if which is NULL). A particle whose moment matrix is singular (too few intact bonds, e.g. a
- * fragment) falls back to the isotropic -I / m with m = -tr(M)/dim, or -I if no bond is left. */
 /* The quadratic basis of R/h: (R, R_a R_b for a <= b), NQ entries. */
 #define NQ (D + D * (D + 1) / 2)
 static inline void TL_FN(qbasis)(const fsi_real *R, fsi_real inv_h, fsi_real *m)
@@ -150,6 +147,10 @@ static void TL_FN(qweights)(struct tlsph_view *w, fsi_idx i)
     }
 }
 
+/* L_i = (sum_j V0_j g_ij (x) R_ij)^-1 over intact bonds, for particles with which[i] != 0 (all
+ * if which is NULL). A particle whose moment matrix is singular or badly conditioned (too few
+ * intact bonds, e.g. a fragment) falls back to the isotropic -I / m with m = -tr(M)/dim, or -I if
+ * no bond is left. */
 void TL_FN(tlsph_correction)(struct tlsph_view *w, const uint8_t *which)
 {
     const struct tlsph_bonds *b = w->b;
@@ -172,19 +173,8 @@ void TL_FN(tlsph_correction)(struct tlsph_view *w, const uint8_t *which)
                 }
             }
         }
-        fsi_real *L = w->L + (size_t)i * DD;
-        fsi_real tr = fsi_mat_trace(D, M);
-        fsi_real det = fsi_mat_det(D, M);
         /* a well-posed M is close to -I: demand |det| well above round-off of its scale */
-        fsi_real scale = pow(fabs(tr) / D, D);
-        if (tr < 0 && fabs(det) > 0.05 * scale && fsi_mat_inv(D, M, L) != 0) {
-            continue;
-        }
-        fsi_mat_identity(D, L);
-        fsi_real m = tr < 0 ? -tr / D : 1.0;
-        for (int k = 0; k < DD; k++) {
-            L[k] *= -1.0 / m;
-        }
+        fsi_mat_inv_cond(D, M, TLSPH_L_COND, w->L + (size_t)i * DD);
     }
     if (b->gam) {
         for (fsi_idx i = 0; i < w->n; i++) {

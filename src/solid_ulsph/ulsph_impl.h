@@ -7,6 +7,7 @@
 #include <mpi.h>
 
 #include "core/kernel.h"
+#include "core/tensor.h"
 #include "core/nlist.h"
 #include "core/halo.h"
 #include "solid_ulsph/ulsph.h"
@@ -192,5 +193,11 @@ void ulsph_stress_2d(struct ulsph_view *w, fsi_real dt, struct fsi_ulsph_stats *
 void ulsph_stress_3d(struct ulsph_view *w, fsi_real dt, struct fsi_ulsph_stats *st);
 fsi_real ulsph_forces_2d(struct ulsph_view *w);
 fsi_real ulsph_forces_3d(struct ulsph_view *w);
+
+/* The moment matrix of ulsph_correction is inverted where it is near I (a positive trace,
+ * |det M| > 0.05 (tr M/dim)^dim); elsewhere B = I (the uncorrected gradient). */
+#define UL_B_COND                                                                                  \
+    ((struct fsi_inv_cond){                                                                        \
+        .sign = 1, .signed_det = false, .rtol = 0.05, .fallback = FSI_INV_FALLBACK_IDENTITY})
 
 #endif /* FSI_ULSPH_IMPL_H */

@@ -40,8 +40,8 @@ static inline bool UL_FN(pair)(const struct ulsph_view *w, fsi_idx i, fsi_idx j,
     return true;
 }
 
-/* B_i = M_i^-T, M_i = sum_j V_j (x_j - x_i) (x) g_ij; identity where M_i is near singular (a
- * particle with too few neighbours). */
+/* B_i = M_i^-T, M_i = sum_j V_j (x_j - x_i) (x) g_ij; identity where M_i is near singular or
+ * badly conditioned (a particle with too few neighbours). */
 void UL_FN(ulsph_correction)(struct ulsph_view *w)
 {
     const struct fsi_nlist *nl = w->nl;
@@ -61,16 +61,11 @@ void UL_FN(ulsph_correction)(struct ulsph_view *w)
             }
         }
         fsi_real *B = w->B + (size_t)i * DD, Mi[DD];
-        const fsi_real tr = fsi_mat_trace(D, M);
-        const fsi_real det = fsi_mat_det(D, M);
-        if (tr > 0 && fabs(det) > 0.05 * pow(tr / D, D) && fsi_mat_inv(D, M, Mi) != 0) {
-            for (int a = 0; a < D; a++) {
-                for (int b = 0; b < D; b++) {
-                    B[a * D + b] = Mi[b * D + a];
-                }
+        fsi_mat_inv_cond(D, M, UL_B_COND, Mi);
+        for (int a = 0; a < D; a++) {
+            for (int b = 0; b < D; b++) {
+                B[a * D + b] = Mi[b * D + a];
             }
-        } else {
-            fsi_mat_identity(D, B);
         }
     }
 }

@@ -508,6 +508,74 @@ static void test_tensor(void **state)
     assert_true(fabs(fsi_von_mises3(sh) - 50 * sqrt(3)) < 1e-12);
 }
 
+/* The conditioned inverse of a moment matrix: an accepted matrix gets fsi_mat_inv's inverse bit
+ * for bit; a rejected one (wrong trace sign, near singular, indefinite with signed_det) gets the
+ * caller's fallback: I, sign I / m with m = sign tr/dim (or sign I), or 0. */
+static void test_mat_inv_cond(void **state)
+{
+    (void)state;
+    const struct fsi_inv_cond ul = {1, false, 0.05, FSI_INV_FALLBACK_IDENTITY};
+    const struct fsi_inv_cond tl = {-1, false, 0.05, FSI_INV_FALLBACK_ISOTROPIC};
+    const struct fsi_inv_cond wc = {1, true, 0.05, FSI_INV_FALLBACK_ZERO};
+    for (int dim = 2; dim <= 3; dim++) {
+        const int dd = dim * dim;
+        double a[9], neg[9], inv[9], ref[9];
+        for (int k = 0; k < dd; k++) { /* near I, not symmetric */
+            a[k] = (k % (dim + 1) == 0 ? 1.0 : 0.0) + 0.03 * (k + 1) - 0.1 * (k % 2);
+            neg[k] = -a[k];
+        }
+        assert_true(fsi_mat_inv(dim, a, ref) != 0);
+        assert_true(fsi_mat_inv_cond(dim, a, ul, inv));
+        assert_memory_equal(inv, ref, sizeof(double) * dd);
+        assert_true(fsi_mat_inv_cond(dim, a, wc, inv));
+        assert_memory_equal(inv, ref, sizeof(double) * dd);
+        assert_true(fsi_mat_inv_cond(dim, neg, tl, inv));
+        assert_true(fsi_mat_inv(dim, neg, ref) != 0);
+        assert_memory_equal(inv, ref, sizeof(double) * dd);
+        /* the wrong trace sign: each fallback */
+        assert_false(fsi_mat_inv_cond(dim, neg, ul, inv));
+        for (int k = 0; k < dd; k++) {
+            assert_true(inv[k] == (k % (dim + 1) == 0));
+        }
+        assert_false(fsi_mat_inv_cond(dim, neg, wc, inv));
+        for (int k = 0; k < dd; k++) {
+            assert_true(inv[k] == 0.0);
+        }
+        assert_false(fsi_mat_inv_cond(dim, a, tl, inv)); /* trace > 0 for sign -1: -I */
+        for (int k = 0; k < dd; k++) {
+            assert_true(inv[k] == (k % (dim + 1) == 0 ? -1.0 : 0.0));
+        }
+        /* near singular, trace right: TLSPH's -I/m with m = -tr/dim */
+        double sing[9] = {0};
+        sing[0] = -2.0; /* one direction only (a thin fragment) */
+        assert_false(fsi_mat_inv_cond(dim, sing, tl, inv));
+        for (int k = 0; k < dd; k++) {
+            assert_true(inv[k] == (k % (dim + 1) == 0 ? -1.0 / (2.0 / dim) : 0.0));
+        }
+        sing[0] = 2.0;
+        assert_false(fsi_mat_inv_cond(dim, sing, ul, inv));
+        assert_false(fsi_mat_inv_cond(dim, sing, wc, inv));
+        /* the conditioning threshold: diag(1, e[, 1]) passes for det > 0.05 (tr/dim)^dim */
+        double d[9] = {0};
+        for (int k = 0; k < dim; k++) {
+            d[k * (dim + 1)] = 1.0;
+        }
+        d[dim + 1] = 0.06;
+        assert_true(fsi_mat_inv_cond(dim, d, ul, inv));
+        d[dim + 1] = 0.01;
+        assert_false(fsi_mat_inv_cond(dim, d, ul, inv));
+        /* indefinite with a positive trace: |det| passes, the signed test does not */
+        double ind[9] = {0};
+        for (int k = 0; k < dim; k++) {
+            ind[k * (dim + 1)] = 1.0;
+        }
+        ind[0] = -0.5;
+        ind[dim + 1] = 2.0;
+        assert_true(fsi_mat_inv_cond(dim, ind, ul, inv));
+        assert_false(fsi_mat_inv_cond(dim, ind, wc, inv));
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -523,6 +591,7 @@ int main(void)
         cmocka_unit_test(test_expr),
         cmocka_unit_test(test_errors),
         cmocka_unit_test(test_tensor),
+        cmocka_unit_test(test_mat_inv_cond),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
