@@ -41,15 +41,10 @@ static inline struct fsi_kernel fsi_kernel_make(int kind, int dim, fsi_real h)
 /* The shapes below are the q-dependent factors, each written once; fsi_kernel_w/dwdr multiply
  * them by the norm. The scaled forms (a factor s multiplied first) are for the pair loops that
  * fold their constant norms in, f = W'(r)/r = (norm/h^2) w'(q)/q: the order of the products is
- * part of each caller's numbers. Clamps are exact and free of branches (fsi_kernel_pos): a
- * compiler must not speculate a conditional floating-point expression, and a branch on a pair
- * quantity near the support's edge is mispredicted about every other pair. */
-
-/** max(t, 0), exact (t + |t| is 2t or 0 exactly), without a branch. */
-static inline fsi_real fsi_kernel_pos(fsi_real t)
-{
-    return 0.5 * (t + fabs(t));
-}
+ * part of each caller's numbers. Wendland's clamp (1 - q/2)^+ is exact and free of branches
+ * (u + |u| is 2u or 0 exactly): a compiler must not speculate a conditional floating-point
+ * expression, and a branch on a pair quantity near the support's edge is mispredicted about
+ * every other pair. */
 
 /** The cubic shape w(q): 0 from q = 2 on. */
 static inline fsi_real fsi_cubic_w(fsi_real q)
@@ -82,19 +77,23 @@ static inline fsi_real fsi_cubic_sfq(fsi_real s, fsi_real q)
     return q < 2.0 ? -0.75 * s * t * t / q : 0.0;
 }
 
+/* Wendland C2 below uses t2 = 2 (1 - q/2)^+ = u + |u|, u = 1 - q/2 (one product fewer than
+ * (1 - q/2)^+ itself); the powers of 2 that it carries are exact, so the values are those of
+ * the plain forms in the comments bit for bit. */
+
 /** s w(q) of Wendland C2, s (1 - q/2)^4 (1 + 2q), s multiplied first; 0 from q = 2 on. */
 static inline fsi_real fsi_wendland_sw(fsi_real s, fsi_real q)
 {
-    const fsi_real t = fsi_kernel_pos(1.0 - 0.5 * q), t2 = t * t;
-    return s * (t2 * t2) * (1.0 + 2.0 * q);
+    const fsi_real u = 1.0 - 0.5 * q, t2 = u + fabs(u), t4 = t2 * t2 * (t2 * t2);
+    return 0.0625 * s * t4 * (1.0 + 2.0 * q); /* s t^4 (1 + 2q), t = t2/2 */
 }
 
 /** s w'(q)/q of Wendland C2, -5 s (1 - q/2)^3, (-5 s) multiplied first (no division, finite at
  * q = 0); 0 from q = 2 on. */
 static inline fsi_real fsi_wendland_sfq(fsi_real s, fsi_real q)
 {
-    const fsi_real t = fsi_kernel_pos(1.0 - 0.5 * q);
-    return -5.0 * s * t * t * t;
+    const fsi_real u = 1.0 - 0.5 * q, t2 = u + fabs(u);
+    return -0.625 * s * t2 * t2 * t2; /* -5 s t t t, t = t2/2 */
 }
 
 /** The Wendland C2 shape w(q). */

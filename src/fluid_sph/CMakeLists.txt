@@ -2,3 +2,6 @@ file(GLOB FSI_FL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.c)
 add_library(fsi_fluid_sph STATIC ${FSI_FL_SOURCES})
 target_include_directories(fsi_fluid_sph PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(fsi_fluid_sph PUBLIC fsi_core)
+# the component loops of the pair terms are `omp simd` loops (wcsph_pair.h): vectorised by the
+# compiler, no OpenMP runtime
+target_compile_options(fsi_fluid_sph PRIVATE -fopenmp-simd)

@@ -154,14 +154,14 @@ void fsi_wcsph_destroy(fsi_wcsph **wp)
     fsi_nlist_finalize(&w->wf);
     fsi_free(w->xb_f);
     fsi_free(w->xb_w);
-    fsi_free(w->volf);
-    fsi_free(w->prf);
-    fsi_free(w->mws);
-    fsi_free(w->prw);
-    fsi_free(w->gsum);
-    fsi_free(w->cf);
-    fsi_free(w->coff);
-    fsi_free(w->cnbr);
+    fsi_free(w->vol_f);
+    fsi_free(w->p_over_rho2_f);
+    fsi_free(w->m_star_w);
+    fsi_free(w->p_over_rho2_w);
+    fsi_free(w->grad_sums);
+    fsi_free(w->pair_f);
+    fsi_free(w->pair_off);
+    fsi_free(w->pair_nbr);
     fsi_nlist_finalize(&w->hf);
     fsi_halo_destroy(&w->halo_f);
     fsi_halo_destroy(&w->halo_w);
@@ -432,16 +432,16 @@ static fsi_err grow_scratch(fsi_wcsph *w)
     const struct fsi_particles *fl = w->fl, *wl = w->wl;
     const fsi_idx nft = fl->n_owned + fl->n_ghost, nf = fl->n_owned;
     const fsi_idx nh = w->hf.offset[nf];
-    FSI_CALL(grow_real(&w->volf, &w->cap_volf, nft));
-    FSI_CALL(grow_real(&w->prf, &w->cap_prf, nft));
-    FSI_CALL(grow_real(&w->gsum, &w->cap_gsum, nf * WCSPH_NGSUM(fl->dim)));
-    FSI_CALL(grow_idx(&w->coff, &w->cap_coff, nf + 1));
-    FSI_CALL(grow_idx(&w->cnbr, &w->cap_cnbr, nh));
-    FSI_CALL(grow_real(&w->cf, &w->cap_cf, nh));
+    FSI_CALL(grow_real(&w->vol_f, &w->cap_vol_f, nft));
+    FSI_CALL(grow_real(&w->p_over_rho2_f, &w->cap_p_over_rho2_f, nft));
+    FSI_CALL(grow_real(&w->grad_sums, &w->cap_grad_sums, nf * WCSPH_NGSUM(fl->dim)));
+    FSI_CALL(grow_idx(&w->pair_off, &w->cap_pair_off, nf + 1));
+    FSI_CALL(grow_idx(&w->pair_nbr, &w->cap_pair_nbr, nh));
+    FSI_CALL(grow_real(&w->pair_f, &w->cap_pair_f, nh));
     if (wl) {
         const fsi_idx nwt = wl->n_owned + wl->n_ghost;
-        FSI_CALL(grow_real(&w->mws, &w->cap_mws, nwt));
-        FSI_CALL(grow_real(&w->prw, &w->cap_prw, nwt));
+        FSI_CALL(grow_real(&w->m_star_w, &w->cap_m_star_w, nwt));
+        FSI_CALL(grow_real(&w->p_over_rho2_w, &w->cap_p_over_rho2_w, nwt));
     }
     return FSI_OK;
 }
@@ -460,18 +460,18 @@ static struct wcsph_view view_of(fsi_wcsph *w)
         .mf = fsi_particles_real(fl, fl->f_m),
         .rhof = fsi_particles_real(fl, w->f_rho),
         .pf = fsi_particles_real(fl, w->f_p),
-        .volf = w->volf,
-        .prf = w->prf,
+        .vol_f = w->vol_f,
+        .p_over_rho2_f = w->p_over_rho2_f,
         .gradrho = fsi_particles_real(fl, w->f_grad),
         .acc = fsi_particles_real(fl, w->f_acc),
         .drho = fsi_particles_real(fl, w->f_drho),
         .hf = &w->hf,
         .fw = &w->fw,
         .wf = &w->wf,
-        .coff = w->coff,
-        .cnbr = w->cnbr,
-        .cf = w->cf,
-        .gsum = w->gsum,
+        .pair_off = w->pair_off,
+        .pair_nbr = w->pair_nbr,
+        .pair_f = w->pair_f,
+        .grad_sums = w->grad_sums,
         .walls = wl != NULL,
     };
     if (wl) {
@@ -484,8 +484,8 @@ static struct wcsph_view view_of(fsi_wcsph *w)
         v.rhow = fsi_particles_real(wl, w->w_rho);
         v.vext = fsi_particles_real(wl, w->w_vext);
         v.fwall = fsi_particles_real(wl, w->w_force);
-        v.mws = w->mws;
-        v.prw = w->prw;
+        v.m_star_w = w->m_star_w;
+        v.p_over_rho2_w = w->p_over_rho2_w;
     }
     return v;
 }
@@ -576,8 +576,8 @@ fsi_err fsi_wcsph_compute_rates(fsi_wcsph *w)
             continue;
         }
         p[i] = fsi_wcsph_eos_pressure(&w->eos, rho[i]);
-        w->volf[i] = m[i] / rho[i];
-        w->prf[i] = p[i] / (rho[i] * rho[i]);
+        w->vol_f[i] = m[i] / rho[i];
+        w->p_over_rho2_f[i] = p[i] / (rho[i] * rho[i]);
     }
     FSI_CALL(agree_bad(w));
     FSI_CHECK(st->n_bad == 0, FSI_ERR_NUMERIC,
@@ -599,8 +599,8 @@ fsi_err fsi_wcsph_compute_rates(fsi_wcsph *w)
         /* m*_w = rho_w m_w/rho0 and p_w/rho_w^2 on owned and ghost walls (pointwise) */
         const fsi_real *mw = fsi_particles_real(wl, wl->f_m), inv_rho0 = 1.0 / w->prm.rho0;
         for (fsi_idx i = 0; i < wl->n_owned + wl->n_ghost; i++) {
-            w->mws[i] = v.rhow[i] * mw[i] * inv_rho0;
-            w->prw[i] = v.pw[i] / (v.rhow[i] * v.rhow[i]);
+            w->m_star_w[i] = v.rhow[i] * mw[i] * inv_rho0;
+            w->p_over_rho2_w[i] = v.pw[i] / (v.rhow[i] * v.rhow[i]);
         }
     }
     const fsi_idx bad = fn->rates(&v, st);
@@ -778,10 +778,10 @@ size_t fsi_wcsph_bytes(const fsi_wcsph *w)
     }
     const int dim = w->fl->dim;
     b += ((size_t)w->cap_xb_f + (size_t)w->cap_xb_w) * (size_t)dim * sizeof(fsi_real);
-    b += ((size_t)w->cap_volf + (size_t)w->cap_prf + (size_t)w->cap_mws + (size_t)w->cap_prw +
-          (size_t)w->cap_gsum + (size_t)w->cap_cf) *
+    b += ((size_t)w->cap_vol_f + (size_t)w->cap_p_over_rho2_f + (size_t)w->cap_m_star_w +
+          (size_t)w->cap_p_over_rho2_w + (size_t)w->cap_grad_sums + (size_t)w->cap_pair_f) *
          sizeof(fsi_real);
-    b += ((size_t)w->cap_coff + (size_t)w->cap_cnbr) * sizeof(fsi_idx);
+    b += ((size_t)w->cap_pair_off + (size_t)w->cap_pair_nbr) * sizeof(fsi_idx);
     return b;
 }
 

@@ -63,19 +63,21 @@ struct wcsph_view {
     bool use_grad; /* Antuono correction: the pair stage also computes the density gradient */
     fsi_idx nf;    /* owned fluid particles */
     const fsi_real *restrict xf, *restrict vf, *restrict mf, *restrict rhof, *restrict pf;
-    const fsi_real *restrict volf, *restrict prf; /* V = m/rho and p/rho^2, owned + ghost */
-    fsi_real *restrict gradrho;                   /* dim per particle; written by the pair stage */
+    const fsi_real *restrict vol_f;         /* V = m/rho, owned + ghost */
+    const fsi_real *restrict p_over_rho2_f; /* p/rho^2, owned + ghost */
+    fsi_real *restrict gradrho;             /* dim per particle; written by the pair stage */
     fsi_real *restrict acc, *restrict drho;
     fsi_idx nw, nwt; /* owned, and owned + ghost wall particles (0 without walls) */
     const fsi_real *restrict xw, *restrict vw, *restrict aw;
     fsi_real *restrict pw, *restrict rhow, *restrict vext;
-    fsi_real *restrict fwall;                    /* force of the fluid on each wall [N], dim */
-    const fsi_real *restrict mws, *restrict prw; /* m*_w = rho_w m_w/rho0, p_w/rho_w^2 */
-    const struct fsi_nlist *hf, *fw, *wf;        /* Verlet lists; fw, wf unused without walls */
+    fsi_real *restrict fwall;               /* force of the fluid on each wall [N], dim */
+    const fsi_real *restrict m_star_w;      /* m*_w = rho_w m_w/rho0 */
+    const fsi_real *restrict p_over_rho2_w; /* p_w/rho_w^2 */
+    const struct fsi_nlist *hf, *fw, *wf;   /* Verlet lists; fw, wf unused without walls */
     /* the pairs of hf within the support at this call, with f(r) per entry (pair stage) */
-    fsi_idx *restrict coff, *restrict cnbr;
-    fsi_real *restrict cf;
-    fsi_real *restrict gsum; /* WCSPH_NGSUM(dim) per owned fluid particle (pair stage) */
+    fsi_idx *restrict pair_off, *restrict pair_nbr;
+    fsi_real *restrict pair_f;
+    fsi_real *restrict grad_sums; /* WCSPH_NGSUM(dim) per owned fluid particle (pair stage) */
     bool walls;
 };
 
@@ -108,9 +110,10 @@ struct fsi_wcsph {
     int64_t sort_call; /* the call of the last re-sort (0 = none yet) */
     /* per-call scratch: V and p/rho^2 of the fluid, m* and p/rho^2 of the walls, the gradient
      * sums and the compact list */
-    fsi_real *volf, *prf, *mws, *prw, *gsum, *cf;
-    fsi_idx *coff, *cnbr;
-    fsi_idx cap_volf, cap_prf, cap_mws, cap_prw, cap_gsum, cap_cf, cap_coff, cap_cnbr;
+    fsi_real *vol_f, *p_over_rho2_f, *m_star_w, *p_over_rho2_w, *grad_sums, *pair_f;
+    fsi_idx *pair_off, *pair_nbr;
+    fsi_idx cap_vol_f, cap_p_over_rho2_f, cap_m_star_w, cap_p_over_rho2_w, cap_grad_sums;
+    fsi_idx cap_pair_f, cap_pair_off, cap_pair_nbr;
     struct fsi_wcsph_stats stats;
     /* on several ranks (fsi_wcsph_decompose): the regions, the ghost plans of the fluid and the
      * walls (rebuilt with the lists), the recut period in list builds and the last recut */

@@ -69,13 +69,10 @@ static void test_kernel_derivative(void **state)
 }
 
 /* The shapes of core/kernel.h: the scaled forms with s = 1 are the plain shapes bit for bit,
- * w'(q)/q is dW/dq / q (and finite at q = 0), everything is exactly 0 from q = 2 on, and the clamp
- * is exact. */
+ * w'(q)/q is dW/dq / q (and finite at q = 0), and everything is exactly 0 from q = 2 on (w +0). */
 static void test_kernel_shapes(void **state)
 {
     (void)state;
-    assert_true(fsi_kernel_pos(0.3) == 0.3 && fsi_kernel_pos(-0.3) == 0.0);
-    assert_true(fsi_kernel_pos(0.0) == 0.0 && !signbit(fsi_kernel_pos(-0.0)));
     for (int kind = 0; kind < 2; kind++) {
         const bool wc2 = kind == FSI_KERNEL_WENDLAND_C2;
         const double s = 3.7;
@@ -91,6 +88,7 @@ static void test_kernel_shapes(void **state)
             }
             if (q >= 2.0) {
                 assert_true(w == 0.0 && dwdq == 0.0 && fsi_kernel_shape_sfq(kind, s, q) == 0.0);
+                assert_true(!signbit(w) && !signbit(fsi_kernel_shape_sw(kind, s, q)));
             }
         }
         /* w'(q)/q at q -> 0: -3 (cubic), -5 (Wendland C2) */

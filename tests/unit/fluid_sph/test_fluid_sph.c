@@ -28,6 +28,7 @@
 #include "fluid_sph/wcsph.h"
 #include "fluid_sph/wcsph_eos.h"
 #include "fluid_sph/wcsph_impl.h" /* the stages' kernel factors */
+#include "fluid_sph/wcsph_pair.h" /* the stages' pair terms */
 
 #define DP 0.01
 #define HFAC 1.3
@@ -404,6 +405,53 @@ static void test_kernel_factors(void **state)
  * vanishes identically: the rates are exactly zero (open tank). With p_b > 0 in a closed box the
  * pressure term sums 2 p_b/rho0 sum_j V_j grad W over a full lattice support (walls fill it),
  * which vanishes by symmetry up to round-off. */
+/* The pair helpers of wcsph_pair.h, 2D and 3D: the gradient-sum layout is a permutation of
+ * its WCSPH_NGSUM slots, a pair's terms land in it as (f dx_a) dx_b and (rho_j - rho_i) f dx_a
+ * bit for bit, the matrix is -S symmetric, and the dot product sums from component 0. */
+static void test_pair_helpers(void **state)
+{
+    (void)state;
+    for (int dim = 2; dim <= 3; dim++) {
+        const int ng = WCSPH_NGSUM(dim);
+        int seen[9] = {0};
+        for (int a = 0; a < dim; a++) {
+            for (int b = a; b < dim; b++) {
+                const int q = wcsph_gsum_index(dim, a, b);
+                assert_true(q >= 0 && q < ng - dim);
+                seen[q]++;
+            }
+        }
+        for (int q = 0; q < ng - dim; q++) {
+            assert_int_equal(seen[q], 1);
+        }
+        const fsi_real xi[3] = {0.31, -0.17, 0.05}, xj[3] = {0.29, -0.13, 0.071};
+        const fsi_real f = -3.7e4, rho_diff = 1.9;
+        fsi_real dx[3], fdx[3], sums[9] = {0}, a_mat[9];
+        wcsph_sub(dim, xi, xj, dx);
+        wcsph_scale(dim, f, dx, fdx);
+        wcsph_gsum_add_pair(dim, 1.0, fdx, xi, xj, rho_diff, sums);
+        for (int a = 0; a < dim; a++) {
+            assert_true(fdx[a] == f * (xi[a] - xj[a]));
+            assert_true(sums[ng - dim + a] == rho_diff * fdx[a]);
+            for (int b = a; b < dim; b++) {
+                assert_true(sums[wcsph_gsum_index(dim, a, b)] == fdx[a] * dx[b]);
+            }
+        }
+        wcsph_gsum_matrix(dim, sums, a_mat);
+        for (int a = 0; a < dim; a++) {
+            for (int b = 0; b < dim; b++) {
+                const int lo = a < b ? a : b, hi = a < b ? b : a;
+                assert_true(a_mat[a * dim + b] == -(fdx[lo] * dx[hi]));
+            }
+        }
+        fsi_real dot = dx[0] * dx[0] + dx[1] * dx[1];
+        if (dim == 3) {
+            dot += dx[2] * dx[2];
+        }
+        assert_true(wcsph_dot(dim, dx, dx) == dot);
+    }
+}
+
 static void test_rest(void **state)
 {
     (void)state;
@@ -1335,6 +1383,7 @@ int main(void)
         cmocka_unit_test(test_eos),
         cmocka_unit_test(test_pairs),
         cmocka_unit_test(test_kernel_factors),
+        cmocka_unit_test(test_pair_helpers),
         cmocka_unit_test(test_rest),
         cmocka_unit_test(test_conservation),
         cmocka_unit_test(test_hydrostatic),
