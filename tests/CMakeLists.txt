@@ -23,6 +23,15 @@ foreach(f ${FSI_UNIT_DIRS})
   add_subdirectory(${d} ${CMAKE_BINARY_DIR}/tests/unit/${n})
 endforeach()
 
+# The sources are standard C17 (issue 16): no GNU vector types or statement expressions in src/;
+# the self-test writes each construct to a scratch directory and demands that it is found.
+add_test(NAME standard_c COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR}/src
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/check_standard_c.cmake)
+add_test(NAME standard_c_selftest COMMAND ${CMAKE_COMMAND}
+         -DSELFTEST=${CMAKE_BINARY_DIR}/tests/standard_c_selftest
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/check_standard_c.cmake)
+set_tests_properties(standard_c standard_c_selftest PROPERTIES LABELS unit TIMEOUT 60)
+
 # The seed study's plate (cases/seed_study/plate_ul.yml): its first-mode velocity at the
 # paper's large amplitude V_f = 0.05 (tests/cases/seed_study.cmake, tests/mpi)
 set(_plate_vf005 "0.05 * 57.0266 * ((sin(1.875) + sinh(1.875)) * (cos(9.375 * x) - cosh(9.375 * x)) - (cos(1.875) + cosh(1.875)) * (sin(9.375 * x) - sinh(9.375 * x))) / (2 * (cos(1.875) * sinh(1.875) - sin(1.875) * cosh(1.875))) * step(x)")

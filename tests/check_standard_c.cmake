@@ -1,0 +1,70 @@
+# SPDX-License-Identifier: MIT
+# tests/check_standard_c.cmake - the sources are standard C17: no GNU vector types
+# (`vector_size`, `__attribute__((vector...`) and no GNU statement expressions `({ ... })`.
+# printf-format attributes are fine.
+#   cmake -DSRC=<dir> -P check_standard_c.cmake     every .c and .h under <dir>
+#   cmake -DSELFTEST=<dir> -P check_standard_c.cmake    each construct, written to <dir>, is found
+set(ws "[ \t\r\n]*")
+set(patterns "vector_size" "__attribute__${ws}\\(${ws}\\(${ws}_*vector" "\\(${ws}{")
+set(names "GNU vector type (vector_size)" "GNU vector attribute" "GNU statement expression '({'")
+
+# the number of constructs found in the .c and .h files under dir, into ${out}
+function(check_dir dir out)
+  file(GLOB_RECURSE files "${dir}/*.c" "${dir}/*.h")
+  set(bad 0)
+  foreach(f ${files})
+    file(READ "${f}" text)
+    foreach(i RANGE 2)
+      list(GET patterns ${i} re)
+      if(text MATCHES "${re}")
+        list(GET names ${i} what)
+        file(RELATIVE_PATH rel "${dir}" "${f}")
+        message(STATUS "${rel}: ${what}: '${CMAKE_MATCH_0}'")
+        math(EXPR bad "${bad} + 1")
+      endif()
+    endforeach()
+  endforeach()
+  list(LENGTH files n)
+  set(${out} ${bad} PARENT_SCOPE)
+  set(${out}_files ${n} PARENT_SCOPE)
+endfunction()
+
+if(SELFTEST)
+  # (one variable each: the snippets hold semicolons)
+  set(snippet0 "typedef double v2 __attribute__((vector_size(16)))\;\n")
+  set(snippet1 "typedef double v2 __attribute__ (( __vector__))\;\n")
+  set(snippet2 "int f(void) { return ({ int x = 1\; x\; })\; }\n")
+  set(snippet3 "int g(void) { return (\n  { 2\; })\; }\n")
+  foreach(k RANGE 3)
+    file(REMOVE_RECURSE "${SELFTEST}")
+    file(WRITE "${SELFTEST}/bad${k}.c" "${snippet${k}}")
+    check_dir("${SELFTEST}" found)
+    if(found EQUAL 0)
+      message(FATAL_ERROR "check_standard_c: snippet ${k} not found: ${snippet${k}}")
+    endif()
+  endforeach()
+  file(REMOVE_RECURSE "${SELFTEST}")
+  file(WRITE "${SELFTEST}/good.h"
+       "void log_msg(const char *fmt, ...) __attribute__((format(printf, 1, 2)));\n"
+       "static const double z[2] = {(double)1, 0}\;\nstruct p { int a\; }\;\n"
+       "#define P ((struct p){.a = 1})\n")
+  check_dir("${SELFTEST}" found)
+  if(NOT found EQUAL 0)
+    message(FATAL_ERROR "check_standard_c: a standard construct was flagged")
+  endif()
+  file(REMOVE_RECURSE "${SELFTEST}")
+  message(STATUS "check_standard_c: self-test passed")
+  return()
+endif()
+
+if(NOT SRC OR NOT IS_DIRECTORY "${SRC}")
+  message(FATAL_ERROR "check_standard_c: SRC=<source directory> is required (got '${SRC}')")
+endif()
+check_dir("${SRC}" found)
+if(found_files EQUAL 0)
+  message(FATAL_ERROR "check_standard_c: no .c or .h file under ${SRC}")
+endif()
+if(NOT found EQUAL 0)
+  message(FATAL_ERROR "check_standard_c: ${found} non-standard construct(s) under ${SRC}")
+endif()
+message(STATUS "check_standard_c: ${found_files} files under ${SRC}, all standard C")
