@@ -8,6 +8,7 @@
 #include "core/halo.h"
 #include "core/kernel.h"
 #include "core/nlist.h"
+#include "core/tensor.h"
 #include "fluid_sph/wcsph.h"
 #include "fluid_sph/wcsph_eos.h"
 
@@ -18,22 +19,15 @@
 
 /* Kernel factors for the stage loops. With q = r/h,
  *   W(r) = norm w(q),   f(r) = W'(r)/r = (norm/h^2) w'(q)/q,
- * w the shape of core/kernel.h. Both vanish exactly for r >= 2h, so a Verlet-list entry beyond
- * the support adds nothing, and f needs no division for Wendland C2 (w'(q)/q = -5 (1 - q/2)^3).
- * Clamps are written as wcsph_pos2/wcsph_neg, exact and free of branches: a compiler must not
- * speculate a conditional floating-point expression, and a branch on the sign of a pair quantity
- * is mispredicted about every other pair. */
+ * w the shape of core/kernel.h (its scaled forms, the norms folded in). Both vanish exactly for
+ * r >= 2h, so a Verlet-list entry beyond the support adds nothing, and f needs no division for
+ * Wendland C2 (w'(q)/q = -5 (1 - q/2)^3). The viscous clamp is wcsph_neg, exact and free of
+ * branches (as the kernel's, core/kernel.h says why). */
 struct wcsph_kfac {
-    fsi_real h, inv_h, inv_2h; /* smoothing length [m], 1/h and 1/(2h) [1/m] */
-    fsi_real norm;             /* the kernel's norm [1/m^dim] */
-    fsi_real fnorm;            /* norm/h^2 [1/m^(dim+2)] */
+    fsi_real h, inv_h; /* smoothing length [m] and 1/h [1/m] */
+    fsi_real norm;     /* the kernel's norm [1/m^dim] */
+    fsi_real fnorm;    /* norm/h^2 [1/m^(dim+2)] */
 };
-
-/** 2 max(t, 0), exact (t + t and t - t are exact), without a branch. */
-static inline fsi_real wcsph_pos2(fsi_real t)
-{
-    return t + fabs(t);
-}
 
 /** min(t, 0), exact, without a branch. */
 static inline fsi_real wcsph_neg(fsi_real t)
@@ -43,37 +37,20 @@ static inline fsi_real wcsph_neg(fsi_real t)
 
 static inline struct wcsph_kfac wcsph_kfac_make(const struct fsi_kernel *k)
 {
-    struct wcsph_kfac f = {k->h, 1.0 / k->h, 0.5 / k->h, k->norm, k->norm / (k->h * k->h)};
+    struct wcsph_kfac f = {k->h, 1.0 / k->h, k->norm, k->norm / (k->h * k->h)};
     return f;
 }
 
 /** W(r) [1/m^dim] of kernel @p kind (a compile-time constant in the stages). */
 static inline fsi_real wcsph_kernel_w(int kind, const struct wcsph_kfac *k, fsi_real r)
 {
-    if (kind == FSI_KERNEL_WENDLAND_C2) {
-        /* t2 = 2 (1 - q/2)^+, so (1 - q/2)^4 = t2^4 / 16 (exact scaling) */
-        const fsi_real u = r * k->inv_2h, t2 = wcsph_pos2(1.0 - u), t4 = t2 * t2 * (t2 * t2);
-        return 0.0625 * k->norm * t4 * (1.0 + 4.0 * u);
-    }
-    const fsi_real q = r * k->inv_h;
-    const fsi_real t = 2.0 - q;
-    const fsi_real wo = q < 2.0 ? 0.25 * t * t * t : 0.0;
-    return k->norm * (q < 1.0 ? 1.0 - 1.5 * q * q + 0.75 * q * q * q : wo);
+    return fsi_kernel_shape_sw(kind, k->norm, r * k->inv_h);
 }
 
 /** f(r) = W'(r)/r [1/m^(dim+2)] of kernel @p kind, so that grad_i W_ij = f dx; finite at r = 0. */
 static inline fsi_real wcsph_kernel_f(int kind, const struct wcsph_kfac *k, fsi_real r)
 {
-    if (kind == FSI_KERNEL_WENDLAND_C2) {
-        const fsi_real t2 = wcsph_pos2(1.0 - r * k->inv_2h); /* 2 (1 - q/2)^+ */
-        return -0.625 * k->fnorm * t2 * t2 * t2;             /* -5 fnorm (t2/2)^3 */
-    }
-    const fsi_real q = r * k->inv_h;
-    if (q < 1.0) {
-        return k->fnorm * (-3.0 + 2.25 * q);
-    }
-    const fsi_real t = 2.0 - q;
-    return q < 2.0 ? -0.75 * k->fnorm * t * t / q : 0.0;
+    return fsi_kernel_shape_sfq(kind, k->fnorm, r * k->inv_h);
 }
 
 /* Borrowed pointers for one stage call. Fluid arrays span owned + ghost particles (indices from
@@ -86,21 +63,30 @@ struct wcsph_view {
     bool use_grad; /* Antuono correction: the pair stage also computes the density gradient */
     fsi_idx nf;    /* owned fluid particles */
     const fsi_real *restrict xf, *restrict vf, *restrict mf, *restrict rhof, *restrict pf;
-    const fsi_real *restrict volf, *restrict prf; /* V = m/rho and p/rho^2, owned + ghost */
-    fsi_real *restrict gradrho;                   /* dim per particle; written by the pair stage */
+    const fsi_real *restrict vol_f;         /* V = m/rho, owned + ghost */
+    const fsi_real *restrict p_over_rho2_f; /* p/rho^2, owned + ghost */
+    fsi_real *restrict gradrho;             /* dim per particle; written by the pair stage */
     fsi_real *restrict acc, *restrict drho;
     fsi_idx nw, nwt; /* owned, and owned + ghost wall particles (0 without walls) */
     const fsi_real *restrict xw, *restrict vw, *restrict aw;
     fsi_real *restrict pw, *restrict rhow, *restrict vext;
-    fsi_real *restrict fwall;                    /* force of the fluid on each wall [N], dim */
-    const fsi_real *restrict mws, *restrict prw; /* m*_w = rho_w m_w/rho0, p_w/rho_w^2 */
-    const struct fsi_nlist *hf, *fw, *wf;        /* Verlet lists; fw, wf unused without walls */
+    fsi_real *restrict fwall;               /* force of the fluid on each wall [N], dim */
+    const fsi_real *restrict m_star_w;      /* m*_w = rho_w m_w/rho0 */
+    const fsi_real *restrict p_over_rho2_w; /* p_w/rho_w^2 */
+    const struct fsi_nlist *hf, *fw, *wf;   /* Verlet lists; fw, wf unused without walls */
     /* the pairs of hf within the support at this call, with f(r) per entry (pair stage) */
-    fsi_idx *restrict coff, *restrict cnbr;
-    fsi_real *restrict cf;
-    fsi_real *restrict gsum; /* WCSPH_NGSUM(dim) per owned fluid particle (pair stage) */
+    fsi_idx *restrict pair_off, *restrict pair_nbr;
+    fsi_real *restrict pair_f;
+    fsi_real *restrict grad_sums; /* WCSPH_NGSUM(dim) per owned fluid particle (pair stage) */
     bool walls;
 };
+
+/* The renormalisation matrix A of the density gradient (wcsph_stages.h) is inverted where it is
+ * near I: a positive trace and determinant, det A > 0.05 (tr A/dim)^dim; elsewhere the gradient
+ * is zero. */
+#define WCSPH_A_COND                                                                               \
+    ((struct fsi_inv_cond){                                                                        \
+        .sign = 1, .signed_det = true, .rtol = 0.05, .fallback = FSI_INV_FALLBACK_ZERO})
 
 /* Gradient sums per particle held back by the pair stage: the upper triangle of the tensor and
  * the vector, 3 + 2 in 2D, 6 + 3 in 3D. */
@@ -124,9 +110,10 @@ struct fsi_wcsph {
     int64_t sort_call; /* the call of the last re-sort (0 = none yet) */
     /* per-call scratch: V and p/rho^2 of the fluid, m* and p/rho^2 of the walls, the gradient
      * sums and the compact list */
-    fsi_real *volf, *prf, *mws, *prw, *gsum, *cf;
-    fsi_idx *coff, *cnbr;
-    fsi_idx cap_volf, cap_prf, cap_mws, cap_prw, cap_gsum, cap_cf, cap_coff, cap_cnbr;
+    fsi_real *vol_f, *p_over_rho2_f, *m_star_w, *p_over_rho2_w, *grad_sums, *pair_f;
+    fsi_idx *pair_off, *pair_nbr;
+    fsi_idx cap_vol_f, cap_p_over_rho2_f, cap_m_star_w, cap_p_over_rho2_w, cap_grad_sums;
+    fsi_idx cap_pair_f, cap_pair_off, cap_pair_nbr;
     struct fsi_wcsph_stats stats;
     /* on several ranks (fsi_wcsph_decompose): the regions, the ghost plans of the fluid and the
      * walls (rebuilt with the lists), the recut period in list builds and the last recut */

@@ -11,3 +11,4 @@ fsi_add_unit_test(test_fluid_sph
           test_fluid_equilibrium.c test_fluid_conservation.c test_fluid_neighbours.c
           test_fluid_model.c test_fluid_integration.c
   LIBS fsi_fluid_sph)
+target_compile_options(test_fluid_sph PRIVATE -fopenmp-simd) # wcsph_pair.h's omp simd loops

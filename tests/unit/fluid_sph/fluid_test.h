@@ -59,6 +59,7 @@ void test_eos(void **state);
 /* test_fluid_rates.c */
 void test_pairs(void **state);
 void test_kernel_factors(void **state);
+void test_pair_helpers(void **state);
 
 /* test_fluid_equilibrium.c */
 void test_rest(void **state);

@@ -26,6 +26,7 @@
 #include "fluid_sph/wcsph.h"
 #include "fluid_sph/wcsph_eos.h"
 #include "fluid_sph/wcsph_impl.h" /* the stages' kernel factors */
+#include "fluid_sph/wcsph_pair.h" /* the stages' pair terms */
 #include "fluid_test.h"
 #include "testutil.h"
 
@@ -166,8 +167,7 @@ void test_kernel_factors(void **state)
             assert_close(wcsph_kernel_w(kind, &kf, 0.0), fsi_kernel_w(&k, 0.0), 1e-14 * k.norm);
         }
     }
-    /* the exact clamps */
-    assert_true(wcsph_pos2(0.3) == 0.6 && wcsph_pos2(-0.3) == 0.0 && wcsph_pos2(0.0) == 0.0);
+    /* the exact clamp (the kernel's is core/kernel.h's, tests/unit/core) */
     assert_true(wcsph_neg(-0.3) == -0.3 && wcsph_neg(0.3) == 0.0 && wcsph_neg(0.0) == 0.0);
     /* the integer power of the EOS against pow */
     for (int n = 1; n <= 16; n++) {
@@ -179,4 +179,51 @@ void test_kernel_factors(void **state)
     const struct fsi_wcsph_eos e75 = fsi_wcsph_eos_make(RHO0, 20.0, 7.5, 0.0);
     assert_int_equal(e7.n_gamma, 7);
     assert_int_equal(e75.n_gamma, 0);
+}
+
+/* The pair helpers of wcsph_pair.h, 2D and 3D: the gradient-sum layout is a permutation of
+ * its WCSPH_NGSUM slots, a pair's terms land in it as (f dx_a) dx_b and (rho_j - rho_i) f dx_a
+ * bit for bit, the matrix is -S symmetric, and the dot product sums from component 0. */
+void test_pair_helpers(void **state)
+{
+    (void)state;
+    for (int dim = 2; dim <= 3; dim++) {
+        const int ng = WCSPH_NGSUM(dim);
+        int seen[9] = {0};
+        for (int a = 0; a < dim; a++) {
+            for (int b = a; b < dim; b++) {
+                const int q = wcsph_gsum_index(dim, a, b);
+                assert_true(q >= 0 && q < ng - dim);
+                seen[q]++;
+            }
+        }
+        for (int q = 0; q < ng - dim; q++) {
+            assert_int_equal(seen[q], 1);
+        }
+        const fsi_real xi[3] = {0.31, -0.17, 0.05}, xj[3] = {0.29, -0.13, 0.071};
+        const fsi_real f = -3.7e4, rho_diff = 1.9;
+        fsi_real dx[3], fdx[3], sums[9] = {0}, a_mat[9];
+        wcsph_sub(dim, xi, xj, dx);
+        wcsph_scale(dim, f, dx, fdx);
+        wcsph_gsum_add_pair(dim, 1.0, fdx, xi, xj, rho_diff, sums);
+        for (int a = 0; a < dim; a++) {
+            assert_true(fdx[a] == f * (xi[a] - xj[a]));
+            assert_true(sums[ng - dim + a] == rho_diff * fdx[a]);
+            for (int b = a; b < dim; b++) {
+                assert_true(sums[wcsph_gsum_index(dim, a, b)] == fdx[a] * dx[b]);
+            }
+        }
+        wcsph_gsum_matrix(dim, sums, a_mat);
+        for (int a = 0; a < dim; a++) {
+            for (int b = 0; b < dim; b++) {
+                const int lo = a < b ? a : b, hi = a < b ? b : a;
+                assert_true(a_mat[a * dim + b] == -(fdx[lo] * dx[hi]));
+            }
+        }
+        fsi_real dot = dx[0] * dx[0] + dx[1] * dx[1];
+        if (dim == 3) {
+            dot += dx[2] * dx[2];
+        }
+        assert_true(wcsph_dot(dim, dx, dx) == dot);
+    }
 }

@@ -33,6 +33,7 @@ int main(int argc, char **argv)
         cmocka_unit_test(test_eos),
         cmocka_unit_test(test_pairs),
         cmocka_unit_test(test_kernel_factors),
+        cmocka_unit_test(test_pair_helpers),
         cmocka_unit_test(test_rest),
         cmocka_unit_test(test_conservation),
         cmocka_unit_test(test_hydrostatic),
