@@ -56,6 +56,28 @@ void fsi_material_cauchy(const fsi_real F[9], const fsi_real P[9], fsi_real sigm
 fsi_real fsi_material_energy(const struct fsi_material *mat, const fsi_real F[9],
                              const fsi_real *hist);
 
+/* --- The plane-strain fibre: the section update of a beam that stands for a plate ---------------
+ *
+ * A fibre of a plate in cylindrical bending (a 2D beam of unit depth, in its co-rotated frame,
+ * so small strain): axial strain eps = eps_xx given, no stress through the thickness
+ * (sigma_yy = 0), no strain out of the plane (eps_zz = 0), no shear. Elastic laws (linear,
+ * SVK, Neo-Hookean, all Hooke's law at small strain) give sigma_xx = E/(1 - nu^2) eps,
+ * sigma_zz = nu sigma_xx. J2 is the small-strain form of the law above (additive split
+ * eps = eps_e + eps_p, the same yield function and hardening), with the radial return done in
+ * 3D at every trial eps_yy and a safeguarded Newton iteration on eps_yy for sigma_yy = 0. The
+ * history is FSI_MAT_NHIST reals per fibre in the layout above (eps_p xx yy zz, zero shear, then
+ * alpha), zero-initialised; every call commits the step, as fsi_material_pk1 does. */
+
+/** Fibre stresses @p sig = (sigma_xx, sigma_zz) [Pa] from the axial strain @p eps; @p hist
+ *  (elastic laws: may be NULL) is updated in place. Returns 0, or -1 if @p eps is not finite or
+ *  the iteration failed (sig is then zero and hist untouched). */
+int fsi_material_fibre(const struct fsi_material *mat, fsi_real eps, fsi_real *hist,
+                       fsi_real sig[2]);
+
+/** Stored elastic energy per volume [J/m^3] of a fibre at stresses @p sig (sigma_yy = 0):
+ *  (sigma_xx^2 + sigma_zz^2 - 2 nu sigma_xx sigma_zz) / (2 E). */
+fsi_real fsi_material_fibre_energy(const struct fsi_material *mat, const fsi_real sig[2]);
+
 /** Name of a model as used in decks ("linear_elastic", "svk", "neo_hookean", "j2"). */
 const char *fsi_material_name(int model);
 /** Model from its deck name, or -1. */
