@@ -117,7 +117,7 @@ static fsi_err alloc_blocks(fsi_fe *fe, fsi_idx nq, fsi_idx nt, fsi_idx nb, fsi_
     q->b = fsi_malloc("fe elements", 8 * (size_t)nq + 1, sizeof(fsi_real));
     q->gam = fsi_malloc("fe elements", 4 * (size_t)nq + 1, sizeof(fsi_real));
     q->khg = fsi_malloc("fe elements", 3 * (size_t)nq + 1, sizeof(fsi_real));
-    q->mmin = fsi_malloc("fe elements", (size_t)nq + 1, sizeof(fsi_real));
+    q->m4 = fsi_malloc("fe elements", 4 * (size_t)nq + 1, sizeof(fsi_real));
     q->hist = fsi_malloc("fe history", (j2 ? nh * (size_t)nq : 0) + 1, sizeof(fsi_real));
     t->conn = fsi_malloc("fe elements", 3 * (size_t)nt + 1, sizeof(fsi_idx));
     t->A0 = fsi_malloc("fe elements", (size_t)nt + 1, sizeof(fsi_real));
@@ -137,7 +137,7 @@ static fsi_err alloc_blocks(fsi_fe *fe, fsi_idx nq, fsi_idx nt, fsi_idx nb, fsi_
     fe->fdamp = fsi_malloc("fe scratch", 3 * (size_t)nnodes + 1, sizeof(fsi_real));
     fe->fix = fsi_malloc("fe constraints", (size_t)nnodes + 1, 1);
     fe->fix_n = fsi_malloc("fe constraints", 2 * (size_t)nnodes + 1, sizeof(fsi_real));
-    FSI_CHECK(q->conn && q->A0 && q->b && q->gam && q->khg && q->mmin && q->hist && t->conn &&
+    FSI_CHECK(q->conn && q->A0 && q->b && q->gam && q->khg && q->m4 && q->hist && t->conn &&
                   t->A0 && t->b && t->hist && b->conn && b->L0 && b->cs0 && b->sect && b->hist &&
                   fe->elem_tag && fe->elem_line && fe->e_strain && fe->plastic_work && fe->om2 &&
                   fe->fdamp && fe->fix && fe->fix_n,
@@ -190,9 +190,9 @@ static void build_elements(fsi_fe *fe)
                 mI[I] += rho * det * (1 + xi * XI[I]) * (1 + eta * ETA[I]) / 4;
             }
         }
-        fe->q.mmin[k] = fmin(fmin(mI[0], mI[1]), fmin(mI[2], mI[3]));
         for (int I = 0; I < 4; I++) {
             m[c[I]] += mI[I];
+            fe->q.m4[4 * (size_t)k + I] = mI[I];
         }
     }
     for (fsi_idx k = 0; k < fe->t.n; k++) {
@@ -370,7 +370,7 @@ void fsi_fe_destroy(fsi_fe **fep)
         return;
     }
     fsi_fe *fe = *fep;
-    void *arrays[] = {fe->q.conn, fe->q.A0, fe->q.b, fe->q.gam, fe->q.khg, fe->q.mmin, fe->q.hist,
+    void *arrays[] = {fe->q.conn, fe->q.A0, fe->q.b, fe->q.gam, fe->q.khg, fe->q.m4, fe->q.hist,
                       fe->t.conn, fe->t.A0, fe->t.b, fe->t.hist, fe->bm.conn, fe->bm.L0,
                       fe->bm.cs0, fe->bm.sect, fe->bm.hist, fe->elem_tag, fe->elem_line,
                       fe->e_strain, fe->plastic_work, fe->om2, fe->fdamp, fe->fix, fe->fix_n,
@@ -422,7 +422,7 @@ size_t fsi_fe_bytes(const fsi_fe *fe)
     const size_t nq = (size_t)fe->q.n, nt = (size_t)fe->t.n, nb = (size_t)fe->bm.n;
     const size_t ne = (size_t)fe->n_elems, nn = (size_t)fe->ps->n_owned;
     size_t b = sizeof(*fe);
-    b += nq * (4 * I + (1 + 8 + 4 + 3 + 1 + (j2 ? nh : 0)) * R);
+    b += nq * (4 * I + (1 + 8 + 4 + 3 + 4 + (j2 ? nh : 0)) * R);
     b += nt * (3 * I + (1 + 6 + (j2 ? nh : 0)) * R);
     b += nb * (2 * I + (1 + 2 + FE_SECT + (j2 ? 2 * nh * (size_t)fe->n_fibres : 0)) * R);
     b += ne * (2 * sizeof(int64_t) + 3 * R);

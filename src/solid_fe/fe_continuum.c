@@ -28,6 +28,8 @@
 #include "core/tensor.h"
 #include "solid_fe/fe_impl.h"
 
+#define M_PI_3 1.04719755119659774615 /* pi / 3 */
+
 static const fsi_real HG[4] = {1, -1, 1, -1};
 static const fsi_real XI[4] = {-1, 1, 1, -1}, ETA[4] = {-1, -1, 1, 1};
 
@@ -401,22 +403,49 @@ void fe_quad_reference(const struct fsi_fe *fe, const fsi_real X[8], fsi_idx k)
     fe_quad_qm6_hourglass(X, fe->lam, fe->mu, q->khg + 3 * (size_t)k);
 }
 
-/* Bound of the highest frequency squared of a one-point element: its stiffness
- * A b^T C b (C: plane-strain moduli, largest eigenvalue 2 (lambda + mu) on symmetric strains)
- * is at most A 2 (lambda + mu) lambda_max(sum_I b_I (x) b_I) times the identity, over the
- * element's smallest nodal mass. */
-static fsi_real onepoint_omega2(const struct fsi_fe *fe, int nn, const fsi_real *b, fsi_real A,
-                                fsi_real m)
+/* Largest eigenvalue of a symmetric 3x3 matrix (row-major), by the trigonometric solution of
+ * its characteristic cubic (Smith 1961). */
+static fsi_real sym3_max_eig(const fsi_real a[9])
 {
-    fsi_real s[3] = {0, 0, 0};
-    for (int I = 0; I < nn; I++) {
-        s[0] += b[2 * I] * b[2 * I];
-        s[1] += b[2 * I] * b[2 * I + 1];
-        s[2] += b[2 * I + 1] * b[2 * I + 1];
+    const fsi_real p1 = a[1] * a[1] + a[2] * a[2] + a[5] * a[5];
+    const fsi_real q = (a[0] + a[4] + a[8]) / 3.0;
+    if (p1 == 0) {
+        return fmax(a[0], fmax(a[4], a[8]));
     }
-    const fsi_real tr = s[0] + s[2], df = s[0] - s[2];
-    const fsi_real lmax = 0.5 * (tr + sqrt(df * df + 4 * s[1] * s[1]));
-    return A * 2.0 * (fe->lam + fe->mu) * lmax / m;
+    const fsi_real p2 = (a[0] - q) * (a[0] - q) + (a[4] - q) * (a[4] - q) + (a[8] - q) * (a[8] - q) +
+                        2.0 * p1;
+    const fsi_real p = sqrt(p2 / 6.0);
+    fsi_real B[9];
+    for (int k = 0; k < 9; k++) {
+        B[k] = (a[k] - (k % 4 == 0 ? q : 0)) / p;
+    }
+    const fsi_real r = 0.5 * (B[0] * (B[4] * B[8] - B[5] * B[7]) - B[1] * (B[3] * B[8] - B[5] * B[6]) +
+                              B[2] * (B[3] * B[7] - B[4] * B[6]));
+    const fsi_real phi = r <= -1 ? M_PI_3 : r >= 1 ? 0 : acos(r) / 3.0;
+    return q + 2.0 * p * cos(phi);
+}
+
+/* Highest frequency squared of a one-point element with nodal masses m_I (exact): its
+ * stiffness A B^T C B has, over the lumped masses, the eigenvalues of A C S with
+ * S = B M^-1 B^T (3x3, Voigt xx yy xy with engineering shear), i.e. of the symmetric
+ * A L^T S L, C = L L^T (plane-strain moduli). */
+static fsi_real onepoint_omega2(const struct fsi_fe *fe, int nn, const fsi_real *b, fsi_real A,
+                                const fsi_real *m)
+{
+    fsi_real sxx = 0, syy = 0, sxy = 0;
+    for (int I = 0; I < nn; I++) {
+        sxx += b[2 * I] * b[2 * I] / m[I];
+        syy += b[2 * I + 1] * b[2 * I + 1] / m[I];
+        sxy += b[2 * I] * b[2 * I + 1] / m[I];
+    }
+    const fsi_real S[9] = {sxx, 0, sxy, 0, syy, sxy, sxy, sxy, sxx + syy};
+    const fsi_real l11 = sqrt(fe->lam + 2 * fe->mu), l21 = fe->lam / l11;
+    const fsi_real l22 = sqrt(fe->lam + 2 * fe->mu - l21 * l21), l33 = sqrt(fe->mu);
+    const fsi_real L[9] = {l11, 0, 0, l21, l22, 0, 0, 0, l33};
+    fsi_real SL[9], T[9];
+    fsi_mat_mul(3, S, L, SL);
+    fsi_mat_tmul(3, L, SL, T); /* L^T S L */
+    return A * sym3_max_eig(T);
 }
 
 static void gather(int nn, const fsi_idx *c, const fsi_real *x, fsi_real *xe)
@@ -434,13 +463,17 @@ void fe_quad_omega2(const struct fsi_fe *fe, const fsi_real *x, fsi_real *om2, f
         fsi_real xe[8], b[8];
         gather(4, q->conn + 4 * (size_t)k, x, xe);
         const fsi_real A = quad_gradients(xe, b);
-        const fsi_real m = q->mmin[k];
+        const fsi_real *m = q->m4 + 4 * (size_t)k;
         const fsi_real *K = q->khg + 3 * (size_t)k, *g = q->gam + 4 * (size_t)k;
-        /* hourglass: q . K q <= lambda_max(K) |gamma|^2 |u|^2 */
+        /* hourglass: K (x) gamma gamma^T over the masses has the eigenvalues of
+         * K sum_I gamma_I^2 / m_I; the sum of the two maxima bounds the element's */
         const fsi_real tr = K[0] + K[2], df = K[0] - K[2];
         const fsi_real kmax = 0.5 * (tr + sqrt(df * df + 4 * K[1] * K[1]));
-        const fsi_real g2 = g[0] * g[0] + g[1] * g[1] + g[2] * g[2] + g[3] * g[3];
-        om2[first + k] = A > 0 ? onepoint_omega2(fe, 4, b, A, m) + kmax * g2 / m : INFINITY;
+        fsi_real g2m = 0;
+        for (int I = 0; I < 4; I++) {
+            g2m += g[I] * g[I] / m[I];
+        }
+        om2[first + k] = A > 0 ? onepoint_omega2(fe, 4, b, A, m) + kmax * g2m : INFINITY;
     }
 }
 
@@ -452,7 +485,8 @@ void fe_tri_omega2(const struct fsi_fe *fe, const fsi_real *x, fsi_real *om2, fs
         fsi_real xe[6], b[6];
         gather(3, t->conn + 3 * (size_t)k, x, xe);
         const fsi_real A = tri_gradients(xe, b);
-        om2[first + k] = A > 0 ? onepoint_omega2(fe, 3, b, A, rho * t->A0[k] / 3.0) : INFINITY;
+        const fsi_real m3 = rho * t->A0[k] / 3.0, m[3] = {m3, m3, m3};
+        om2[first + k] = A > 0 ? onepoint_omega2(fe, 3, b, A, m) : INFINITY;
     }
 }
 

@@ -21,7 +21,7 @@ struct fe_quads {
     fsi_real *b;   /* mean shape-function gradients dN_I/dX: 8 per element (I-major, x y) */
     fsi_real *gam; /* hourglass projection vectors gamma_I, 4 per element */
     fsi_real *khg; /* hourglass stiffness K (K11, K12, K22) [N/m per m of depth] */
-    fsi_real *mmin; /* smallest nodal share of the element's lumped mass [kg/m] */
+    fsi_real *m4;  /* the element's shares of the lumped nodal masses, 4 per element [kg/m] */
     fsi_real *hist; /* FSI_MAT_NHIST per element (J2) */
 };
 

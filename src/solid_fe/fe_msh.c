@@ -37,8 +37,9 @@ static const char *at(struct rd *r, bool bin)
 {
     if (bin) {
         snprintf(r->where, sizeof r->where, "%s: byte %zu", r->path, r->pos);
-    } else {
-        snprintf(r->where, sizeof r->where, "%s:%ld", r->path, r->line);
+    } else { /* at the end of a file that ends in a newline: its last line */
+        const bool eof_nl = r->pos >= r->len && r->len > 0 && r->buf[r->len - 1] == '\n';
+        snprintf(r->where, sizeof r->where, "%s:%ld", r->path, r->line - eof_nl);
     }
     return r->where;
 }
@@ -500,6 +501,13 @@ static fsi_err parse(struct rd *r, struct fsi_fe_mesh *m, struct tag_idx **map)
                   "%s: '%s' where a section ($Name) was expected", at(r, false), tok);
         const char *name = tok + 1;
         r->sec = name;
+        if (r->pos < r->len && r->buf[r->pos] == '\r') {
+            r->pos++;
+        }
+        if (r->pos < r->len && r->buf[r->pos] == '\n') { /* binary data starts after it */
+            r->pos++;
+            r->line++;
+        }
         FSI_CHECK(format || strcmp(name, "MeshFormat") == 0, FSI_ERR_CONFIG,
                   "%s: the file must begin with $MeshFormat (is it a Gmsh .msh file?)",
                   at(r, false));

@@ -1,0 +1,10 @@
+# SPDX-License-Identifier: MIT
+# The finite elements (solid_fe/fe.h): three programs, one file per topic (fe_tests.h lists the
+# tests; fe_test.h the shared bodies and loops). meshes/ holds the Gmsh files (make_meshes.py
+# regenerates them; the tests need no gmsh).
+set(FE_TEST_COMMON fe_test.c)
+fsi_add_unit_test(test_fe
+  SOURCES test_fe.c ${FE_TEST_COMMON} test_fe_mesh.c test_fe_patch.c test_fe_model.c
+          test_fe_conservation.c
+  LIBS fsi_solid_fe)
+target_compile_definitions(test_fe PRIVATE FE_MESH_DIR="${CMAKE_CURRENT_SOURCE_DIR}/meshes")
