@@ -10,9 +10,9 @@
 #include "core/particles.h"
 #include "solid_fe/fe_impl.h"
 
-fsi_err fe_build_faces(fsi_fe *fe);                                  /* fe_faces.c */
+fsi_err fe_build_faces(fsi_fe *fe); /* fe_faces.c */
 fsi_err fe_build_groups(fsi_fe *fe, const struct fsi_fe_mesh *mesh, const fsi_idx *node_of,
-                        const fsi_idx *elem_of);                     /* fe_faces.c */
+                        const fsi_idx *elem_of); /* fe_faces.c */
 
 static fsi_err check_params(const struct fsi_fe_params *p, int mdim)
 {
@@ -27,8 +27,8 @@ static fsi_err check_params(const struct fsi_fe_params *p, int mdim)
         FSI_CHECK(p->n_fibres == 0 || (p->n_fibres >= 3 && p->n_fibres <= FE_MAX_FIBRES),
                   FSI_ERR_CONFIG, "beams: %d fibres through the thickness (3 .. %d)", p->n_fibres,
                   FE_MAX_FIBRES);
-        FSI_CHECK(p->rot_inertia_scale == 0 || (p->rot_inertia_scale >= 1 &&
-                                                isfinite(p->rot_inertia_scale)),
+        FSI_CHECK(p->rot_inertia_scale == 0 ||
+                      (p->rot_inertia_scale >= 1 && isfinite(p->rot_inertia_scale)),
                   FSI_ERR_CONFIG, "beams: rotational inertia scale %g must be >= 1",
                   p->rot_inertia_scale);
     }
@@ -149,9 +149,11 @@ static fsi_err alloc_blocks(fsi_fe *fe, fsi_idx nq, fsi_idx nt, fsi_idx nb, fsi_
     fsi_idx first = 0;
     for (int k = 0; k < 3; k++) {
         if (cnt[k] > 0) {
-            fe->blocks[fe->n_blocks++] = (struct fsi_fe_block){
-                .type = types[k], .nodes_per_elem = npe[k], .first = first, .n = cnt[k],
-                .conn = conn[k]};
+            fe->blocks[fe->n_blocks++] = (struct fsi_fe_block){.type = types[k],
+                                                               .nodes_per_elem = npe[k],
+                                                               .first = first,
+                                                               .n = cnt[k],
+                                                               .conn = conn[k]};
         }
         first += cnt[k];
     }
@@ -200,8 +202,8 @@ static void build_elements(fsi_fe *fe)
         fsi_real *b = fe->t.b + 6 * (size_t)k;
         const fsi_real *p0 = X + 2 * (size_t)c[0], *p1 = X + 2 * (size_t)c[1];
         const fsi_real *p2 = X + 2 * (size_t)c[2];
-        const fsi_real A = 0.5 * ((p1[0] - p0[0]) * (p2[1] - p0[1]) -
-                                  (p1[1] - p0[1]) * (p2[0] - p0[0]));
+        const fsi_real A =
+            0.5 * ((p1[0] - p0[0]) * (p2[1] - p0[1]) - (p1[1] - p0[1]) * (p2[0] - p0[0]));
         const fsi_real *P[3] = {p0, p1, p2};
         for (int I = 0; I < 3; I++) {
             const fsi_real *n = P[(I + 1) % 3], *pr = P[(I + 2) % 3];
@@ -239,10 +241,10 @@ static fsi_err alloc_cells(fsi_fe *fe)
         const char *unit;
         bool on;
     } list[] = {
-        {"stress", 9, "Pa", cont},           {"von_mises", 1, "Pa", cont},
-        {"plastic_strain", 1, "1", true},    {"axial_force", 1, "N/m", beams},
-        {"bending_moment", 1, "N", beams},   {"shear_force", 1, "N/m", beams},
-        {"stress_top", 1, "Pa", beams},      {"stress_bottom", 1, "Pa", beams},
+        {"stress", 9, "Pa", cont},         {"von_mises", 1, "Pa", cont},
+        {"plastic_strain", 1, "1", true},  {"axial_force", 1, "N/m", beams},
+        {"bending_moment", 1, "N", beams}, {"shear_force", 1, "N/m", beams},
+        {"stress_top", 1, "Pa", beams},    {"stress_bottom", 1, "Pa", beams},
     };
     size_t total = 0;
     for (size_t k = 0; k < sizeof list / sizeof list[0]; k++) {
@@ -253,9 +255,10 @@ static fsi_err alloc_cells(fsi_fe *fe)
     size_t off = 0;
     for (size_t k = 0; k < sizeof list / sizeof list[0]; k++) {
         if (list[k].on) {
-            fe->cell[fe->n_cell++] = (struct fsi_fe_cell_field){
-                .name = list[k].name, .ncomp = list[k].ncomp, .unit = list[k].unit,
-                .data = fe->cell_data + off};
+            fe->cell[fe->n_cell++] = (struct fsi_fe_cell_field){.name = list[k].name,
+                                                                .ncomp = list[k].ncomp,
+                                                                .unit = list[k].unit,
+                                                                .data = fe->cell_data + off};
             off += (size_t)list[k].ncomp * (size_t)fe->n_elems;
         }
     }
@@ -342,7 +345,8 @@ fsi_err fsi_fe_create(const struct fsi_fe_params *prm, struct fsi_fe_mesh *mesh,
             }
             const fsi_idx s = next[blk]++, ge = base[blk] + s;
             for (int a = 0; a < npe[blk]; a++) {
-                conn[blk][(size_t)s * npe[blk] + a] = node_of[mesh->conn[(size_t)k * FSI_FE_MAXNODES + a]];
+                conn[blk][(size_t)s * npe[blk] + a] =
+                    node_of[mesh->conn[(size_t)k * FSI_FE_MAXNODES + a]];
             }
             fe->elem_tag[ge] = mesh->elem_tag[k];
             fe->elem_line[ge] = mesh->elem_line[k];
@@ -370,11 +374,12 @@ void fsi_fe_destroy(fsi_fe **fep)
         return;
     }
     fsi_fe *fe = *fep;
-    void *arrays[] = {fe->q.conn, fe->q.A0, fe->q.b, fe->q.gam, fe->q.khg, fe->q.m4, fe->q.hist,
-                      fe->t.conn, fe->t.A0, fe->t.b, fe->t.hist, fe->bm.conn, fe->bm.L0,
-                      fe->bm.cs0, fe->bm.sect, fe->bm.hist, fe->elem_tag, fe->elem_line,
-                      fe->e_strain, fe->plastic_work, fe->om2, fe->fdamp, fe->fix, fe->fix_n,
-                      fe->faces, fe->group_name, fe->gn_off, fe->gn, fe->gf_off, fe->gf,
+    void *arrays[] = {fe->q.conn,     fe->q.A0,     fe->q.b,       fe->q.gam,    fe->q.khg,
+                      fe->q.m4,       fe->q.hist,   fe->t.conn,    fe->t.A0,     fe->t.b,
+                      fe->t.hist,     fe->bm.conn,  fe->bm.L0,     fe->bm.cs0,   fe->bm.sect,
+                      fe->bm.hist,    fe->elem_tag, fe->elem_line, fe->e_strain, fe->plastic_work,
+                      fe->om2,        fe->fdamp,    fe->fix,       fe->fix_n,    fe->faces,
+                      fe->group_name, fe->gn_off,   fe->gn,        fe->gf_off,   fe->gf,
                       fe->cell_data};
     for (size_t k = 0; k < sizeof arrays / sizeof arrays[0]; k++) {
         fsi_free(arrays[k]);

@@ -72,10 +72,10 @@ struct fsi_fe_mesh {
     fsi_real *X;       /* reference positions, 2 per node [m] */
     int64_t *node_tag; /* the file's node tags (structured: 1..n) */
     fsi_idx n_elems;
-    int *type;         /* enum fsi_fe_etype */
-    fsi_idx *conn;     /* FSI_FE_MAXNODES per element, mesh node indices (unused slots -1) */
-    int *entity;       /* index into entities */
-    int64_t *elem_tag; /* the file's element tags */
+    int *type;          /* enum fsi_fe_etype */
+    fsi_idx *conn;      /* FSI_FE_MAXNODES per element, mesh node indices (unused slots -1) */
+    int *entity;        /* index into entities */
+    int64_t *elem_tag;  /* the file's element tags */
     int64_t *elem_line; /* line of the element in an ASCII file, byte offset in a binary one
                          * (0: structured) */
     bool binary;        /* elem_line holds byte offsets */
@@ -98,8 +98,7 @@ fsi_err fsi_fe_mesh_rectangle(const fsi_real x0[2], const fsi_real size[2], int 
                               int type, struct fsi_fe_mesh *m);
 /** The segment a -> b as @p n line elements (beams); groups "body" (1D) and the end points
  *  "start" and "end" (point elements). */
-fsi_err fsi_fe_mesh_segment(const fsi_real a[2], const fsi_real b[2], int n,
-                            struct fsi_fe_mesh *m);
+fsi_err fsi_fe_mesh_segment(const fsi_real a[2], const fsi_real b[2], int n, struct fsi_fe_mesh *m);
 void fsi_fe_mesh_free(struct fsi_fe_mesh *m); /**< NULL-safe; zeroes @p m. */
 /** Top element dimension of the mesh (2: continuum, 1: beams; 0 if it has no elements). */
 int fsi_fe_mesh_dim(const struct fsi_fe_mesh *m);
@@ -111,14 +110,14 @@ fsi_err fsi_fe_mesh_check(struct fsi_fe_mesh *m);
 
 /* Mesh quality of the continuum elements (beams: aspect is length / thickness, not here). */
 struct fsi_fe_quality {
-    fsi_real max_aspect;        /* longest / shortest edge, largest over the elements */
-    fsi_idx worst_aspect;       /* its element (mesh index) */
-    fsi_real min_jacobian;      /* smallest corner Jacobian det(dX/dxi) [m^2] (quad: at the
-                                 * corners; triangle: 2 x area), scaled nowhere */
+    fsi_real max_aspect;          /* longest / shortest edge, largest over the elements */
+    fsi_idx worst_aspect;         /* its element (mesh index) */
+    fsi_real min_jacobian;        /* smallest corner Jacobian det(dX/dxi) [m^2] (quad: at the
+                                   * corners; triangle: 2 x area), scaled nowhere */
     fsi_real min_scaled_jacobian; /* smallest corner det / (product of the two edge lengths),
                                    * in [-1, 1]: 1 for a rectangle, sin(angle) at a corner */
-    fsi_idx worst_jacobian;     /* the element of min_scaled_jacobian */
-    fsi_real min_area;          /* smallest element area [m^2] */
+    fsi_idx worst_jacobian;       /* the element of min_scaled_jacobian */
+    fsi_real min_area;            /* smallest element area [m^2] */
 };
 /** Quality report of the top-dimension elements of @p m (2D meshes). */
 fsi_err fsi_fe_mesh_quality(const struct fsi_fe_mesh *m, struct fsi_fe_quality *q);
@@ -164,9 +163,9 @@ struct fsi_fe_cell_field {
 
 /* A block of elements of one type, in the model's element order. */
 struct fsi_fe_block {
-    int type;           /* FSI_FE_QUAD4, FSI_FE_TRI3 or FSI_FE_BEAM2 */
+    int type; /* FSI_FE_QUAD4, FSI_FE_TRI3 or FSI_FE_BEAM2 */
     int nodes_per_elem;
-    fsi_idx first, n;   /* elements first .. first + n - 1 */
+    fsi_idx first, n;    /* elements first .. first + n - 1 */
     const fsi_idx *conn; /* n * nodes_per_elem node (particle) indices */
 };
 
@@ -270,19 +269,19 @@ size_t fsi_fe_bytes(const fsi_fe *fe);
 fsi_err fsi_fe_state(fsi_fe *fe, const char *prefix, const char *set, struct fsi_state *s);
 
 /* Node fields registered by fsi_fe_create (besides the core x, v, m, gid). */
-#define FSI_FE_F_REF FSI_FLD_REF           /* X, 2, restart */
-#define FSI_FE_F_ACC FSI_FLD_ACC           /* 2, restart */
-#define FSI_FE_F_FEXT FSI_FLD_FEXT         /* external force [N/m], 2 (the caller's) */
-#define FSI_FE_F_FINT "fint"               /* internal force (+ stiffness damping) [N/m], 2 */
-#define FSI_FE_F_REACTION "reaction"       /* force the fixed dofs take [N/m], 2 */
-#define FSI_FE_F_DISP FSI_FLD_DISP         /* x - X, 2, output */
+#define FSI_FE_F_REF FSI_FLD_REF     /* X, 2, restart */
+#define FSI_FE_F_ACC FSI_FLD_ACC     /* 2, restart */
+#define FSI_FE_F_FEXT FSI_FLD_FEXT   /* external force [N/m], 2 (the caller's) */
+#define FSI_FE_F_FINT "fint"         /* internal force (+ stiffness damping) [N/m], 2 */
+#define FSI_FE_F_REACTION "reaction" /* force the fixed dofs take [N/m], 2 */
+#define FSI_FE_F_DISP FSI_FLD_DISP   /* x - X, 2, output */
 /* beams only */
-#define FSI_FE_F_ROT "rotation"            /* nodal rotation from the reference [rad], restart */
-#define FSI_FE_F_OMEGA "angular_velocity"  /* [rad/s], restart, output */
+#define FSI_FE_F_ROT "rotation"               /* nodal rotation from the reference [rad], restart */
+#define FSI_FE_F_OMEGA "angular_velocity"     /* [rad/s], restart, output */
 #define FSI_FE_F_ALPHA "angular_acceleration" /* [rad/s^2], restart */
-#define FSI_FE_F_MOMENT "moment"           /* external moment [N m/m] (the caller's) */
-#define FSI_FE_F_MINT "internal_moment"    /* [N m/m] */
+#define FSI_FE_F_MOMENT "moment"              /* external moment [N m/m] (the caller's) */
+#define FSI_FE_F_MINT "internal_moment"       /* [N m/m] */
 #define FSI_FE_F_REACTION_M "reaction_moment" /* moment the fixed rotations take [N m/m] */
-#define FSI_FE_F_JROT "rotational_inertia" /* J [kg m^2/m] */
+#define FSI_FE_F_JROT "rotational_inertia"    /* J [kg m^2/m] */
 
 #endif /* FSI_FE_H */

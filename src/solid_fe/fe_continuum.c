@@ -19,9 +19,10 @@
  * strain (Belytschko & Bindeman 1991's ASQBI for rectangles). The force is the exact gradient of
  * W_hg, including the rotation's dependence on the nodes:
  *   f_I = gamma_I R K q + (q . K J q) dphi/dx_I,   J q = (q_y, -q_x),
- *   dphi/dx_I = ((F11 + F22) (-b_Iy, b_Ix) - (F21 - F12) (b_Ix, b_Iy)) / ((F11 + F22)^2 + (F21 - F12)^2),
- * so the total force and the total moment of the hourglass forces vanish (momentum and angular
- * momentum are conserved) and the energy is conserved by the time integrator's standards. */
+ *   dphi/dx_I = ((F11 + F22) (-b_Iy, b_Ix) - (F21 - F12) (b_Ix, b_Iy)) / ((F11 + F22)^2 + (F21 -
+ * F12)^2), so the total force and the total moment of the hourglass forces vanish (momentum and
+ * angular momentum are conserved) and the energy is conserved by the time integrator's standards.
+ */
 #include <math.h>
 #include <string.h>
 
@@ -412,15 +413,16 @@ static fsi_real sym3_max_eig(const fsi_real a[9])
     if (p1 == 0) {
         return fmax(a[0], fmax(a[4], a[8]));
     }
-    const fsi_real p2 = (a[0] - q) * (a[0] - q) + (a[4] - q) * (a[4] - q) + (a[8] - q) * (a[8] - q) +
-                        2.0 * p1;
+    const fsi_real p2 =
+        (a[0] - q) * (a[0] - q) + (a[4] - q) * (a[4] - q) + (a[8] - q) * (a[8] - q) + 2.0 * p1;
     const fsi_real p = sqrt(p2 / 6.0);
     fsi_real B[9];
     for (int k = 0; k < 9; k++) {
         B[k] = (a[k] - (k % 4 == 0 ? q : 0)) / p;
     }
-    const fsi_real r = 0.5 * (B[0] * (B[4] * B[8] - B[5] * B[7]) - B[1] * (B[3] * B[8] - B[5] * B[6]) +
-                              B[2] * (B[3] * B[7] - B[4] * B[6]));
+    const fsi_real r =
+        0.5 * (B[0] * (B[4] * B[8] - B[5] * B[7]) - B[1] * (B[3] * B[8] - B[5] * B[6]) +
+               B[2] * (B[3] * B[7] - B[4] * B[6]));
     const fsi_real phi = r <= -1 ? M_PI_3 : r >= 1 ? 0 : acos(r) / 3.0;
     return q + 2.0 * p * cos(phi);
 }
@@ -490,8 +492,8 @@ void fe_tri_omega2(const struct fsi_fe *fe, const fsi_real *x, fsi_real *om2, fs
     }
 }
 
-void fe_continuum_output(const struct fsi_fe *fe, const fsi_real *x, fsi_real *stress,
-                         fsi_real *vm, fsi_real *peeq)
+void fe_continuum_output(const struct fsi_fe *fe, const fsi_real *x, fsi_real *stress, fsi_real *vm,
+                         fsi_real *peeq)
 {
     const struct fsi_material *mat = &fe->prm.mat;
     const bool j2 = mat->prm.model == FSI_MAT_J2;

@@ -57,10 +57,13 @@ static struct edge *continuum_edges(const fsi_fe *fe, fsi_idx *n)
     for (fsi_idx e = 0; e < fe->q.n + fe->t.n; e++) {
         const bool quad = e < fe->q.n;
         const int nn = quad ? 4 : 3;
-        const fsi_idx *c = quad ? fe->q.conn + 4 * (size_t)e : fe->t.conn + 3 * (size_t)(e - fe->q.n);
+        const fsi_idx *c =
+            quad ? fe->q.conn + 4 * (size_t)e : fe->t.conn + 3 * (size_t)(e - fe->q.n);
         for (int s = 0; s < nn; s++) {
             const fsi_idx a = c[s], b = c[(s + 1) % nn];
-            ed[k++] = (struct edge){.lo = a < b ? a : b, .hi = a < b ? b : a, .face = -1,
+            ed[k++] = (struct edge){.lo = a < b ? a : b,
+                                    .hi = a < b ? b : a,
+                                    .face = -1,
                                     .f = {.node = {a, b}, .elem = e, .side = s}};
         }
     }
@@ -226,8 +229,7 @@ static int find_group(const fsi_fe *fe, const char *name)
 }
 
 /* A copy of the CSR row g of (off, list). */
-static fsi_err copy_row(const fsi_idx *off, const fsi_idx *list, int g, fsi_idx **out,
-                        fsi_idx *n)
+static fsi_err copy_row(const fsi_idx *off, const fsi_idx *list, int g, fsi_idx **out, fsi_idx *n)
 {
     *n = off[g + 1] - off[g];
     *out = fsi_malloc("fe group list", (size_t)*n + 1, sizeof(fsi_idx));

@@ -16,12 +16,12 @@
 /* Quadrilaterals: one point, hourglass stabilised. */
 struct fe_quads {
     fsi_idx n;
-    fsi_idx *conn; /* 4 per element, counter-clockwise */
-    fsi_real *A0;  /* reference area [m^2] */
-    fsi_real *b;   /* mean shape-function gradients dN_I/dX: 8 per element (I-major, x y) */
-    fsi_real *gam; /* hourglass projection vectors gamma_I, 4 per element */
-    fsi_real *khg; /* hourglass stiffness K (K11, K12, K22) [N/m per m of depth] */
-    fsi_real *m4;  /* the element's shares of the lumped nodal masses, 4 per element [kg/m] */
+    fsi_idx *conn;  /* 4 per element, counter-clockwise */
+    fsi_real *A0;   /* reference area [m^2] */
+    fsi_real *b;    /* mean shape-function gradients dN_I/dX: 8 per element (I-major, x y) */
+    fsi_real *gam;  /* hourglass projection vectors gamma_I, 4 per element */
+    fsi_real *khg;  /* hourglass stiffness K (K11, K12, K22) [N/m per m of depth] */
+    fsi_real *m4;   /* the element's shares of the lumped nodal masses, 4 per element [kg/m] */
     fsi_real *hist; /* FSI_MAT_NHIST per element (J2) */
 };
 
@@ -37,12 +37,12 @@ struct fe_tris {
 /* Co-rotational Euler-Bernoulli beams. */
 struct fe_beams {
     fsi_idx n;
-    fsi_idx *conn;   /* 2 per element */
-    fsi_real *L0;    /* reference length [m] */
-    fsi_real *cs0;   /* cos, sin of the reference chord angle, 2 per element */
-    fsi_real *hist;  /* J2: 2 Gauss points x n_fibres x FSI_MAT_NHIST per element */
-    fsi_real *sect;  /* per element, from the last force pass: N, M at the two Gauss points,
-                      * top and bottom fibre stress (averaged over the Gauss points) */
+    fsi_idx *conn;  /* 2 per element */
+    fsi_real *L0;   /* reference length [m] */
+    fsi_real *cs0;  /* cos, sin of the reference chord angle, 2 per element */
+    fsi_real *hist; /* J2: 2 Gauss points x n_fibres x FSI_MAT_NHIST per element */
+    fsi_real *sect; /* per element, from the last force pass: N, M at the two Gauss points,
+                     * top and bottom fibre stress (averaged over the Gauss points) */
 };
 #define FE_SECT 5 /* N, M_g0, M_g1, sigma_top, sigma_bottom */
 
@@ -71,7 +71,7 @@ struct fsi_fe {
     struct fe_beams bm;
     int n_fibres;
     fsi_real fib_eta[FE_MAX_FIBRES], fib_w[FE_MAX_FIBRES]; /* Gauss-Lobatto on [-1, 1] */
-    int64_t *elem_tag; /* per model element */
+    int64_t *elem_tag;                                     /* per model element */
     int64_t *elem_line;
     fsi_real *e_strain;     /* per element: stored energy at the last force pass */
     fsi_real *plastic_work; /* per element: plastic dissipation so far */
@@ -116,10 +116,10 @@ void fe_quad_qm6_hourglass(const fsi_real X[8], fsi_real lam, fsi_real mu, fsi_r
 /** Stable-step bounds omega_e^2 [1/s^2] of the elements of each block, into om2 (model order). */
 void fe_quad_omega2(const struct fsi_fe *fe, const fsi_real *x, fsi_real *om2, fsi_idx first);
 void fe_tri_omega2(const struct fsi_fe *fe, const fsi_real *x, fsi_real *om2, fsi_idx first);
-void fe_beam_omega2(const struct fsi_fe *fe, const fsi_real *x, fsi_real *om2, fsi_idx first);
+void fe_beam_omega2(const struct fsi_fe *fe, const struct fe_view *w, fsi_real *om2, fsi_idx first);
 /** Continuum output: Cauchy stress (9), von Mises and equivalent plastic strain at the element
  *  centre (history copied, not advanced). */
-void fe_continuum_output(const struct fsi_fe *fe, const fsi_real *x, fsi_real *stress,
-                         fsi_real *vm, fsi_real *peeq);
+void fe_continuum_output(const struct fsi_fe *fe, const fsi_real *x, fsi_real *stress, fsi_real *vm,
+                         fsi_real *peeq);
 
 #endif /* FSI_FE_IMPL_H */

@@ -159,8 +159,7 @@ fail:
     return e;
 }
 
-fsi_err fsi_fe_mesh_segment(const fsi_real a[2], const fsi_real b[2], int n,
-                            struct fsi_fe_mesh *m)
+fsi_err fsi_fe_mesh_segment(const fsi_real a[2], const fsi_real b[2], int n, struct fsi_fe_mesh *m)
 {
     FSI_CHECK(a && b && m, FSI_ERR_ARG, "NULL argument");
     FSI_CHECK(n >= 1 && n <= 1 << 24, FSI_ERR_ARG, "segment: %d elements (1 .. 2^24)", n);

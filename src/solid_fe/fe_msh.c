@@ -233,8 +233,8 @@ static fsi_err read_names(struct rd *r, struct fsi_fe_mesh *m)
         int64_t dim, tag;
         FSI_CALL(ascii_i64(r, &dim));
         FSI_CALL(ascii_i64(r, &tag));
-        FSI_CHECK(dim >= 0 && dim <= 3, FSI_ERR_CONFIG, "%s: physical dimension %lld",
-                  at(r, false), (long long)dim);
+        FSI_CHECK(dim >= 0 && dim <= 3, FSI_ERR_CONFIG, "%s: physical dimension %lld", at(r, false),
+                  (long long)dim);
         skip_space(r);
         FSI_CHECK(r->pos < r->len && r->buf[r->pos] == '"', FSI_ERR_CONFIG,
                   "%s: a physical name must be quoted", at(r, false));
@@ -263,8 +263,8 @@ static fsi_err group_of(struct fsi_fe_mesh *m, int dim, int tag, int *g)
             return FSI_OK;
         }
     }
-    m->groups = fsi_realloc("fe mesh", m->groups, (size_t)m->n_groups + 2,
-                            sizeof(struct fsi_fe_group));
+    m->groups =
+        fsi_realloc("fe mesh", m->groups, (size_t)m->n_groups + 2, sizeof(struct fsi_fe_group));
     FSI_CHECK(m->groups, FSI_ERR_MEM, "cannot allocate a physical group");
     struct fsi_fe_group *gr = &m->groups[m->n_groups];
     snprintf(gr->name, FSI_FE_NAME, "%d", tag);
@@ -347,8 +347,10 @@ static fsi_err read_nodes(struct rd *r, struct fsi_fe_mesh *m, struct tag_idx **
         FSI_CALL(get_int(r, &etag));
         FSI_CALL(get_int(r, &par));
         FSI_CALL(get_size(r, nn, &n));
-        FSI_CHECK(k + n <= nn, FSI_ERR_CONFIG, "%s: node blocks hold more than the %lld nodes "
-                  "announced", WHERE(r), (long long)nn);
+        FSI_CHECK(k + n <= nn, FSI_ERR_CONFIG,
+                  "%s: node blocks hold more than the %lld nodes "
+                  "announced",
+                  WHERE(r), (long long)nn);
         for (int64_t i = 0; i < n; i++) {
             FSI_CALL(get_size(r, INT64_MAX, &m->node_tag[k + i]));
         }
@@ -369,8 +371,7 @@ static fsi_err read_nodes(struct rd *r, struct fsi_fe_mesh *m, struct tag_idx **
                       FSI_ERR_CONFIG,
                       "%s: node tag %lld has z = %g, not %g: a 2D mesh must lie in one plane z = "
                       "const",
-                      at_line(r, line),
-                      (long long)m->node_tag[k + i], c[2], z0);
+                      at_line(r, line), (long long)m->node_tag[k + i], c[2], z0);
             m->X[2 * (size_t)(k + i)] = c[0];
             m->X[2 * (size_t)(k + i) + 1] = c[1];
         }
@@ -394,14 +395,30 @@ static fsi_err read_nodes(struct rd *r, struct fsi_fe_mesh *m, struct tag_idx **
 static int gmsh_type(int t, int *nn, const char **why)
 {
     switch (t) {
-    case 1: *nn = 2; return FSI_FE_LINE2;
-    case 2: *nn = 3; return FSI_FE_TRI3;
-    case 3: *nn = 4; return FSI_FE_QUAD4;
-    case 15: *nn = 1; return FSI_FE_POINT;
-    case 4: *why = "4-node tetrahedron: 3D finite elements are not supported yet"; return -1;
-    case 5: *why = "8-node hexahedron: 3D finite elements are not supported yet"; return -1;
-    case 6: *why = "6-node prism: 3D elements are not supported"; return -1;
-    case 7: *why = "5-node pyramid: 3D elements are not supported"; return -1;
+    case 1:
+        *nn = 2;
+        return FSI_FE_LINE2;
+    case 2:
+        *nn = 3;
+        return FSI_FE_TRI3;
+    case 3:
+        *nn = 4;
+        return FSI_FE_QUAD4;
+    case 15:
+        *nn = 1;
+        return FSI_FE_POINT;
+    case 4:
+        *why = "4-node tetrahedron: 3D finite elements are not supported yet";
+        return -1;
+    case 5:
+        *why = "8-node hexahedron: 3D finite elements are not supported yet";
+        return -1;
+    case 6:
+        *why = "6-node prism: 3D elements are not supported";
+        return -1;
+    case 7:
+        *why = "5-node pyramid: 3D elements are not supported";
+        return -1;
     default:
         *why = "unknown or higher-order element type: only 1 (line), 2 (triangle), 3 "
                "(quadrangle) and 15 (point) are read";

@@ -7,8 +7,7 @@
 #include "core/particles.h"
 #include "solid_fe/fe_impl.h"
 
-static const char *const block_name[FSI_FE_NTYPES] = {"point", "beam", "triangle",
-                                                      "quadrangle"};
+static const char *const block_name[FSI_FE_NTYPES] = {"point", "beam", "triangle", "quadrangle"};
 
 static struct fe_view view_of(fsi_fe *fe)
 {
@@ -242,7 +241,10 @@ fsi_real fsi_fe_stable_dt_limit(const fsi_fe *fe, fsi_real cfl, struct fsi_dt_li
     const fsi_real *x = fsi_particles_real(fe->ps, fe->ps->f_x);
     fe_quad_omega2(fe, x, fe->om2, 0);
     fe_tri_omega2(fe, x, fe->om2, fe->q.n);
-    fe_beam_omega2(fe, x, fe->om2, fe->q.n + fe->t.n);
+    if (fe->bm.n > 0) {
+        const struct fe_view w = view_of((fsi_fe *)fe);
+        fe_beam_omega2(fe, &w, fe->om2, fe->q.n + fe->t.n);
+    }
     const fsi_real al = fe->prm.rayleigh_alpha, be = fe->prm.rayleigh_beta;
     fsi_real dt = INFINITY;
     fsi_idx worst = -1;
@@ -274,8 +276,8 @@ void fsi_fe_compute_energy(const fsi_fe *fe, struct fsi_fe_energy *e)
     const fsi_real *v = fsi_particles_real(ps, ps->f_v), *m = fsi_particles_real(ps, ps->f_m);
     fsi_real ek = 0, er = 0, ep = 0;
     for (fsi_idx i = 0; i < ps->n_owned; i++) {
-        ek += 0.5 * m[i] * (v[2 * (size_t)i] * v[2 * (size_t)i] +
-                            v[2 * (size_t)i + 1] * v[2 * (size_t)i + 1]);
+        ek += 0.5 * m[i] *
+              (v[2 * (size_t)i] * v[2 * (size_t)i] + v[2 * (size_t)i + 1] * v[2 * (size_t)i + 1]);
     }
     if (fe->bm.n > 0) {
         const fsi_real *om = fsi_particles_real(ps, fe->f_omega);

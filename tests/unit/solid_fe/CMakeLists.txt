@@ -8,3 +8,9 @@ fsi_add_unit_test(test_fe
           test_fe_conservation.c
   LIBS fsi_solid_fe)
 target_compile_definitions(test_fe PRIVATE FE_MESH_DIR="${CMAKE_CURRENT_SOURCE_DIR}/meshes")
+fsi_add_unit_test(test_fe_statics
+  SOURCES test_fe_statics.c ${FE_TEST_COMMON} test_fe_cantilever.c test_fe_j2.c
+  LIBS fsi_solid_fe)
+fsi_add_unit_test(test_fe_dynamics
+  SOURCES test_fe_dyn_main.c ${FE_TEST_COMMON} test_fe_dynamics.c
+  LIBS fsi_solid_fe)

@@ -16,7 +16,7 @@
 #include "testutil.h"
 
 struct fsi_material fe_material(int model, fsi_real E, fsi_real nu, fsi_real rho, fsi_real yield,
-                                 fsi_real hard)
+                                fsi_real hard)
 {
     struct fsi_material_params p = {
         .model = model, .rho0 = rho, .young = E, .poisson = nu, .yield = yield, .hardening = hard};
@@ -152,20 +152,25 @@ fsi_real fe_residual(const struct fe_body *b, fsi_real lref)
     return sqrt(r2 / f2);
 }
 
-long fe_relax(struct fe_body *b, fsi_real cfl, fe_load_fn load, void *ctx, fsi_real tol,
-              long max_steps)
+long fe_relax(struct fe_body *b, fsi_real cfl, fe_load_fn load, void *ctx, fsi_real duration)
 {
     fe_forces(b, load, ctx);
-    const fsi_real lref = fsi_fe_has_rotations(b->fe) ? 1.0 : 1.0;
     long k = 0;
-    for (; k < max_steps; k++) {
+    for (fsi_real t = 0; t < duration; k++) {
         const fsi_real dt = fsi_fe_stable_dt(b->fe, cfl);
+        assert_true(dt > 0 && isfinite(dt));
+        assert_true(k < 4000000); /* a test is quick, or it fails */
         fe_step(b, dt, load, ctx);
-        if (k % 64 == 0 && fe_residual(b, lref) < tol) {
-            break;
-        }
+        t += dt;
     }
     return k;
+}
+
+fsi_real fe_motion_left(const struct fe_body *b)
+{
+    struct fsi_fe_energy en;
+    fsi_fe_compute_energy(b->fe, &en);
+    return sqrt(en.kinetic / en.strain);
 }
 
 fsi_real fe_eprime(fsi_real E, fsi_real nu)

@@ -25,7 +25,7 @@ struct fe_body {
 
 /* An initialised material (asserts). */
 struct fsi_material fe_material(int model, fsi_real E, fsi_real nu, fsi_real rho, fsi_real yield,
-                                 fsi_real hard);
+                                fsi_real hard);
 /* FE parameters on that material, everything else zero. */
 struct fsi_fe_params fe_params(int model);
 /* Build the model of @p b->mesh (already filled) with @p prm (asserts). */
@@ -52,11 +52,14 @@ typedef void (*fe_load_fn)(struct fe_body *b, void *ctx);
 void fe_forces(struct fe_body *b, fe_load_fn load, void *ctx);
 /* One kick-drift-kick step of @p dt (the accelerations at the start must be current). */
 void fe_step(struct fe_body *b, fsi_real dt, fe_load_fn load, void *ctx);
-/* Dynamic relaxation: leapfrog steps of cfl times the stable step until the out-of-balance
- * force norm |f_ext - f_int| (free dofs, moments scaled by 1/L) falls below @p tol |f_ext|, at
- * most @p max_steps; the model's Rayleigh alpha damps it. Returns the steps taken. */
-long fe_relax(struct fe_body *b, fsi_real cfl, fe_load_fn load, void *ctx, fsi_real tol,
-              long max_steps);
+/* Dynamic relaxation: leapfrog steps of cfl times the stable step for @p duration [s]; the
+ * model's Rayleigh alpha damps it (the tests set alpha = 2 omega_1, critical for the first mode,
+ * so that every mode decays at least as exp(-omega_1 t), and relax for 40 / omega_1: e^-40).
+ * Returns the steps taken. */
+long fe_relax(struct fe_body *b, fsi_real cfl, fe_load_fn load, void *ctx, fsi_real duration);
+/* The motion left after a relaxation relative to the static displacement, sqrt(kinetic /
+ * strain energy) (for the slowest mode, amplitude / deflection). */
+fsi_real fe_motion_left(const struct fe_body *b);
 /* |f_ext - f_int| over the free dofs, relative to |f_ext| (moments times 1/lref). */
 fsi_real fe_residual(const struct fe_body *b, fsi_real lref);
 

@@ -75,8 +75,7 @@ static void run_free(struct fe_body *b, const char *what, fsi_real vscale, int s
     fsi_fe_compute_energy(b->fe, &en);
     printf("# %s, %d steps: drift of linear momentum / sum m|v| = %.1e, %.1e; of angular "
            "momentum / sum m|x||v| = %.1e (strain energy / kinetic %.2f)\n",
-           what, steps, dmax[0] / s0[0], dmax[1] / s0[0], dmax[2] / s0[1],
-           en.strain / en.kinetic);
+           what, steps, dmax[0] / s0[0], dmax[1] / s0[0], dmax[2] / s0[1], en.strain / en.kinetic);
     assert_true(en.strain > 1e-3 * en.kinetic); /* the body deforms, the forces are not small */
     /* round-off: a few ulps per step and per node, accumulated */
     const fsi_real tol = 1e-16 * steps * sqrt((fsi_real)n) * 10;

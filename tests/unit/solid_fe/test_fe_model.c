@@ -201,6 +201,9 @@ static fsi_real omega_max(struct fe_body *b)
     fsi_real *u = fsi_malloc("test", (size_t)nt, sizeof(fsi_real));
     fsi_real *ku = fsi_malloc("test", (size_t)nt, sizeof(fsi_real));
     memcpy(x0, fe_x(b), 2 * sizeof(fsi_real) * (size_t)n);
+    if (rot) {
+        memcpy(th0, fe_fld(b, FSI_FE_F_ROT), sizeof(fsi_real) * (size_t)n);
+    }
     uint64_t seed = 7;
     for (fsi_idx k = 0; k < nt; k++) {
         w[k] = tu_lcg_srand1(&seed);
@@ -242,8 +245,8 @@ static void check_dt(struct fe_body *b, const char *what)
     const fsi_real om = omega_max(b);
     printf("# stable step of %s: %.4e s, 2/omega_max %.4e s (ratio %.3f), element %d (tag "
            "%lld): %s\n",
-           what, dt, 2 / om, dt * om / 2, (int)lim.index, (long long)fsi_fe_elem_tag(b->fe, lim.index),
-           lim.criterion);
+           what, dt, 2 / om, dt * om / 2, (int)lim.index,
+           (long long)fsi_fe_elem_tag(b->fe, lim.index), lim.criterion);
     assert_true(lim.element);
     assert_true(dt <= 2 / om * (1 + 1e-6));
     assert_true(dt >= 0.5 * 2 / om);
@@ -289,6 +292,24 @@ void test_stable_dt_names_smallest_element(void **state)
     memset(&b, 0, sizeof b);
     fe_body_beam(&b, 1.0, 10, &prm);
     check_dt(&b, "10 beams, rotational inertia x 4");
+    fe_body_free(&b);
+    /* bent and stretched: 5 beams on an arc of curvature 3 (local rotations -+ 0.3 rad), 1e-3
+     * longer, so that the shallow-arch coupling and the axial force's geometric stiffness are
+     * in the bound */
+    prm.rot_inertia_scale = 0;
+    prm.thickness = 0.01;
+    memset(&b, 0, sizeof b);
+    fe_body_beam(&b, 1.0, 5, &prm);
+    const fsi_real *X = fe_fld(&b, FSI_FE_F_REF);
+    fsi_real *x = fe_x(&b), *th = fe_fld(&b, FSI_FE_F_ROT);
+    for (fsi_idx i = 0; i < b.ps->n_owned; i++) {
+        const fsi_real s = 1.001 * X[2 * i], kap = 3.0;
+        x[2 * i] = sin(kap * s) / kap;
+        x[2 * i + 1] = (1 - cos(kap * s)) / kap;
+        th[i] = kap * s;
+    }
+    fe_forces(&b, NULL, NULL);
+    check_dt(&b, "5 beams bent to local rotations 0.3 rad");
     fe_body_free(&b);
 }
 
@@ -470,7 +491,8 @@ void test_pressure_resultants(void **state)
 /* Section output of a beam bent to constant curvature kappa: nodes on the arc of radius
  * 1/kappa (x = sin(kappa s)/kappa, y = (1 - cos(kappa s))/kappa) with rotations kappa s, so each
  * element has local rotations -+ kappa L/2 (the curvature kappa all along) and the chord
- * l = (2/kappa) sin(kappa L/2): M = E' I kappa, N = E' A (l - L)/L, V = 0, fibre stresses
+ * l = (2/kappa) sin(kappa L/2): M = E' I kappa, N = E' A eps_a with the shallow-arch strain
+ * eps_a = (l - L)/L + (kappa L/2)^2/6 (fourth order in kappa L), V = 0, fibre stresses
  * E' (eps_a -+ kappa h/2) (elastic and J2 below yield alike), plastic strain zero. */
 void test_beam_section_output_pure_bending(void **state)
 {
@@ -496,15 +518,16 @@ void test_beam_section_output_pure_bending(void **state)
         const struct fsi_fe_cell_field *cf = fsi_fe_cell_fields(b.fe, &nc);
         assert_int_equal(nc, 6);
         const fsi_real M = Ep * h * h * h / 12 * kappa;
-        const fsi_real ea = (2 / kappa * sin(kappa * L / 2) - L) / L;
+        const fsi_real ea = (2 / kappa * sin(kappa * L / 2) - L) / L + pow(kappa * L / 2, 2) / 6;
         const fsi_real st = Ep * (ea - kappa * h / 2), sb = Ep * (ea + kappa * h / 2);
         for (int e = 0; e < 5; e++) {
-            assert_close(cf[0].data[e], 0.0, 0);                 /* plastic_strain */
-            assert_close(cf[1].data[e], Ep * h * ea, 1e-6 * Ep * h * fabs(ea)); /* axial */
-            assert_close(cf[2].data[e], M, 1e-9 * M);            /* bending_moment */
-            assert_close(cf[3].data[e], 0.0, 1e-6 * M);          /* shear_force */
-            assert_close(cf[4].data[e], st, 1e-9 * fabs(st));    /* stress_top */
-            assert_close(cf[5].data[e], sb, 1e-9 * fabs(sb));    /* stress_bottom */
+            assert_close(cf[0].data[e], 0.0, 0); /* plastic_strain */
+            /* axial: eps_a is of order (kappa L)^4 / 1920, below the round-off of l - L */
+            assert_close(cf[1].data[e], Ep * h * ea, Ep * h * 1e-13);
+            assert_close(cf[2].data[e], M, 1e-9 * M);         /* bending_moment */
+            assert_close(cf[3].data[e], 0.0, 1e-6 * M);       /* shear_force */
+            assert_close(cf[4].data[e], st, 1e-9 * fabs(st)); /* stress_top */
+            assert_close(cf[5].data[e], sb, 1e-9 * fabs(sb)); /* stress_bottom */
         }
         assert_string_equal(cf[2].name, "bending_moment");
         struct fsi_fe_energy en;

@@ -153,7 +153,7 @@ static void direct_patch(struct fe_body *b, const char *what)
            what, (int)fsi_fe_n_elems(b->fe), (int)n_int, err_s / smax, err_f / fscale,
            en.hourglass / en.strain);
     assert_true(n_int > 0);
-    assert_close(err_s, 0.0, 1e-11 * smax);   /* round-off of |F| ~ 1 products */
+    assert_close(err_s, 0.0, 1e-11 * smax); /* round-off of |F| ~ 1 products */
     assert_close(err_f, 0.0, 1e-11 * fscale);
     assert_close(en.hourglass, 0.0, 1e-20 * en.strain + 1e-300);
     fsi_free(fb);
@@ -198,7 +198,7 @@ static void patch_load(struct fe_body *b, void *ctx)
 /* The solution patch test: the boundary tractions of a uniform (diagonal) stress applied as
  * dead loads on a distorted quadrilateral mesh held against rigid motion only (node (0, 0)
  * pinned, node (Lx, 0) on a roller); dynamic relaxation finds the interior: every element's
- * stress is the applied one to the relaxation's tolerance (residual 1e-12). */
+ * stress is the applied one to the relaxation's tolerance (residual below 1e-12). */
 void test_patch_solution_by_relaxation(void **state)
 {
     (void)state;
@@ -221,8 +221,14 @@ void test_patch_solution_by_relaxation(void **state)
     assert_int_equal(fsi_fe_set_bc(b.fe, 1, &n0, FSI_FE_BC_PINNED, NULL), FSI_OK);
     const fsi_real ny[2] = {0, 1};
     assert_int_equal(fsi_fe_set_bc(b.fe, 1, &n1, FSI_FE_BC_ROLLER, ny), FSI_OK);
-    const long steps = fe_relax(&b, 0.9, patch_load, fb, 1e-12, 400000);
-    const fsi_real res = fe_residual(&b, 1.0);
+    /* relaxed in spans of 10 / alpha until the out-of-balance force is 1e-12 of the load (its
+     * round-off floor is far lower: the load is large) */
+    long steps = 0;
+    fsi_real res = 1;
+    for (int span = 0; span < 400 && res >= 1e-12; span++) {
+        steps += fe_relax(&b, 0.9, patch_load, fb, 10 / prm.rayleigh_alpha);
+        res = fe_residual(&b, 1.0);
+    }
     assert_true(res < 1e-12);
     /* the elements' P from their F, by hand (SVK), against s0 */
     fsi_real err = 0;
@@ -294,7 +300,8 @@ void test_patch_rotation_objectivity(void **state)
     const fsi_real *f1 = fe_fld(&b, FSI_FE_F_FINT);
     fsi_real err = 0, fmax_ = 0;
     for (fsi_idx i = 0; i < n; i++) {
-        const fsi_real r0 = c * f0[2 * i] - s * f0[2 * i + 1], r1 = s * f0[2 * i] + c * f0[2 * i + 1];
+        const fsi_real r0 = c * f0[2 * i] - s * f0[2 * i + 1],
+                       r1 = s * f0[2 * i] + c * f0[2 * i + 1];
         err = fmax(err, fmax(fabs(f1[2 * i] - r0), fabs(f1[2 * i + 1] - r1)));
         fmax_ = fmax(fmax_, fabs(f0[2 * i]) + fabs(f0[2 * i + 1]));
     }
