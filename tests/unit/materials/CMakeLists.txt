@@ -1,1 +1,2 @@
 fsi_add_unit_test(test_materials SOURCES test_materials.c LIBS fsi_materials)
+fsi_add_unit_test(test_material_fibre SOURCES test_material_fibre.c LIBS fsi_materials)
