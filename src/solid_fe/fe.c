@@ -24,9 +24,10 @@ static fsi_err check_params(const struct fsi_fe_params *p, int mdim)
     if (mdim == 1) {
         FSI_CHECK(p->thickness > 0 && isfinite(p->thickness), FSI_ERR_CONFIG,
                   "beams: thickness %g must be > 0", p->thickness);
-        FSI_CHECK(p->n_fibres == 0 || (p->n_fibres >= 3 && p->n_fibres <= FE_MAX_FIBRES),
-                  FSI_ERR_CONFIG, "beams: %d fibres through the thickness (3 .. %d)", p->n_fibres,
-                  FE_MAX_FIBRES);
+        FSI_CHECK(p->n_fibres == 0 ||
+                      (p->n_fibres >= 5 && p->n_fibres <= FE_MAX_FIBRES && p->n_fibres % 2 == 1),
+                  FSI_ERR_CONFIG, "beams: %d fibres through the thickness (odd, 5 .. %d)",
+                  p->n_fibres, FE_MAX_FIBRES);
         FSI_CHECK(p->rot_inertia_scale == 0 ||
                       (p->rot_inertia_scale >= 1 && isfinite(p->rot_inertia_scale)),
                   FSI_ERR_CONFIG, "beams: rotational inertia scale %g must be >= 1",
@@ -35,7 +36,7 @@ static fsi_err check_params(const struct fsi_fe_params *p, int mdim)
     return FSI_OK;
 }
 
-/* Gauss-Lobatto points and weights on [-1, 1] (n >= 3): the ends and the roots of P'_{n-1},
+/* Gauss-Lobatto points and weights on [-1, 1] (n >= 2): the ends and the roots of P'_{n-1},
  * by Newton's iteration on x P_N - P_{N-1} from the Chebyshev-Lobatto points (N = n - 1),
  * weights 2 / (N (N + 1) P_N(x)^2). */
 static void lobatto(int n, fsi_real *x, fsi_real *w)
@@ -59,6 +60,26 @@ static void lobatto(int n, fsi_real *x, fsi_real *w)
         }
         x[i] = xi;
         w[i] = 2.0 / (N * (N + 1) * pn * pn);
+    }
+}
+
+/* The fibres through the section, eta in [-1, 1] (n odd >= 5): Gauss-Lobatto with (n + 1)/2
+ * points on each half, the axis fibre shared. Exact for the elastic stress (polynomial) and for
+ * the fully plastic one (constant on each half, kinked at the axis), and the surface fibres are
+ * points of the rule (first yield). */
+static void section_fibres(int n, fsi_real *eta, fsi_real *w)
+{
+    const int m = (n + 1) / 2;
+    fsi_real x[FE_MAX_FIBRES], v[FE_MAX_FIBRES];
+    lobatto(m, x, v);
+    for (int i = 0; i < n; i++) {
+        eta[i] = w[i] = 0;
+    }
+    for (int i = 0; i < m; i++) { /* [-1, 0] and [0, 1]: eta = (x -+ 1)/2, weight v/2 */
+        eta[i] = 0.5 * (x[i] - 1);
+        w[i] += 0.5 * v[i];
+        eta[m - 1 + i] = 0.5 * (x[i] + 1);
+        w[m - 1 + i] += 0.5 * v[i];
     }
 }
 
@@ -282,7 +303,7 @@ fsi_err fsi_fe_create(const struct fsi_fe_params *prm, struct fsi_fe_mesh *mesh,
     FSI_CHECK(fe, FSI_ERR_MEM, "cannot allocate the FE model");
     fe->prm = *prm;
     fe->ps = ps;
-    fe->n_fibres = prm->n_fibres > 0 ? prm->n_fibres : 5;
+    fe->n_fibres = prm->n_fibres > 0 ? prm->n_fibres : 11;
     if (fe->prm.rot_inertia_scale == 0) {
         fe->prm.rot_inertia_scale = 1;
     }
@@ -290,7 +311,7 @@ fsi_err fsi_fe_create(const struct fsi_fe_params *prm, struct fsi_fe_mesh *mesh,
     fe->lam = prm->mat.lambda;
     fe->mu = prm->mat.mu;
     fe->ep = E / (1.0 - nu * nu);
-    lobatto(fe->n_fibres, fe->fib_eta, fe->fib_w);
+    section_fibres(fe->n_fibres, fe->fib_eta, fe->fib_w);
     snprintf(fe->source, sizeof fe->source, "%s", mesh->source);
     fe->stats.first_bad = -1;
     fsi_err e;

@@ -127,7 +127,8 @@ fsi_err fsi_fe_mesh_quality(const struct fsi_fe_mesh *m, struct fsi_fe_quality *
 struct fsi_fe_params {
     struct fsi_material mat;    /* initialised material (density, moduli, plasticity) */
     fsi_real thickness;         /* beams: plate thickness h [m] (> 0); unused by continua */
-    int n_fibres;               /* beams: Gauss-Lobatto points through h (odd, 3..15; 0: 5) */
+    int n_fibres;               /* beams, J2: fibres through h, Gauss-Lobatto on each half
+                                 * (odd, 5..31; 0: 11) */
     fsi_real rot_inertia_scale; /* beams: rotational inertia = scale * rho I L / 2 per element
                                  * end (>= 1; 0: 1, the physical value) */
     fsi_real rayleigh_alpha;    /* mass-proportional damping C = alpha M [1/s] (0: off) */

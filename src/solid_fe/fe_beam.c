@@ -14,7 +14,7 @@
  *   kappa(s) = (th_0 (6 s - 4) + th_1 (6 s - 2)) / L0,   s = x / L0 in [0, 1],
  * integrated at the two Gauss points s = 1/2 -+ 1/(2 sqrt 3) (exact for the elastic energy).
  * Section: N = int sigma dA, M = -int sigma y dA with the fibre strain eps_a - y kappa (J2:
- * Gauss-Lobatto fibres through h; elastic: N = E' A eps_a, M = E' I kappa in closed form).
+ * Gauss-Lobatto fibres on each half of h; elastic: N = E' A eps_a, M = E' I kappa in closed form).
  * Local forces, conjugate to (l, th_0, th_1): Nb = mean N, and
  * M_I = int_0^1 M dkappa/dth_I L0 ds + L0 Nb deps_a/dth_I, deps_a/dth_0 = (4 th_0 - th_1)/30;
  * global forces f = Nb dl/du + M_0 dth_0/du + M_1 dth_1/du with dl/du = (-c, -s, 0, c, s, 0) and

@@ -10,7 +10,7 @@
 #define FSI_FE_IMPL_H
 #include "solid_fe/fe.h"
 
-#define FE_MAX_FIBRES 15
+#define FE_MAX_FIBRES 31
 #define FE_FIX_NORMAL 8 /* constraint u . n = 0 with the node's normal (beside enum fsi_fe_dof) */
 
 /* Quadrilaterals: one point, hourglass stabilised. */
@@ -70,7 +70,7 @@ struct fsi_fe {
     struct fe_tris t;
     struct fe_beams bm;
     int n_fibres;
-    fsi_real fib_eta[FE_MAX_FIBRES], fib_w[FE_MAX_FIBRES]; /* Gauss-Lobatto on [-1, 1] */
+    fsi_real fib_eta[FE_MAX_FIBRES], fib_w[FE_MAX_FIBRES]; /* the section rule on [-1, 1] */
     int64_t *elem_tag;                                     /* per model element */
     int64_t *elem_line;
     fsi_real *e_strain;     /* per element: stored energy at the last force pass */

@@ -54,7 +54,7 @@ void fe_forces(struct fe_body *b, fe_load_fn load, void *ctx);
 void fe_step(struct fe_body *b, fsi_real dt, fe_load_fn load, void *ctx);
 /* Dynamic relaxation: leapfrog steps of cfl times the stable step for @p duration [s]; the
  * model's Rayleigh alpha damps it (the tests set alpha = 2 omega_1, critical for the first mode,
- * so that every mode decays at least as exp(-omega_1 t), and relax for 40 / omega_1: e^-40).
+ * so that every mode decays at least as exp(-omega_1 t), and relax for 26 / omega_1).
  * Returns the steps taken. */
 long fe_relax(struct fe_body *b, fsi_real cfl, fe_load_fn load, void *ctx, fsi_real duration);
 /* The motion left after a relaxation relative to the static displacement, sqrt(kinetic /

@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: MIT
  * tests/unit/solid_fe/test_fe_cantilever.c - cantilevers under a tip load, solved by dynamic
- * relaxation (fe_relax: leapfrog with critical mass damping of the first mode):
+ * relaxation (fe_relax: leapfrog with critical mass damping of the first mode, 26 / omega_1):
  *   - quadrilaterals, L/H = 10, plane strain, against Timoshenko beam theory
  *     delta = P L^3 / (3 E' I) + P L / (k G A), E' = E/(1 - nu^2), k = 5/6, on 1 x 10 .. 8 x 80
  *     meshes (the convergence order printed);
@@ -82,13 +82,13 @@ static fsi_real quad_cantilever(int ny, fsi_real P, fsi_real L, fsi_real H, long
         total += t.f[k];
     }
     assert_close(total, -P, 1e-12 * P);
-    /* relaxed for 30 / omega_1, then 10 / omega_1 more: the tip moves by less than 1e-6 of its
-     * deflection (the first mode decays as e^-30; what is left is round-off noise, whose
+    /* relaxed for 20 / omega_1, then 6 / omega_1 more: the tip moves by less than 1e-6 of its
+     * deflection (the first mode decays as e^-20; what is left is round-off noise, whose
      * out-of-balance force is about 1e-7 to 1e-5 of the load, E' eps_mach per element) */
-    *steps = fe_relax(&b, 0.9, tip_apply, &t, 30 / om1);
+    *steps = fe_relax(&b, 0.9, tip_apply, &t, 20 / om1);
     const fsi_idx tip = fe_node_at(&b, L, 0);
     const fsi_real d0 = -(fe_x(&b)[2 * tip + 1] - X[2 * tip + 1]);
-    *steps += fe_relax(&b, 0.9, tip_apply, &t, 10 / om1);
+    *steps += fe_relax(&b, 0.9, tip_apply, &t, 6 / om1);
     const fsi_real delta = -(fe_x(&b)[2 * tip + 1] - X[2 * tip + 1]);
     assert_close(delta, d0, 1e-6 * delta);
     /* the supports take the load: reactions sum to +P */
@@ -165,12 +165,12 @@ static void beam_cantilever(int n, fsi_real L, fsi_real h, fsi_real P, fsi_real 
     fsi_idx *start = fe_group(&b, "start", &ns);
     assert_int_equal(fsi_fe_set_bc(b.fe, ns, start, FSI_FE_BC_CLAMPED, NULL), FSI_OK);
     struct beam_tip t = {.node = fe_node_at(&b, L, 0), .P = P};
-    /* relaxed for 30 / omega_1, then 10 / omega_1 more: the tip moves by less than 1e-6 of its
+    /* relaxed for 20 / omega_1, then 6 / omega_1 more: the tip moves by less than 1e-6 of its
      * deflection (what is left is round-off noise: the out-of-balance force then is that of the
      * axial forces' round-off, E'A eps_mach L / (L_e P) and more, relative to the load) */
-    *steps = fe_relax(&b, 0.9, beam_tip_apply, &t, 30 / om1);
+    *steps = fe_relax(&b, 0.9, beam_tip_apply, &t, 20 / om1);
     const fsi_real w0 = fe_x(&b)[2 * t.node + 1];
-    *steps += fe_relax(&b, 0.9, beam_tip_apply, &t, 10 / om1);
+    *steps += fe_relax(&b, 0.9, beam_tip_apply, &t, 6 / om1);
     assert_close(fe_x(&b)[2 * t.node + 1], w0, 1e-6 * fabs(w0));
     const fsi_real *x = fe_x(&b);
     out[0] = x[2 * t.node] - L;

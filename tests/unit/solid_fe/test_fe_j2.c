@@ -201,15 +201,16 @@ static fsi_real fibre_reference(fsi_real eps, int n)
 
 /* A 5-element J2 beam bent along arcs of growing curvature kappa (nodes on the arc, rotations
  * kappa s, as in test_beam_section_output_pure_bending), up to 20 times the first-yield
- * curvature: the section moment against the fibres at the same Gauss-Lobatto points integrated
- * here, and the approach to the plane-strain plastic moment (2/sqrt 3) sigma_y h^2/4 printed. */
-void test_j2_beam_section_moment_curvature(void **state)
+ * curvature: the section moment against the fibres at the same points integrated here, and
+ * against a fine section (101 fibres: the quadrature error of the element's rule, which is exact
+ * for the elastic and the fully plastic stress), approaching the plane-strain plastic moment
+ * (2/sqrt 3) sigma_y h^2/4. */
+static void section_run(int nf, fsi_real *fine_err)
 {
-    (void)state;
     struct fsi_fe_params prm = fe_params(FSI_MAT_J2);
     prm.mat = fe_material(FSI_MAT_J2, YOUNG, NU, RHO, SY, 0.0); /* perfect plasticity */
     prm.thickness = 0.02;
-    prm.n_fibres = 7;
+    prm.n_fibres = nf;
     struct fe_body b;
     memset(&b, 0, sizeof b);
     fe_body_beam(&b, 1.0, 5, &prm);
@@ -218,20 +219,15 @@ void test_j2_beam_section_moment_curvature(void **state)
      * q = sigma sqrt(1 - nu + nu^2) = sigma_y */
     const fsi_real sig_y1 = SY / sqrt(1 - NU + NU * NU), kap_y = sig_y1 / Ep / (h / 2);
     const fsi_real Mp = 2 / sqrt(3.0) * SY * h * h / 4;
-    /* 7-point Gauss-Lobatto on [-1, 1] */
-    const fsi_real eta[7] = {
-        -1, -0.8302238962785670, -0.4688487934707142, 0, 0.4688487934707142, 0.8302238962785670, 1};
-    const fsi_real wq[7] = {1.0 / 21,
-                            0.2768260473615659,
-                            0.4317453812098627,
-                            0.4876190476190476,
-                            0.4317453812098627,
-                            0.2768260473615659,
-                            1.0 / 21};
+    /* the element's rule, by hand: 4-point Gauss-Lobatto (+-1, +-1/sqrt 5; weights 1/6, 5/6)
+     * on each half of the section, the axis fibre shared */
+    const fsi_real g5 = 0.5 * (1 - 1 / sqrt(5.0)), g5b = 0.5 * (1 + 1 / sqrt(5.0));
+    const fsi_real eta[7] = {-1, -g5b, -g5, 0, g5, g5b, 1};
+    const fsi_real wq[7] = {1.0 / 12, 5.0 / 12, 5.0 / 12, 1.0 / 6, 5.0 / 12, 5.0 / 12, 1.0 / 12};
     const fsi_real *X = fe_fld(&b, FSI_FE_F_REF);
     fsi_real *th = fe_fld(&b, FSI_FE_F_ROT), *x = fe_x(&b);
     const int nsteps = 200;
-    fsi_real worst = 0;
+    fsi_real worst = 0, worst_fine = 0;
     for (int k = 1; k <= nsteps; k++) {
         const fsi_real kappa = 20 * kap_y * k / nsteps;
         for (fsi_idx i = 0; i < b.ps->n_owned; i++) {
@@ -241,7 +237,7 @@ void test_j2_beam_section_moment_curvature(void **state)
             th[i] = kappa * s;
         }
         fe_forces(&b, NULL, NULL);
-        if (k % 40 != 0) {
+        if (k % 20 != 0) {
             continue;
         }
         assert_int_equal(fsi_fe_compute_output(b.fe), FSI_OK);
@@ -250,20 +246,46 @@ void test_j2_beam_section_moment_curvature(void **state)
         const fsi_real M = cf[2].data[2];
         /* the element's axial strain on the arc: chord and shallow-arch terms, L = 0.2 */
         const fsi_real ea = (2 / kappa * sin(kappa * 0.1) - 0.2) / 0.2 + pow(kappa * 0.1, 2) / 6;
-        fsi_real Mref = 0, Mref2 = 0;
-        for (int f = 0; f < 7; f++) {
+        fsi_real Mref = 0, Mref2 = nf == 7 ? 0 : NAN; /* by hand for 7 fibres only */
+        for (int f = 0; f < 7 && nf == 7; f++) {
             const fsi_real y = 0.5 * h * eta[f];
             Mref -= 0.5 * h * wq[f] * y * fibre_reference(ea - y * kappa, 200 * k);
             Mref2 -= 0.5 * h * wq[f] * y * fibre_reference(ea - y * kappa, 400 * k);
         }
-        printf("# J2 section, kappa = %4.1f kappa_y: M = %.5e N, fibres integrated here %.5e "
-               "(ratio %.5f, reference converged to %.1e), M / M_p = %.4f\n",
-               kappa / kap_y, M, Mref2, M / Mref2, fabs(Mref - Mref2) / fabs(Mref2), M / Mp);
-        worst = fmax(worst, fabs(M / Mref2 - 1));
-        assert_true(fabs(Mref - Mref2) < 1e-3 * fabs(Mref2));
-        assert_close(M, Mref2, 0.01 * fabs(Mref2));
-        assert_true(M < Mp * (1 + 1e-9)); /* below the plastic moment */
+        /* and the section itself: 101 fibres, Simpson (the axis a node), 40000 substeps each */
+        fsi_real Mfine = 0;
+        for (int f = 0; f <= 100; f++) {
+            const fsi_real y = 0.5 * h * (-1 + f / 50.0);
+            const fsi_real wf = (f == 0 || f == 100 ? 1 : f % 2 ? 4 : 2) / 3.0 * (h / 100);
+            Mfine -= wf * y * fibre_reference(ea - y * kappa, 40000);
+        }
+        printf("# J2 section, %2d fibres, kappa = %4.1f kappa_y: M = %.5e N, the element's fibres "
+               "integrated here %.5e (ratio %.5f, reference converged to %.1e); 101 fibres %.5e "
+               "(ratio %.5f); M / M_p = %.4f\n",
+               nf, kappa / kap_y, M, Mref2, M / Mref2, fabs(Mref - Mref2) / fabs(Mref2), Mfine,
+               M / Mfine, M / Mp);
+        worst_fine = fmax(worst_fine, fabs(M / Mfine - 1));
+        worst = nf == 7 ? fmax(worst, fabs(M / Mref2 - 1)) : worst;
+        if (nf == 7) { /* the implementation against the rule by hand */
+            assert_true(fabs(Mref - Mref2) < 1e-3 * fabs(Mref2));
+            assert_close(M, Mref2, 0.01 * fabs(Mref2));
+        }
+        assert_true(M < Mp * (1 + 1e-9)); /* below the plastic moment, approaching it */
     }
-    printf("# J2 section: worst |M/M_ref - 1| = %.2e\n", worst);
+    printf("# J2 section, %d fibres: worst |M/M_ref - 1| = %.2e, worst |M/M_101 - 1| = %.2e\n", nf,
+           worst, worst_fine);
+    *fine_err = worst_fine;
     fe_body_free(&b);
+}
+
+void test_j2_beam_section_moment_curvature(void **state)
+{
+    (void)state;
+    fsi_real e7, e11, e15;
+    section_run(7, &e7);
+    section_run(11, &e11); /* the default */
+    section_run(15, &e15);
+    /* the elastic-plastic transition's kinks inside the halves: the rule converges */
+    assert_true(e11 < 0.01);
+    assert_true(e15 < e11 && e11 < e7);
 }

@@ -89,7 +89,7 @@ void test_model_bad_arguments(void **state)
     assert_int_equal(fsi_fe_create(&prm, &m, ps, &fe), FSI_ERR_CONFIG); /* no thickness */
     assert_non_null(strstr(fsi_err_first(), "thickness"));
     prm.thickness = 0.01;
-    prm.n_fibres = 2;
+    prm.n_fibres = 6; /* odd only */
     assert_int_equal(fsi_fe_create(&prm, &m, ps, &fe), FSI_ERR_CONFIG);
     prm.n_fibres = 5;
     prm.rayleigh_beta = -1;
@@ -100,7 +100,9 @@ void test_model_bad_arguments(void **state)
     prm.rot_inertia_scale = 0;
     assert_null(fe);
     assert_int_equal(fsi_fe_create(&prm, &m, ps, &fe), FSI_OK);
-    assert_int_equal(fsi_fe_create(&prm, &m, ps, &fe), FSI_ERR_ARG); /* the set is not empty */
+    fsi_fe *fe2 = NULL;
+    assert_int_equal(fsi_fe_create(&prm, &m, ps, &fe2), FSI_ERR_ARG); /* the set is not empty */
+    assert_null(fe2);
     const fsi_idx bad = 99, ok = 0;
     const fsi_real zero[2] = {0, 0};
     assert_int_equal(fsi_fe_set_bc(fe, 1, &bad, FSI_FE_BC_CLAMPED, NULL), FSI_ERR_ARG);
