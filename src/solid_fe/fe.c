@@ -476,6 +476,12 @@ fsi_err fsi_fe_state(fsi_fe *fe, const char *prefix, const char *set, struct fsi
                            2 * nh * (size_t)fe->n_fibres * fe->bm.n));
     FSI_CALL(fsi_state_add(s, prefix, "plastic_work", FSI_S_REAL, fe->plastic_work,
                            (size_t)fe->n_elems));
+    /* what a step reads before its force pass: the beams' axial forces (stable step) and the
+     * stiffness-damping forces (the kick's dissipation) */
+    FSI_CALL(fsi_state_add(s, prefix, "beam_sections", FSI_S_REAL, fe->bm.sect,
+                           FE_SECT * (size_t)fe->bm.n));
+    FSI_CALL(fsi_state_add(s, prefix, "damping_forces", FSI_S_REAL, fe->fdamp,
+                           3 * (size_t)fe->ps->n_owned));
     FSI_CALL(fsi_state_add(s, prefix, "strain_energy", FSI_S_REAL, &fe->strain, 1));
     FSI_CALL(fsi_state_add(s, prefix, "hourglass_energy", FSI_S_REAL, &fe->hourglass, 1));
     FSI_CALL(fsi_state_add(s, prefix, "damping_work", FSI_S_REAL, &fe->damping_work, 1));

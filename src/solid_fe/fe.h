@@ -263,10 +263,11 @@ int64_t fsi_fe_elem_tag(const fsi_fe *fe, fsi_idx e);
 const struct fsi_fe_cell_field *fsi_fe_cell_fields(const fsi_fe *fe, int *n);
 /** Bytes held by the model (elements, faces, history, cell fields), not the node fields. */
 size_t fsi_fe_bytes(const fsi_fe *fe);
-/** List the state a checkpoint must hold beyond the node fields (core/state.h): the plastic
- *  history of every integration point and fibre, the plastic work per element, the strain and
- *  damping energies. Names start with @p prefix; @p set is unused (no per-node item: node state
- *  is in the registered fields). One rank only (FSI_L_RANK items). */
+/** List the state a checkpoint must hold beyond the node fields flagged FSI_F_RESTART
+ *  (core/state.h): the plastic history of every integration point and fibre, the plastic work
+ *  per element, the beams' section forces and the stiffness-damping forces (read before the next
+ *  force pass), the strain, hourglass and damping energies. Names start with @p prefix; @p set is
+ *  unused. One rank only (FSI_L_RANK items). */
 fsi_err fsi_fe_state(fsi_fe *fe, const char *prefix, const char *set, struct fsi_state *s);
 
 /* Node fields registered by fsi_fe_create (besides the core x, v, m, gid). */

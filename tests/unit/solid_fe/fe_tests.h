@@ -24,12 +24,14 @@ void test_face_force_sums_exact(void **state);
 void test_pressure_resultants(void **state);
 void test_beam_section_output_pure_bending(void **state);
 void test_state_and_bytes(void **state);
+void test_state_restart_bitwise(void **state);
 /* test_fe_conservation.c */
 void test_momentum_free_body_round_off(void **state);
 /* test_fe_cantilever.c */
 void test_cantilever_quads_timoshenko(void **state);
 void test_cantilever_beam_linear(void **state);
 void test_cantilever_beam_elastica(void **state);
+void test_beam_supports_and_pressure(void **state);
 /* test_fe_j2.c */
 void test_j2_bar_plane_strain_tension(void **state);
 void test_j2_beam_section_moment_curvature(void **state);

@@ -34,6 +34,7 @@ int main(int argc, char **argv)
         cmocka_unit_test(test_pressure_resultants),
         cmocka_unit_test(test_beam_section_output_pure_bending),
         cmocka_unit_test(test_state_and_bytes),
+        cmocka_unit_test(test_state_restart_bitwise),
         cmocka_unit_test(test_momentum_free_body_round_off),
     };
     tu_test_filter(argc, argv);

@@ -313,3 +313,81 @@ void test_cantilever_beam_elastica(void **state)
     printf("# elastica k = 2: observed order %.2f (10 -> 20), %.2f (20 -> 40)\n", p, p2);
     assert_true(err[2] < err[1] && err[3] < err[2]);
 }
+
+/* ---- beams: boundary conditions and pressure ----------------------------------------------------
+ */
+
+struct uniform_p {
+    fsi_idx n, *faces;
+    fsi_real p;
+};
+
+static void pressure_apply(struct fe_body *b, void *ctx)
+{
+    const struct uniform_p *u = ctx;
+    for (fsi_idx k = 0; k < u->n; k++) {
+        fsi_fe_add_pressure(b->fe, 1, &u->faces[k], &u->p, false);
+    }
+}
+
+/* A beam of length Lb under a uniform dead pressure p on its top, with the ends held by bc0 and
+ * bc1 (FSI_FE_BC_*; symmetry with the normal x); relaxed with critical damping of omega_1;
+ * returns the deflection at x = at (down positive). */
+static fsi_real beam_pressure(fsi_real Lb, int n, int bc0, int bc1, fsi_real om1, fsi_real p,
+                              fsi_real at)
+{
+    struct fsi_fe_params prm = fe_params(FSI_MAT_SVK);
+    prm.thickness = 0.01;
+    prm.rot_inertia_scale = 3;
+    prm.rayleigh_alpha = 2 * om1;
+    struct fe_body b;
+    memset(&b, 0, sizeof b);
+    fe_body_beam(&b, Lb, n, &prm);
+    const fsi_real nx[2] = {1, 0};
+    const fsi_idx n0 = fe_node_at(&b, 0, 0), n1 = fe_node_at(&b, Lb, 0);
+    assert_int_equal(fsi_fe_set_bc(b.fe, 1, &n0, bc0, nx), FSI_OK);
+    assert_int_equal(fsi_fe_set_bc(b.fe, 1, &n1, bc1, nx), FSI_OK);
+    struct uniform_p u = {.p = p};
+    fsi_idx nf;
+    const struct fsi_fe_face *f = fsi_fe_faces(b.fe, &nf);
+    u.faces = fsi_malloc("test", (size_t)nf, sizeof(fsi_idx));
+    for (fsi_idx k = 0; k < nf; k++) {
+        if (f[k].side > 0) {
+            u.faces[u.n++] = k;
+        }
+    }
+    fe_relax(&b, 0.9, pressure_apply, &u, 20 / om1);
+    const fsi_idx mid = fe_node_at(&b, at, 0);
+    const fsi_real w0 = fe_x(&b)[2 * mid + 1];
+    fe_relax(&b, 0.9, pressure_apply, &u, 6 / om1);
+    const fsi_real w = fe_x(&b)[2 * mid + 1];
+    assert_close(w, w0, 1e-6 * fabs(w));
+    fsi_free(u.faces);
+    fe_body_free(&b);
+    return -w;
+}
+
+/* Pinned-pinned, clamped-clamped, and the clamped half with a symmetry condition at midspan,
+ * under a uniform pressure (the Hermite end moments -+ p l^2/12 included): midspan deflections
+ * 5 p L^4 / (384 E'I) and p L^4 / (384 E'I), the Hermite element's nodal values being exact for
+ * a uniform load (small load: the pinned beam's membrane action enters as (w/h)^2). */
+void test_beam_supports_and_pressure(void **state)
+{
+    (void)state;
+    const fsi_real L = 1.0, h = 0.01, Ep = fe_eprime(YOUNG, NU), I = h * h * h / 12;
+    const fsi_real c = sqrt(Ep * I / (RHO * h * pow(L, 4)));
+    const fsi_real p = 1e-4 * Ep * I / pow(L, 4) * 384 / 5; /* w about 1e-4 L = 1e-2 h */
+    const fsi_real wp =
+        beam_pressure(L, 20, FSI_FE_BC_PINNED, FSI_FE_BC_PINNED, PI * PI * c, p, L / 2);
+    const fsi_real wc =
+        beam_pressure(L, 20, FSI_FE_BC_CLAMPED, FSI_FE_BC_CLAMPED, 22.373 * c, p, L / 2);
+    const fsi_real ws =
+        beam_pressure(L / 2, 10, FSI_FE_BC_CLAMPED, FSI_FE_BC_SYMMETRY, 22.373 * c, p, L / 2);
+    const fsi_real wpt = 5 * p * pow(L, 4) / (384 * Ep * I), wct = p * pow(L, 4) / (384 * Ep * I);
+    printf("# beams under pressure, 20 elements: pinned-pinned w / (5 p L^4/384 E'I) = %.6f, "
+           "clamped-clamped w / (p L^4/384 E'I) = %.6f, clamped half + symmetry %.6f\n",
+           wp / wpt, wc / wct, ws / wct);
+    assert_close(wp, wpt, 1e-3 * wpt); /* (w/h)^2 = 1e-4 of membrane stiffening, and less */
+    assert_close(wc, wct, 1e-3 * wct);
+    assert_close(ws, wc, 1e-4 * wc); /* the half model is the same beam */
+}

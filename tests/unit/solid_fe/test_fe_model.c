@@ -553,7 +553,7 @@ void test_state_and_bytes(void **state)
     fe_body_beam(&b, 1.0, 6, &prm);
     struct fsi_state s = {0};
     assert_int_equal(fsi_fe_state(b.fe, "fe", "plate", &s), FSI_OK);
-    assert_int_equal(s.n, 7);
+    assert_int_equal(s.n, 9);
     assert_string_equal(s.items[2].name, "fe/beam_history");
     assert_int_equal(s.items[2].count, 6 * 2 * 7 * FSI_MAT_NHIST);
     assert_int_equal(s.items[3].count, 6);
@@ -572,4 +572,125 @@ void test_state_and_bytes(void **state)
     assert_int_equal(s.items[3].count, 4);
     fsi_state_free(&s);
     fe_body_free(&b);
+}
+
+/* ---- restart: the registered restart fields and the state list are all a step reads ---------- */
+
+struct saved {
+    int n;
+    void *data[FSI_MAX_FIELDS + 16];
+    size_t bytes[FSI_MAX_FIELDS + 16];
+};
+
+static void save_or_restore(struct fe_body *b, struct saved *sv, bool save)
+{
+    struct fsi_state st = {0};
+    assert_int_equal(fsi_fe_state(b->fe, "fe", "body", &st), FSI_OK);
+    int k = 0;
+    for (int f = 0; f < b->ps->n_fields; f++) {
+        const struct fsi_field *fd = &b->ps->fields[f];
+        if (!(fd->flags & FSI_F_RESTART)) {
+            continue;
+        }
+        const size_t n = fsi_field_bytes(fd) * (size_t)b->ps->n_owned;
+        if (save) {
+            sv->data[k] = fsi_malloc("test", n, 1);
+            memcpy(sv->data[k], fd->data, n);
+            sv->bytes[k] = n;
+        } else {
+            assert_int_equal(sv->bytes[k], n);
+            memcpy(fd->data, sv->data[k], n);
+        }
+        k++;
+    }
+    for (int q = 0; q < st.n; q++) {
+        const size_t n = st.items[q].count * fsi_state_type_size(st.items[q].type);
+        if (save) {
+            sv->data[k] = fsi_malloc("test", n + 1, 1);
+            memcpy(sv->data[k], st.items[q].data, n);
+            sv->bytes[k] = n;
+        } else {
+            assert_int_equal(sv->bytes[k], n);
+            memcpy(st.items[q].data, sv->data[k], n);
+        }
+        k++;
+    }
+    sv->n = k;
+    fsi_state_free(&st);
+}
+
+static void top_pressure(struct fe_body *b, void *ctx)
+{
+    (void)ctx;
+    fsi_idx nf;
+    const struct fsi_fe_face *f = fsi_fe_faces(b->fe, &nf);
+    for (fsi_idx k = 0; k < nf; k++) {
+        const fsi_real p = 2e6;
+        /* beams: side +1; quadrangles of the rectangle: local edge 2, the cells' top */
+        if (fsi_fe_has_rotations(b->fe) ? f[k].side > 0 : f[k].side == 2) {
+            fsi_fe_add_pressure(b->fe, 1, &k, &p, true);
+        }
+    }
+}
+
+static void restart_body(struct fe_body *b, int kind)
+{
+    struct fsi_fe_params prm = fe_params(FSI_MAT_J2);
+    prm.mat = fe_material(FSI_MAT_J2, YOUNG, NU, RHO, 2e7, 1e9); /* yields under the load */
+    prm.rayleigh_alpha = 5;
+    prm.rayleigh_beta = 1e-7;
+    prm.thickness = 0.02;
+    memset(b, 0, sizeof *b);
+    if (kind == 0) {
+        fe_body_beam(b, 1.0, 10, &prm);
+    } else {
+        fe_body_rect(b, 1.0, 0.0, 0.1, 10, 2, FSI_FE_QUAD4, &prm);
+    }
+    fsi_idx n;
+    fsi_idx *nodes = fe_group(b, kind == 0 ? "start" : "left", &n);
+    assert_int_equal(fsi_fe_set_bc(b->fe, n, nodes, FSI_FE_BC_CLAMPED, NULL), FSI_OK);
+    fsi_free(nodes);
+}
+
+/* A loaded, damped, yielding beam and quadrilateral mesh: 300 steps, a checkpoint (the restart
+ * fields and fsi_fe_state's items), 300 more; a new model of the same mesh restored from the
+ * checkpoint runs the same 300 steps to the same bits. */
+void test_state_restart_bitwise(void **state)
+{
+    (void)state;
+    for (int kind = 0; kind < 2; kind++) {
+        struct fe_body a, b;
+        restart_body(&a, kind);
+        fe_forces(&a, top_pressure, NULL);
+        const fsi_real dt = fsi_fe_stable_dt(a.fe, 0.8);
+        for (int k = 0; k < 300; k++) {
+            fe_step(&a, fsi_fe_stable_dt(a.fe, 0.8), top_pressure, NULL);
+        }
+        struct saved sv;
+        save_or_restore(&a, &sv, true);
+        for (int k = 0; k < 300; k++) {
+            fe_step(&a, fsi_fe_stable_dt(a.fe, 0.8), top_pressure, NULL);
+        }
+        restart_body(&b, kind);
+        save_or_restore(&b, &sv, false);
+        for (int k = 0; k < 300; k++) {
+            fe_step(&b, fsi_fe_stable_dt(b.fe, 0.8), top_pressure, NULL);
+        }
+        const size_t nb = 2 * sizeof(fsi_real) * (size_t)a.ps->n_owned;
+        assert_memory_equal(fe_x(&a), fe_x(&b), nb);
+        assert_memory_equal(fe_v(&a), fe_v(&b), nb);
+        struct fsi_fe_energy ea, eb;
+        fsi_fe_compute_energy(a.fe, &ea);
+        fsi_fe_compute_energy(b.fe, &eb);
+        assert_memory_equal(&ea, &eb, sizeof ea);
+        assert_true(ea.plastic > 0 && ea.damping > 0);
+        printf("# restart (%s): 300 steps after the checkpoint bitwise equal; plastic %.3e J/m, "
+               "damping %.3e J/m, dt %.3e s\n",
+               kind == 0 ? "J2 beam" : "J2 quadrangles", ea.plastic, ea.damping, dt);
+        for (int k = 0; k < sv.n; k++) {
+            fsi_free(sv.data[k]);
+        }
+        fe_body_free(&a);
+        fe_body_free(&b);
+    }
 }

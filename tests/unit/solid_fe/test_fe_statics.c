@@ -18,6 +18,7 @@ int main(int argc, char **argv)
         cmocka_unit_test(test_cantilever_quads_timoshenko),
         cmocka_unit_test(test_cantilever_beam_linear),
         cmocka_unit_test(test_cantilever_beam_elastica),
+        cmocka_unit_test(test_beam_supports_and_pressure),
         cmocka_unit_test(test_j2_bar_plane_strain_tension),
         cmocka_unit_test(test_j2_beam_section_moment_curvature),
     };
