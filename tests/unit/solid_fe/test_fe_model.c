@@ -113,6 +113,16 @@ void test_model_bad_arguments(void **state)
     assert_int_equal(fsi_fe_compute_forces(NULL), FSI_ERR_ARG);
     assert_int_equal(fsi_fe_compute_accel(NULL), FSI_ERR_ARG);
     assert_int_equal(fsi_fe_state(NULL, "fe", "set", NULL), FSI_ERR_ARG);
+    assert_int_equal(fsi_fe_compute_output(NULL), FSI_ERR_ARG);
+    fsi_idx *list = NULL, nl = 0;
+    assert_int_equal(fsi_fe_group_faces(fe, "no_such_group", &list, &nl), FSI_ERR_CONFIG);
+    assert_int_equal(fsi_fe_group_nodes(NULL, "body", &list, &nl), FSI_ERR_ARG);
+    struct fsi_fe_quality q;
+    assert_int_equal(fsi_fe_mesh_quality(NULL, &q), FSI_ERR_ARG);
+    assert_int_equal(fsi_fe_mesh_quality(&m, &q), FSI_ERR_ARG); /* a 1D mesh */
+    assert_int_equal(fsi_fe_mesh_check(NULL), FSI_ERR_ARG);
+    assert_int_equal(fsi_fe_mesh_read_msh(NULL, &m), FSI_ERR_ARG);
+    assert_int_equal(fsi_fe_mesh_segment(a, c, 0, NULL), FSI_ERR_ARG);
     fsi_fe_destroy(&fe);
     fsi_fe_destroy(NULL);
     fsi_particles_destroy(&ps);
