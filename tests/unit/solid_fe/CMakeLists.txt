@@ -14,6 +14,6 @@ fsi_add_unit_test(test_fe_statics
 fsi_add_unit_test(test_fe_dynamics
   SOURCES test_fe_dyn_main.c ${FE_TEST_COMMON} test_fe_dynamics.c
   LIBS fsi_solid_fe)
-# test_fe_statics relaxes cantilevers to e^-26 (12 s in Release, about a minute under the
+# test_fe_statics relaxes cantilevers to e^-26 (12 s in Release, 46 s under the
 # sanitizers): the Release pass runs it; test_fe covers the same code under ASan + UBSan.
 set_property(TEST test_fe_statics APPEND PROPERTY LABELS slow)
