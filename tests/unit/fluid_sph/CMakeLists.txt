@@ -12,3 +12,6 @@ fsi_add_unit_test(test_fluid_sph
           test_fluid_model.c test_fluid_integration.c
   LIBS fsi_fluid_sph)
 target_compile_options(test_fluid_sph PRIVATE -fopenmp-simd) # wcsph_pair.h's omp simd loops
+if(CMAKE_C_COMPILER_ID MATCHES "Clang")
+  target_compile_options(test_fluid_sph PRIVATE -Wno-pass-failed)
+endif()
