@@ -292,7 +292,7 @@ fsi_err fsi_fe_create(const struct fsi_fe_params *prm, struct fsi_fe_mesh *mesh,
     FSI_CHECK(prm && mesh && ps && out, FSI_ERR_ARG, "NULL argument");
     *out = NULL;
     FSI_CHECK(ps->dim == 2, FSI_ERR_CONFIG,
-              "%s: finite elements are 2D (plane strain) only; 3D is not implemented yet",
+              "%s: finite elements are 2D (plane strain) only; 3D elements are not supported",
               mesh->source);
     FSI_CHECK(ps->n_owned == 0 && ps->n_ghost == 0, FSI_ERR_ARG,
               "the FE node set must be empty (it has %d particles)", (int)ps->n_owned);

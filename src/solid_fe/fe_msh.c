@@ -408,10 +408,10 @@ static int gmsh_type(int t, int *nn, const char **why)
         *nn = 1;
         return FSI_FE_POINT;
     case 4:
-        *why = "4-node tetrahedron: 3D finite elements are not supported yet";
+        *why = "4-node tetrahedron: 3D finite elements are not supported";
         return -1;
     case 5:
-        *why = "8-node hexahedron: 3D finite elements are not supported yet";
+        *why = "8-node hexahedron: 3D finite elements are not supported";
         return -1;
     case 6:
         *why = "6-node prism: 3D elements are not supported";
