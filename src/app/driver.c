@@ -120,6 +120,13 @@ bool fsi_run_continues(const struct fsi_run_ctx *r, long max_steps)
     return true;
 }
 
+fsi_err fsi_run_end_step(struct fsi_run_ctx *r, fsi_real dt)
+{
+    FSI_CALL(fsi_run_step_output(r, dt));
+    fsi_run_progress(r, dt, false);
+    return fsi_run_step_checkpoint(r, fsi_integrators[r->c->solver.integrator]->restart);
+}
+
 bool fsi_run_has_fast(const struct fsi_case *c)
 {
     for (int k = 0; k < c->n_bodies; k++) {

@@ -88,7 +88,6 @@ static fsi_err run_erk(struct fsi_run_ctx *r, long max_steps)
     FSI_CALL_GOTO(fsi_case_stable_dt(c, &dt_cfl), e, out);
     FSI_CHECK_GOTO(ERKStepSetMaxStep(mem, 4 * dt_cfl) == ARK_SUCCESS, e, FSI_ERR_SUNDIALS, out,
                    "ERKStepSetMaxStep failed");
-    fsi_real next_probe = c->output.probe_interval, next_snap = c->output.snapshot_interval;
     sunrealtype tret = 0;
     while (fsi_run_continues(r, max_steps)) {
         fsi_timer_start(FSI_TIMER_INTEGRATE);
@@ -112,9 +111,7 @@ static fsi_err run_erk(struct fsi_run_ctx *r, long max_steps)
             }
         }
         FSI_CALL_GOTO(fsi_run_guard_finite(r), e, out);
-        FSI_CALL_GOTO(fsi_run_step_output(r, &next_probe, &next_snap, hlast), e, out);
-        fsi_run_progress(r, hlast, false);
-        FSI_CALL_GOTO(fsi_run_step_checkpoint(r, false), e, out);
+        FSI_CALL_GOTO(fsi_run_end_step(r, hlast), e, out);
     }
     fsi_run_progress(r, 0, true);
 out:

@@ -89,9 +89,7 @@ static fsi_err steps(struct fsi_run_ctx *r, long max_steps)
             (void)e2;
             return e;
         }
-        FSI_CALL(fsi_run_step_output(r, &r->next_probe, &r->next_snap, dt));
-        fsi_run_progress(r, dt, false);
-        FSI_CALL(fsi_run_step_checkpoint(r, true));
+        FSI_CALL(fsi_run_end_step(r, dt));
     }
     fsi_run_progress(r, dt, true);
     return FSI_OK;

@@ -252,7 +252,6 @@ static fsi_err run_mri(struct fsi_run_ctx *r, long max_steps)
                        MRIStepSetMaxNumSteps(mem, -1) == ARK_SUCCESS &&
                        MRIStepSetStopTime(mem, c->solver.end_time) == ARK_SUCCESS,
                    e, FSI_ERR_SUNDIALS, out, "MRIStep configuration failed");
-    fsi_real next_probe = c->output.probe_interval, next_snap = c->output.snapshot_interval;
     sunrealtype tret = 0;
     fsi_real dt = 0;
     while (fsi_run_continues(r, max_steps)) {
@@ -273,9 +272,7 @@ static fsi_err run_mri(struct fsi_run_ctx *r, long max_steps)
         r->step++;
         fsi_run_state_copy(c, N_VGetArrayPointer(y), true); /* probes read the particles */
         FSI_CALL_GOTO(fsi_run_guard_finite(r), e, out);
-        FSI_CALL_GOTO(fsi_run_step_output(r, &next_probe, &next_snap, dt), e, out);
-        FSI_CALL_GOTO(fsi_run_step_checkpoint(r, false), e, out);
-        fsi_run_progress(r, dt, false);
+        FSI_CALL_GOTO(fsi_run_end_step(r, dt), e, out);
     }
     fsi_run_progress(r, dt, true);
 out:

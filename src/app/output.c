@@ -175,10 +175,10 @@ fsi_err fsi_run_dt_collapse(struct fsi_run_ctx *r, fsi_real dt, fsi_real dt0)
               dt, dt / dt0, sqrt(fmax(amax, 0)));
 }
 
-fsi_err fsi_run_step_output(struct fsi_run_ctx *r, fsi_real *next_probe, fsi_real *next_snap,
-                            fsi_real dt)
+fsi_err fsi_run_step_output(struct fsi_run_ctx *r, fsi_real dt)
 {
     const struct fsi_case *c = r->c;
+    fsi_real *next_probe = &r->next_probe, *next_snap = &r->next_snap;
     fsi_timer_start(FSI_TIMER_OUTPUT);
     if (r->outdir &&
         (r->t >= *next_probe * (1 - 1e-9) || r->t >= c->solver.end_time * (1 - 1e-12))) {

@@ -65,6 +65,10 @@ fsi_err fsi_run_coupling_gather(struct fsi_case *c);
 /** Another step is due: before the end time, within @p max_steps (> 0) and, for a timing run,
  *  within its wall-clock budget (fsi_run_opts.max_wall, once min_steps are taken). */
 bool fsi_run_continues(const struct fsi_run_ctx *r, long max_steps);
+/** The end of every integrator's step (the state checked finite): the probes and snapshots
+ *  due, the progress line, then a checkpoint if one is due (integrators that restart) and the
+ *  stop after a signal. */
+fsi_err fsi_run_end_step(struct fsi_run_ctx *r, fsi_real dt);
 /** Whether any body is in the fast partition (solids), the slow one (fluids). */
 bool fsi_run_has_fast(const struct fsi_case *c);
 bool fsi_run_has_slow(const struct fsi_case *c);
@@ -92,9 +96,9 @@ fsi_err fsi_run_guard_finite(struct fsi_run_ctx *r);
 void fsi_run_progress(struct fsi_run_ctx *r, fsi_real dt, bool final);
 /** The stable step collapsed: an error naming the particle with the largest acceleration. */
 fsi_err fsi_run_dt_collapse(struct fsi_run_ctx *r, fsi_real dt, fsi_real dt0);
-/** Probes and snapshots due at r->t (the last step dt long), and when they are next due. */
-fsi_err fsi_run_step_output(struct fsi_run_ctx *r, fsi_real *next_probe, fsi_real *next_snap,
-                            fsi_real dt);
+/** Probes and snapshots due at r->t (the last step dt long), and when they are next due
+ *  (r->next_probe, r->next_snap). */
+fsi_err fsi_run_step_output(struct fsi_run_ctx *r, fsi_real dt);
 
 /* run_checkpoint.c */
 fsi_err fsi_run_read_checkpoint(struct fsi_run_ctx *r, const char *path, int64_t **probe_bytes);
