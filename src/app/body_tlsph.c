@@ -60,6 +60,10 @@ static fsi_err tl_read(struct fsi_case *c, fsi_params *p, const fsi_pnode *node,
     b->mat = &tp->mat;
     FSI_CALL(fsi_params_real_opt(p, node, "hourglass", 0.05, &tp->hourglass));
     FSI_CALL(fsi_params_require(p, node, "hourglass", tp->hourglass >= 0, "must be >= 0"));
+    static const char *const hg_names[] = {"central", "energy"};
+    int hg_form = 0;
+    FSI_CALL(fsi_params_enum_opt(p, node, "hourglass_form", hg_names, 2, 0, &hg_form));
+    tp->hourglass_energy = hg_form == 1;
     FSI_CALL(fsi_deck_solid_damping(p, node, &sd));
     tp->av_alpha = sd.av_alpha;
     tp->av_beta = sd.av_beta;

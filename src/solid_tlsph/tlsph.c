@@ -314,6 +314,8 @@ static void free_spoints(struct tlsph_spoints *sp)
     memset(sp, 0, sizeof(*sp));
 }
 
+static void hg_wave_speed(fsi_tlsph *t);
+
 fsi_err fsi_tlsph_create(const struct fsi_tlsph_params *prm, struct fsi_particles *ps,
                          fsi_tlsph **out)
 {
@@ -385,6 +387,7 @@ fsi_err fsi_tlsph_create(const struct fsi_tlsph_params *prm, struct fsi_particle
     } else {
         tlsph_correction_3d(&w, NULL);
     }
+    hg_wave_speed(t);
     t->stats.first_bad = -1;
     *out = t;
     return FSI_OK;
@@ -471,14 +474,27 @@ fsi_err fsi_tlsph_compute_stress(fsi_tlsph *t)
 fsi_err fsi_tlsph_compute_accel(fsi_tlsph *t)
 {
     FSI_CHECK(t, FSI_ERR_ARG, "NULL model");
+    struct tlsph_view w = view_of(t);
+    const int dd = t->ps->dim * t->ps->dim;
+    const bool hg_stress = t->prm.hourglass > 0 && t->prm.hourglass_energy;
     if (t->halo) { /* the force on i reads P L, F and the failed flag of its ghost partners */
-        const int dd = t->ps->dim * t->ps->dim;
-        FSI_CALL(fsi_halo_forward(t->halo, t->B, dd, sizeof(fsi_real)));
+        if (!hg_stress) {
+            FSI_CALL(fsi_halo_forward(t->halo, t->B, dd, sizeof(fsi_real)));
+        }
         FSI_CALL(
             fsi_halo_forward(t->halo, fsi_particles_real(t->ps, t->f_F), dd, sizeof(fsi_real)));
         FSI_CALL(fsi_halo_forward(t->halo, t->failed, 1, 1));
     }
-    struct tlsph_view w = view_of(t);
+    if (hg_stress) { /* B gains the hourglass stress, from the ghosts' F, before it is sent */
+        if (t->ps->dim == 2) {
+            tlsph_hg_stress_2d(&w);
+        } else {
+            tlsph_hg_stress_3d(&w);
+        }
+        if (t->halo) {
+            FSI_CALL(fsi_halo_forward(t->halo, t->B, dd, sizeof(fsi_real)));
+        }
+    }
     t->hg_energy = t->ps->dim == 2 ? tlsph_forces_2d(&w) : tlsph_forces_3d(&w);
     if (w.sp) {
         if (t->ps->dim == 2) {
@@ -537,6 +553,33 @@ fsi_err fsi_tlsph_compute_output(fsi_tlsph *t)
     return FSI_OK;
 }
 
+/* The energy form's bond springs: a checkerboard mode (F ~ 0, e_ij ~ 2u) of particle i has
+ * omega^2 = 2 alpha E sum_j V0_j W0_ij / (rho0 |R_ij|^2); the largest over the particles, as the
+ * wave speed h omega / 3 (the elastic modes' omega_max is about 4.4 c0 / h on a lattice) added in
+ * quadrature to c0 by the time step (measured limits: tests/README.md). */
+static void hg_wave_speed(fsi_tlsph *t)
+{
+    const struct tlsph_bonds *b = &t->bonds;
+    const int dim = t->ps->dim;
+    const fsi_real *X = fsi_particles_real(t->ps, t->f_ref);
+    const fsi_real *vol = fsi_particles_real(t->ps, t->f_vol);
+    fsi_real smax = 0;
+    for (fsi_idx i = 0; i < t->ps->n_owned; i++) {
+        fsi_real s = 0;
+        for (fsi_idx k = b->off[i]; k < b->off[i + 1]; k++) {
+            fsi_real R2 = 0;
+            for (int d = 0; d < dim; d++) {
+                const fsi_real dX = X[(size_t)b->j[k] * dim + d] - X[(size_t)i * dim + d];
+                R2 += dX * dX;
+            }
+            s += vol[b->j[k]] * b->w0[k] / R2;
+        }
+        smax = fmax(smax, s);
+    }
+    const fsi_real w2 = 2 * t->prm.hourglass * t->prm.mat.prm.young * smax / t->prm.mat.prm.rho0;
+    t->c_hg = t->prm.hourglass_energy ? t->prm.h * sqrt(w2) / 3 : 0;
+}
+
 fsi_real fsi_tlsph_stable_dt(const fsi_tlsph *t, fsi_real cfl)
 {
     return fsi_tlsph_stable_dt_limit(t, cfl, NULL);
@@ -568,11 +611,16 @@ fsi_real fsi_tlsph_stable_dt_limit(const fsi_tlsph *t, fsi_real cfl, struct fsi_
     vmax = sqrt(vmax);
     amax = sqrt(amax);
     const fsi_real h = t->prm.h;
-    /* hourglass bonds stiffen the body: raise the wave speed by sqrt(1 + alpha) */
-    const fsi_real c = t->prm.mat.c0 * sqrt(1.0 + t->prm.hourglass);
+    /* hourglass bonds stiffen the body: the central form raises the wave speed by
+     * sqrt(1 + alpha), the energy form by its springs' own speed (hg_wave_speed) */
+    const fsi_real c0 = t->prm.mat.c0;
+    const fsi_real c = t->prm.hourglass_energy ? sqrt(c0 * c0 + t->c_hg * t->c_hg)
+                                               : c0 * sqrt(1.0 + t->prm.hourglass);
     fsi_real dt = cfl * h / (c + vmax);
     if (lim) {
-        lim->criterion = "acoustic: cfl h / (c0 sqrt(1 + hourglass) + |v|max)";
+        lim->criterion = t->prm.hourglass_energy
+                             ? "acoustic: cfl h / (sqrt(c0^2 + c_hourglass^2) + |v|max)"
+                             : "acoustic: cfl h / (c0 sqrt(1 + hourglass) + |v|max)";
         lim->index = vmax > 0 ? iv : -1;
         lim->element = false;
     }

@@ -24,7 +24,9 @@ struct fsi_tlsph_params {
     fsi_real dp;             /* lattice spacing [m] */
     fsi_real h;              /* smoothing length [m] (support 2h) */
     struct fsi_material mat; /* initialised material */
-    fsi_real hourglass;      /* Ganzenmueller hourglass coefficient alpha (0 = off) */
+    fsi_real hourglass;      /* hourglass coefficient alpha (0 = off) */
+    bool hourglass_energy;   /* the bond penalty's exact gradient (tlsph_hg_stress) instead of
+                              * Ganzenmueller's central force */
     fsi_real av_alpha;       /* Monaghan artificial viscosity, linear term (0 = off) */
     fsi_real av_beta;        /* quadratic term */
     fsi_real crit_stretch;   /* bond breaks when |x_ij|/|X_ij| - 1 exceeds this (<= 0: never) */

@@ -82,6 +82,7 @@ struct fsi_tlsph {
     int f_ref, f_acc, f_fext, f_vol, f_F, f_P, f_hist, f_disp, f_stress, f_vm, f_rho, f_dmg;
     struct fsi_tlsph_stats stats;
     fsi_real hg_energy; /* last hourglass energy estimate */
+    fsi_real c_hg;      /* the energy form's bond-spring wave speed (hg_wave_speed) [m/s] */
     fsi_halo *halo;     /* ghost exchange when decomposed (borrowed; NULL on one rank) */
     int64_t *ck_pairs;  /* broken bonds as (gid, partner gid) pairs for checkpoints */
     size_t cap_pairs;   /* pairs allocated */
@@ -116,6 +117,8 @@ void tlsph_sp_stress_3d(struct tlsph_view *w, struct fsi_tlsph_stats *st);
 void tlsph_sp_forces_2d(struct tlsph_view *w);
 void tlsph_sp_forces_3d(struct tlsph_view *w);
 fsi_real tlsph_forces_3d(struct tlsph_view *w);
+void tlsph_hg_stress_2d(struct tlsph_view *w);
+void tlsph_hg_stress_3d(struct tlsph_view *w);
 
 /* The moment matrix of tlsph_correction is inverted where it is near -I (a negative trace,
  * |det M| > 0.05 (|tr M|/dim)^dim); elsewhere L falls back to -I/m, m = -tr M/dim (or -I). */

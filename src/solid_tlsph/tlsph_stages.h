@@ -318,6 +318,71 @@ void TL_FN(tlsph_stress)(struct tlsph_view *w, struct fsi_tlsph_stats *st)
     st->first_bad = first_bad;
 }
 
+/* The hourglass bond error e_ij = 1/2 (F_a + F_b) R_ij - r_ij, predicted from the healthy ends
+ * only (a = i, b = j when both are; symmetric in i, j: e_ji = -e_ij). Returns the weight of F_i
+ * in the prediction (1/2, 1 if j failed, 0 if i failed). */
+static inline fsi_real TL_FN(hg_error)(const struct tlsph_view *w, fsi_idx i, fsi_idx j,
+                                       const fsi_real *dX, const fsi_real *dx, fsi_real *e)
+{
+    const bool oki = !w->failed[i], okj = !w->failed[j];
+    const fsi_real *Fa = w->F + (size_t)(oki ? i : j) * DD, *Fb = w->F + (size_t)(okj ? j : i) * DD;
+    for (int d = 0; d < D; d++) {
+        fsi_real pred = 0;
+        for (int c = 0; c < D; c++) {
+            pred += 0.5 * (Fa[d * D + c] + Fb[d * D + c]) * dX[c];
+        }
+        e[d] = pred - dx[d];
+    }
+    return !oki ? 0.0 : okj ? 0.5 : 1.0;
+}
+
+/* The part of the hourglass energy E_hg = sum_i V0_i sum_j 1/4 k_ij |e_ij|^2 that goes through
+ * F: dE_hg/dx = ... + sum_i V0_i S_i : dF_i/dx with S_i = sum_j k_ij w_i e_ij (x) R_ij, which
+ * the force pass applies as a stress: B_i += S_i (S_i L_i with first-order weights). Needs F and
+ * the failed flags of the ghosts; the force pass adds the direct part -k_ij e_ij. */
+void TL_FN(tlsph_hg_stress)(struct tlsph_view *w)
+{
+    const struct tlsph_bonds *b = w->b;
+    const fsi_real hg = w->prm->hourglass * w->prm->mat.prm.young;
+    for (fsi_idx i = 0; i < w->n; i++) {
+        if (w->failed[i]) {
+            continue;
+        }
+        const fsi_real *xi = w->x + (size_t)i * D, *Xi = w->X + (size_t)i * D;
+        fsi_real S[DD] = {0};
+        for (fsi_idx k = b->off[i]; k < b->off[i + 1]; k++) {
+            if (b->broken[k]) {
+                continue;
+            }
+            const fsi_idx j = b->j[k];
+            fsi_real dx[D], dX[D], R2 = 0, e[D];
+            for (int d = 0; d < D; d++) {
+                dx[d] = w->x[(size_t)j * D + d] - xi[d];
+                dX[d] = w->X[(size_t)j * D + d] - Xi[d];
+                R2 += dX[d] * dX[d];
+            }
+            const fsi_real kw = hg * w->vol[j] * b->w0[k] / R2 * TL_FN(hg_error)(w, i, j, dX, dx, e);
+            for (int r = 0; r < D; r++) {
+                for (int c = 0; c < D; c++) {
+                    S[r * D + c] += kw * e[r] * dX[c];
+                }
+            }
+        }
+        fsi_real *B = w->B + (size_t)i * DD;
+        if (b->gam) {
+            for (int k = 0; k < DD; k++) {
+                B[k] += S[k];
+            }
+        } else {
+            fsi_real SL[DD];
+            fsi_mat_mul(D, S, w->L + (size_t)i * DD, SL);
+            for (int k = 0; k < DD; k++) {
+                B[k] += SL[k];
+            }
+        }
+    }
+}
+
 /* Accelerations on owned particles. Per intact bond:
  *   stress      f_i += V0_i V0_j (B_i + B_j) g_ij                           (seed eq. 19)
  *   hourglass   f_i -= alpha E V0_i V0_j W0_ij / |R|^2 eps_ij e_ij,
@@ -381,7 +446,17 @@ fsi_real TL_FN(tlsph_forces)(struct tlsph_view *w)
             }
             fsi_real fc = 0; /* central force on i along e_ij = dx / r, per V0_i */
             const bool oki = !w->failed[i], okj = !w->failed[j];
-            if (hg > 0 && (oki || okj)) {
+            if (hg > 0 && (oki || okj) && w->prm->hourglass_energy) {
+                /* the direct part of -dE_hg/dx_i (tlsph_hg_stress has the rest) */
+                fsi_real e[D], e2 = 0;
+                TL_FN(hg_error)(w, i, j, dX, dx, e);
+                const fsi_real kb = hg * vj * b->w0[k] / R2;
+                for (int d = 0; d < D; d++) {
+                    f[d] -= kb * e[d];
+                    e2 += e[d] * e[d];
+                }
+                e_hg += 0.25 * w->vol[i] * kb * e2;
+            } else if (hg > 0 && (oki || okj)) {
                 /* predict the bond from the healthy ends only (symmetric in i, j) */
                 const fsi_real *Fa = oki ? Fi : Fj, *Fb = okj ? Fj : Fi;
                 fsi_real eps = 0;

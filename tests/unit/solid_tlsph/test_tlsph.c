@@ -34,6 +34,7 @@ int main(int argc, char **argv)
         cmocka_unit_test(test_rigid_rotation),
         cmocka_unit_test(test_conservation),
         cmocka_unit_test(test_hourglass_viscosity),
+        cmocka_unit_test(test_hourglass_energy_form),
         cmocka_unit_test(test_fracture_partial),
         cmocka_unit_test(test_fracture_separation),
         cmocka_unit_test(test_bonds_and_dt),

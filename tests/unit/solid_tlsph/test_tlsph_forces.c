@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: MIT
  * tests/unit/solid_tlsph/test_tlsph_forces.c - TLSPH, the internal forces: momentum and angular
  * momentum conserved; hourglass control and artificial viscosity against an O(N^2) evaluation
- * of their pair forces (program test_tlsph). */
+ * of their pair forces, the energy form against the gradient of its energy (program test_tlsph). */
 #define _XOPEN_SOURCE 700
 #include <setjmp.h>
 #include <stdarg.h>
@@ -223,6 +223,70 @@ void test_hourglass_viscosity(void **state)
             for (int c = 0; c < 3; c++) {
                 body_free(&b[c]);
             }
+        }
+    }
+}
+
+/* hourglass_form energy: the hourglass acceleration (hourglass on minus off, same state) is
+ * -dE_hg/dx / m, E_hg the energy probe's hourglass term, by central differences of E_hg at
+ * particles inside and on the surface, with first-order and quadratic gradient weights; the
+ * total force and torque vanish (E_hg is translation- and rotation-invariant); the stable step
+ * shrinks as alpha grows. */
+void test_hourglass_energy_form(void **state)
+{
+    (void)state;
+    for (int dim = 2; dim <= 3; dim++) {
+        for (int quad = 0; quad < 2; quad++) {
+            struct fsi_tlsph_params p = params(FSI_KERNEL_WENDLAND_C2, FSI_MAT_SVK);
+            p.quadratic = quad;
+            p.hourglass_energy = true;
+            struct body b[2]; /* hourglass off, on */
+            for (int c = 0; c < 2; c++) {
+                p.hourglass = c == 1 ? 2.0 : 0.0;
+                body_make(&b[c], &p, dim, 6, 5, 4);
+                hg_av_state(&b[c], 91);
+                memset(vel(&b[c]), 0, sizeof(fsi_real) * (size_t)b[c].n * dim);
+                assert_int_equal(fsi_tlsph_compute_stress(b[c].t), FSI_OK);
+                assert_int_equal(fsi_tlsph_compute_accel(b[c].t), FSI_OK);
+            }
+            assert_momentum_free(&b[1]);
+            const fsi_idx n = b[0].n;
+            const fsi_real m = b[0].m;
+            const fsi_real *a0 = fld(&b[0], FSI_TLSPH_F_ACC), *a1 = fld(&b[1], FSI_TLSPH_F_ACC);
+            fsi_real *ahg = malloc(sizeof(fsi_real) * (size_t)n * dim);
+            assert_non_null(ahg);
+            double amax = 0;
+            for (fsi_idx k = 0; k < n * dim; k++) {
+                ahg[k] = a1[k] - a0[k];
+                amax = fmax(amax, fabs(ahg[k]));
+            }
+            assert_true(amax > 1e-6 * max_acc(&b[0]));
+            fsi_real *x = pos(&b[1]);
+            const fsi_idx picks[3] = {0, n / 2, n - 3};
+            for (int q = 0; q < 3; q++) {
+                for (int d = 0; d < dim; d++) {
+                    const size_t k = (size_t)picks[q] * dim + d;
+                    const fsi_real x0 = x[k], dh = 1e-6 * DP;
+                    double ep[2];
+                    for (int s = 0; s < 2; s++) {
+                        x[k] = x0 + (s ? dh : -dh);
+                        assert_int_equal(fsi_tlsph_compute_stress(b[1].t), FSI_OK);
+                        assert_int_equal(fsi_tlsph_compute_accel(b[1].t), FSI_OK);
+                        struct fsi_tlsph_energy e;
+                        fsi_tlsph_compute_energy(b[1].t, &e);
+                        ep[s] = e.hourglass;
+                    }
+                    x[k] = x0;
+                    const double fd = -(ep[1] - ep[0]) / (2 * dh) / m;
+                    assert_true(fabs(fd - ahg[k]) < 1e-5 * amax);
+                }
+            }
+            free(ahg);
+            const fsi_real dt_off = fsi_tlsph_stable_dt(b[0].t, 0.3);
+            const fsi_real dt_on = fsi_tlsph_stable_dt(b[1].t, 0.3);
+            assert_true(dt_on < dt_off);
+            body_free(&b[0]);
+            body_free(&b[1]);
         }
     }
 }

@@ -129,6 +129,7 @@ void test_prestress(void **state);
 /* test_tlsph_forces.c */
 void test_conservation(void **state);
 void test_hourglass_viscosity(void **state);
+void test_hourglass_energy_form(void **state);
 
 /* test_tlsph_fracture.c */
 void test_fracture_partial(void **state);
