@@ -39,8 +39,6 @@ static fsi_err read_options(struct fsi_case *c, fsi_params *p, const fsi_pnode *
     /* refused before the body is decomposed and its model built */
     FSI_CALL(fsi_params_require(p, node, "stress_points", c->nranks == 1 || !tp->stress_points,
                                 "stress points run on one rank only"));
-    FSI_CALL(fsi_params_require(p, node, "gradient", c->nranks == 1 || !tp->quadratic,
-                                "quadratic gradients run on one rank only"));
     return FSI_OK;
 }
 
@@ -79,7 +77,7 @@ static fsi_err tl_read(struct fsi_case *c, fsi_params *p, const fsi_pnode *node,
     memcpy(tp->S0, sd.S0, sizeof tp->S0);
     FSI_CALL(fsi_deck_model_created(p, node, b, fsi_tlsph_create(tp, b->ps, &t->tl)));
     if (b->halo) {
-        fsi_tlsph_set_halo(t->tl, b->halo);
+        FSI_CALL(fsi_tlsph_set_halo(t->tl, b->halo));
     }
     return fsi_deck_solid_initial(p, node, b);
 }
@@ -228,6 +226,12 @@ static fsi_err tl_contact_join(struct fsi_body *b, fsi_contact *ct, int id, bool
     return FSI_OK;
 }
 
+static fsi_err tl_restored(struct fsi_body *b, bool redistributed)
+{
+    (void)redistributed;
+    return fsi_tlsph_restored(tl_of(b)->tl);
+}
+
 const struct fsi_body_ops fsi_body_tlsph_ops = {
     .kind = "tlsph_solid",
     .read = tl_read,
@@ -247,6 +251,7 @@ const struct fsi_body_ops fsi_body_tlsph_ops = {
     .track_stretch = tl_track_stretch,
     .restore_set = tl_restore_set,
     .checkpoint = tl_checkpoint,
+    .restored = tl_restored,
     .describe = tl_describe,
     .bytes = tl_bytes,
     .bonds_per_particle = tl_bonds_per_particle,

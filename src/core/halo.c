@@ -320,3 +320,8 @@ int fsi_halo_neighbours(const fsi_halo *h)
 {
     return h ? h->npeer : 0;
 }
+
+MPI_Comm fsi_halo_comm(const fsi_halo *h)
+{
+    return h->comm;
+}

@@ -42,6 +42,8 @@ fsi_err fsi_halo_backward_add(fsi_halo *h, fsi_real *data, int ncomp);
 fsi_err fsi_halo_forward_fields(fsi_halo *h, struct fsi_particles *ps);
 /** Particles this rank sends per forward exchange (the halo's size, for the scaling model). */
 fsi_idx fsi_halo_send_count(const fsi_halo *h);
+/** The plan's communicator (its duplicate of the one it was built on). */
+MPI_Comm fsi_halo_comm(const fsi_halo *h);
 /** Ranks this rank exchanges with. */
 int fsi_halo_neighbours(const fsi_halo *h);
 

@@ -103,22 +103,13 @@ static fsi_err build_bonds(fsi_tlsph *t)
         }
     }
     if (t->prm.quadratic) {
+        const size_t nq = (size_t)(dim + dim * (dim + 1) / 2) * dim;
         b->gam = fsi_malloc("tlsph bonds", (size_t)nb * dim + 1, sizeof(fsi_real));
-        b->rev = fsi_malloc("tlsph bonds", (size_t)nb + 1, sizeof(fsi_idx));
-        FSI_CHECK_GOTO(b->gam && b->rev, e, FSI_ERR_MEM, out, "cannot allocate %d bonds", (int)nb);
-        /* the reverse of every bond: the lists are symmetric (same cutoff both ways) */
-        for (fsi_idx i = 0; i < n; i++) {
-            for (fsi_idx k = b->off[i]; k < b->off[i + 1]; k++) {
-                const fsi_idx j = b->j[k];
-                fsi_idx r = -1;
-                for (fsi_idx q = b->off[j]; q < b->off[j + 1] && r < 0; q++) {
-                    r = b->j[q] == i ? q : -1;
-                }
-                FSI_CHECK_GOTO(r >= 0, e, FSI_ERR_INTERNAL, out, "bond %d -> %d has no reverse",
-                               (int)i, (int)j);
-                b->rev[k] = r;
-            }
-        }
+        b->gamr = fsi_malloc("tlsph bonds", (size_t)nb * dim + 1, sizeof(fsi_real));
+        b->qC = fsi_malloc("tlsph bonds", (size_t)ps->capacity * nq + 1, sizeof(fsi_real));
+        b->qok = fsi_malloc("tlsph bonds", (size_t)ps->capacity + 1, 1);
+        FSI_CHECK_GOTO(b->gam && b->gamr && b->qC && b->qok, e, FSI_ERR_MEM, out,
+                       "cannot allocate %d bonds", (int)nb);
     }
     e = FSI_OK;
 out:
@@ -316,6 +307,33 @@ static void free_spoints(struct tlsph_spoints *sp)
 
 static void hg_wave_speed(fsi_tlsph *t);
 
+/* Quadratic weights: the partners' gamma_ji (tlsph_qreverse), bonds to which[j] only if given. */
+static void qreverse(fsi_tlsph *t, const uint8_t *which)
+{
+    if (!t->bonds.gam) {
+        return;
+    }
+    struct tlsph_view w = view_of(t);
+    if (t->ps->dim == 2) {
+        tlsph_qreverse_2d(&w, which);
+    } else {
+        tlsph_qreverse_3d(&w, which);
+    }
+}
+
+/* On ranks: the ghosts' fits (qC, qok, L) from their owners, then every bond's gamma_ji.
+ * Collective. */
+static fsi_err qreverse_halo(fsi_tlsph *t)
+{
+    const int dim = t->ps->dim;
+    const int nq = (dim + dim * (dim + 1) / 2) * dim;
+    FSI_CALL(fsi_halo_forward(t->halo, t->bonds.qC, nq, sizeof(fsi_real)));
+    FSI_CALL(fsi_halo_forward(t->halo, t->bonds.qok, 1, 1));
+    FSI_CALL(fsi_halo_forward(t->halo, t->L, dim * dim, sizeof(fsi_real)));
+    qreverse(t, NULL);
+    return FSI_OK;
+}
+
 fsi_err fsi_tlsph_create(const struct fsi_tlsph_params *prm, struct fsi_particles *ps,
                          fsi_tlsph **out)
 {
@@ -387,6 +405,7 @@ fsi_err fsi_tlsph_create(const struct fsi_tlsph_params *prm, struct fsi_particle
     } else {
         tlsph_correction_3d(&w, NULL);
     }
+    qreverse(t, NULL); /* on ranks fsi_tlsph_set_halo redoes it with the ghosts' fits */
     hg_wave_speed(t);
     t->stats.first_bad = -1;
     *out = t;
@@ -411,7 +430,9 @@ void fsi_tlsph_destroy(fsi_tlsph **tp)
     fsi_free(b->n_intact);
     fsi_free(b->n_init);
     fsi_free(b->gam);
-    fsi_free(b->rev);
+    fsi_free(b->gamr);
+    fsi_free(b->qC);
+    fsi_free(b->qok);
     free_spoints(&t->spoints);
     fsi_free(t->L);
     fsi_free(t->B);
@@ -448,6 +469,10 @@ fsi_err fsi_tlsph_compute_stress(fsi_tlsph *t)
             tlsph_correction_3d(&w, which);
             tlsph_defgrad_3d(&w, &t->stats);
         }
+        if (!t->halo) {
+            qreverse(t, which); /* on ranks the force pass refreshes the ghosts' fits first */
+        }
+        t->refit = true;
         t->stats.n_broken_total += t->stats.n_broken_new;
         t->stats.n_broken_new += keep;
         t->stats.max_stretch = fmax(smax, t->stats.max_stretch);
@@ -485,6 +510,17 @@ fsi_err fsi_tlsph_compute_accel(fsi_tlsph *t)
             fsi_halo_forward(t->halo, fsi_particles_real(t->ps, t->f_F), dd, sizeof(fsi_real)));
         FSI_CALL(fsi_halo_forward(t->halo, t->failed, 1, 1));
     }
+    if (t->halo && t->bonds.gam && t->prm.crit_stretch > 0) {
+        /* bonds broke somewhere: the re-fitted particles' gamma_ji on every rank */
+        int mine = t->refit, any = 0;
+        FSI_CHECK(MPI_Allreduce(&mine, &any, 1, MPI_INT, MPI_MAX, fsi_halo_comm(t->halo)) ==
+                      MPI_SUCCESS,
+                  FSI_ERR_MPI, "MPI_Allreduce failed");
+        if (any) {
+            FSI_CALL(qreverse_halo(t));
+        }
+    }
+    t->refit = false;
     if (hg_stress) { /* B gains the hourglass stress, from the ghosts' F, before it is sent */
         if (t->ps->dim == 2) {
             tlsph_hg_stress_2d(&w);
@@ -767,6 +803,10 @@ size_t fsi_tlsph_bytes(const fsi_tlsph *t)
     size_t b = (n + 1) * sizeof(fsi_idx) + 2 * n * sizeof(fsi_idx);
     b += nb * (sizeof(fsi_idx) + (size_t)dim * sizeof(fsi_real) + sizeof(fsi_real) + 1);
     b += 2 * (size_t)t->ps->capacity * (size_t)(dim * dim) * sizeof(fsi_real);
+    if (t->bonds.gam) { /* quadratic weights: gamma both ways and the fits */
+        b += 2 * nb * (size_t)dim * sizeof(fsi_real);
+        b += (size_t)t->ps->capacity * ((size_t)(dim + dim * (dim + 1) / 2) * dim * sizeof(fsi_real) + 1);
+    }
     const struct tlsph_spoints *sp = &t->spoints;
     if (sp->n > 0) {
         const size_t ns = (size_t)sp->n, nsb = (size_t)sp->off[sp->n];
@@ -859,7 +899,35 @@ fsi_err fsi_tlsph_state(fsi_tlsph *t, const char *prefix, const char *set, struc
     return FSI_OK;
 }
 
-void fsi_tlsph_set_halo(fsi_tlsph *t, fsi_halo *h)
+fsi_err fsi_tlsph_set_halo(fsi_tlsph *t, fsi_halo *h)
 {
     t->halo = h;
+    return t->bonds.gam ? qreverse_halo(t) : FSI_OK;
+}
+
+fsi_err fsi_tlsph_restored(fsi_tlsph *t)
+{
+    FSI_CHECK(t, FSI_ERR_ARG, "NULL model");
+    if (!t->bonds.gam) {
+        return FSI_OK; /* L, the only fit of first-order weights, is in the checkpoint */
+    }
+    /* the quadratic fits of the particles that had lost bonds, as the run left them */
+    const fsi_idx n = t->ps->n_owned;
+    uint8_t *which = fsi_malloc("tlsph scratch", (size_t)n + 1, 1);
+    FSI_CHECK(which, FSI_ERR_MEM, "cannot allocate");
+    for (fsi_idx i = 0; i < n; i++) {
+        which[i] = t->bonds.n_intact[i] < t->bonds.n_init[i];
+    }
+    struct tlsph_view w = view_of(t);
+    if (t->ps->dim == 2) {
+        tlsph_correction_2d(&w, which);
+    } else {
+        tlsph_correction_3d(&w, which);
+    }
+    fsi_free(which);
+    if (t->halo) {
+        return qreverse_halo(t);
+    }
+    qreverse(t, NULL);
+    return FSI_OK;
 }

@@ -88,9 +88,11 @@ fsi_idx fsi_tlsph_intact_within(const fsi_tlsph *t, fsi_idx i, fsi_real r);
 /** Number of stress points (0 without). */
 fsi_idx fsi_tlsph_stress_point_count(const fsi_tlsph *t);
 /** Decomposed runs: @p h (borrowed) brings the ghosts' P L, F and failed flags before each force
- *  pass; the caller keeps their x and v current. Bonds reach ghosts when ps holds them at
- *  create. */
-void fsi_tlsph_set_halo(fsi_tlsph *t, fsi_halo *h);
+ *  pass (and their quadratic fits, now and after bonds break); the caller keeps their x and v
+ *  current. Bonds reach ghosts when ps holds them at create. Collective. */
+fsi_err fsi_tlsph_set_halo(fsi_tlsph *t, fsi_halo *h);
+/** After a restart has set the broken bonds: the quadratic fits they change. Collective. */
+fsi_err fsi_tlsph_restored(fsi_tlsph *t);
 /** Bytes held by the model (bonds and scratch), excluding the particle fields. */
 size_t fsi_tlsph_bytes(const fsi_tlsph *t);
 /** List the state a checkpoint must hold beyond the particle fields (core/state.h): broken

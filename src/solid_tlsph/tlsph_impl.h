@@ -29,7 +29,10 @@ struct tlsph_bonds {
      *   f_i = sum_j V0_i V0_j (P_i gamma_ij - P_j gamma_ji),
      * so momentum and angular momentum stay exact. */
     fsi_real *gam;     /* [nb * dim] */
-    fsi_idx *rev;      /* [nb] the bond j -> i of bond i -> j */
+    fsi_real *gamr;    /* [nb * dim] gamma_ji, the partner's weight of the bond (tlsph_qreverse;
+                        * a ghost partner's from its owner's fit, sent by the halo) */
+    fsi_real *qC;      /* [capacity * NQ * dim] each particle's fit: gamma_ij = W_ij C_i^T m_ij / h */
+    uint8_t *qok;      /* [capacity] 1 where the fit is regular, else gamma = L g */
 };
 
 /* Stress points (Dyka 1995; Rabczuk, Belytschko & Xiao 2004) in total-Lagrangian form: a second
@@ -83,6 +86,7 @@ struct fsi_tlsph {
     struct fsi_tlsph_stats stats;
     fsi_real hg_energy; /* last hourglass energy estimate */
     fsi_real c_hg;      /* the energy form's bond-spring wave speed (hg_wave_speed) [m/s] */
+    bool refit;         /* bonds broke in the last stress pass (quadratic fits to send) */
     fsi_halo *halo;     /* ghost exchange when decomposed (borrowed; NULL on one rank) */
     int64_t *ck_pairs;  /* broken bonds as (gid, partner gid) pairs for checkpoints */
     size_t cap_pairs;   /* pairs allocated */
@@ -117,6 +121,8 @@ void tlsph_sp_stress_3d(struct tlsph_view *w, struct fsi_tlsph_stats *st);
 void tlsph_sp_forces_2d(struct tlsph_view *w);
 void tlsph_sp_forces_3d(struct tlsph_view *w);
 fsi_real tlsph_forces_3d(struct tlsph_view *w);
+void tlsph_qreverse_2d(struct tlsph_view *w, const uint8_t *which);
+void tlsph_qreverse_3d(struct tlsph_view *w, const uint8_t *which);
 void tlsph_hg_stress_2d(struct tlsph_view *w);
 void tlsph_hg_stress_3d(struct tlsph_view *w);
 

@@ -120,6 +120,8 @@ static void TL_FN(qweights)(struct tlsph_view *w, fsi_idx i)
         }
     }
     const bool ok = TL_FN(qsolve)(M, C);
+    memcpy(b->qC + (size_t)i * NQ * D, C, sizeof C);
+    b->qok[i] = ok;
     const fsi_real *L = w->L + (size_t)i * DD;
     for (fsi_idx k = b->off[i]; k < b->off[i + 1]; k++) {
         fsi_real *gam = b->gam + (size_t)k * D;
@@ -143,6 +145,48 @@ static void TL_FN(qweights)(struct tlsph_view *w, fsi_idx i)
                 acc += C[q * D + d] * m[q];
             }
             gam[d] = b->w0[k] * acc * inv_h;
+        }
+    }
+}
+
+/* gamma_ji of every bond i -> j of the owned particles (only those with which[j] != 0 if which
+ * is given), from the partner's fit qC_j (or L_j g_ji where it is singular): the same arithmetic
+ * as qweights gives j's own bond j -> i, so owned partners get their gamma bit for bit. */
+void TL_FN(tlsph_qreverse)(struct tlsph_view *w, const uint8_t *which)
+{
+    struct tlsph_bonds *b = w->b;
+    const fsi_real inv_h = 1.0 / w->prm->h;
+    for (fsi_idx i = 0; i < w->n; i++) {
+        for (fsi_idx k = b->off[i]; k < b->off[i + 1]; k++) {
+            const fsi_idx j = b->j[k];
+            if (which && !which[j]) {
+                continue;
+            }
+            fsi_real *gr = b->gamr + (size_t)k * D;
+            if (!b->qok[j]) { /* L_j g_ji, g_ji = -g_ij */
+                const fsi_real *L = w->L + (size_t)j * DD, *g = b->g + (size_t)k * D;
+                for (int r = 0; r < D; r++) {
+                    fsi_real acc = 0;
+                    for (int c = 0; c < D; c++) {
+                        acc += L[r * D + c] * -g[c];
+                    }
+                    gr[r] = acc;
+                }
+                continue;
+            }
+            fsi_real R[D], m[NQ];
+            for (int d = 0; d < D; d++) {
+                R[d] = w->X[(size_t)i * D + d] - w->X[(size_t)j * D + d];
+            }
+            TL_FN(qbasis)(R, inv_h, m);
+            const fsi_real *C = b->qC + (size_t)j * NQ * D;
+            for (int d = 0; d < D; d++) {
+                fsi_real acc = 0;
+                for (int q = 0; q < NQ; q++) {
+                    acc += C[q * D + d] * m[q];
+                }
+                gr[d] = b->w0[k] * acc * inv_h;
+            }
         }
     }
 }
@@ -412,7 +456,7 @@ fsi_real TL_FN(tlsph_forces)(struct tlsph_view *w)
             const fsi_real *Bj = w->B + (size_t)j * DD;
             const fsi_real vj = w->vol[j];
             if (b->gam) { /* P_i gamma_ij - P_j gamma_ji */
-                const fsi_real *gi = b->gam + (size_t)k * D, *gj = b->gam + (size_t)b->rev[k] * D;
+                const fsi_real *gi = b->gam + (size_t)k * D, *gj = b->gamr + (size_t)k * D;
                 for (int r = 0; r < D; r++) {
                     fsi_real acc = 0;
                     for (int c = 0; c < D; c++) {

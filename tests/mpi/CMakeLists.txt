@@ -37,6 +37,11 @@ endfunction()
 fsi_add_mpi_test(mpi_oscillating_plate DECK cases/oscillating_plate/oscillating_plate.yml
   SET solver.end_time=0.02 output.snapshot_interval=0)
 # J2 plasticity (history per particle)
+# quadratic gradient weights (the ghosts' fits sent by their owners) with the energy form of
+# hourglass control (its stress on B after the ghosts' F)
+fsi_add_mpi_test(mpi_oscillating_plate_quadratic DECK cases/oscillating_plate/oscillating_plate.yml
+  SET solver.end_time=0.02 output.snapshot_interval=0 bodies.0.gradient=quadratic
+      bodies.0.hourglass_form=energy bodies.0.hourglass=10)
 fsi_add_mpi_test(mpi_plastic_bar DECK cases/plastic_bar/plastic_bar.yml
   SET solver.end_time=1.2e-3 output.snapshot_interval=0)
 # a total force shared over a region that spans ranks; 3D

@@ -66,6 +66,16 @@ fsi_add_restart_test(restart_dam_break_kill DECK cases/dam_break_2d/dam_break_2d
 # killed after most bonds broke (453 by step ~800)
 fsi_add_restart_test(restart_notched_strip_kill DECK cases/notched_strip/notched_strip.yml
   MODE kill EVERY 300 STOP_AT 900 SET output.snapshot_interval=0.0005 LABELS slow)
+# quadratic weights after fracture: the fits of the damaged particles are redone from the restored
+# bonds (fsi_tlsph_restored), on one rank and on two. The strip shatters with quadratic weights
+# (17,801 bond ends by 5e-4 s, cases/README.md); the checkpoint of step 40,000 (t ~ 5.1e-4 s) falls
+# where bonds break only now and then, so the steps after the restart use the restored fits
+fsi_add_restart_test(restart_notched_strip_quadratic_kill DECK cases/notched_strip/notched_strip.yml
+  MODE kill EVERY 5000 STOP_AT 41000 SET output.snapshot_interval=0 bodies.0.gradient=quadratic
+  solver.end_time=5.6e-4 LABELS slow)
+fsi_add_restart_test(restart_notched_strip_quadratic_np2_kill DECK cases/notched_strip/notched_strip.yml
+  MODE kill EVERY 5000 STOP_AT 41000 NP 2 SET output.snapshot_interval=0
+  bodies.0.gradient=quadratic solver.end_time=5.6e-4 LABELS "mpi;slow")
 fsi_add_restart_test(restart_rings_kill DECK cases/contact/rings.yml MODE kill EVERY 400
   STOP_AT 1600 LABELS slow)
 fsi_add_restart_test(restart_plate_ul_kill DECK cases/seed_study/plate_ul.yml MODE kill EVERY 100
