@@ -31,8 +31,14 @@ static fsi_err read_options(struct fsi_case *c, fsi_params *p, const fsi_pnode *
                                 !(tp->stress_points && tp->crit_stretch > 0),
                                 "stress points cannot be combined with fracture"));
     static const char *const grad_names[] = {"linear", "quadratic"};
-    int grad = 0;
-    FSI_CALL(fsi_params_enum_opt(p, node, "gradient", grad_names, 2, 0, &grad));
+    /* quadratic by default: plates in bending (cases/README.md "plate_periods"). First-order
+     * with stress points (which need it), with fracture (the notched strip shatters with
+     * quadratic weights) and under an initial stress (the quadratic weights do not keep a
+     * uniform stress in equilibrium next to one-sided neighbourhoods: the perturbed bar's edge
+     * columns start at 47 m/s); cases/README.md "quadratic weights" */
+    const bool prestress = fsi_pnode_child(fsi_pnode_child(node, "initial"), "stress") != NULL;
+    int grad = tp->stress_points || tp->crit_stretch > 0 || prestress ? 0 : 1;
+    FSI_CALL(fsi_params_enum_opt(p, node, "gradient", grad_names, 2, grad, &grad));
     tp->quadratic = grad == 1;
     FSI_CALL(fsi_params_require(p, node, "gradient", !(tp->quadratic && tp->stress_points),
                                 "quadratic gradients cannot be combined with stress points"));
