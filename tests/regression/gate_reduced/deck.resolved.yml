@@ -81,13 +81,14 @@ bodies:
   kind: tlsph_solid
   kernel: wendland_c2
   hourglass: 0.05
+  hourglass_form: central
   viscosity:
     alpha: 0
     beta: 0
   fracture:
     critical_stretch: 0
   stress_points: false
-  gradient: linear
+  gradient: quadratic
   loads: []
   initial:
     stress: [0, 0, 0, 0, 0, 0]
