@@ -48,7 +48,8 @@ print(f"info: total energy change (viscosity and hourglass dissipate) {(e['total
       "of the initial kinetic energy")
 if a.compare_leapfrog:
     ref = a.out + "_leapfrog"
-    subprocess.run([os.environ["FSI_SPHFSI"], "run", os.environ["FSI_DECK"], "--out", ref, "--quiet"], check=True)
+    subprocess.run([os.environ["FSI_SPHFSI"], "run", os.environ["FSI_DECK"], "--out", ref, "--quiet",
+                    "--overwrite"], check=True)  # a rerun in the same build folder
     r = cl.probes(ref, "energy")
     for k in ["kinetic", "total"]:
         diff = abs(e[k][-1] - r[k][-1]) / ek[0]
