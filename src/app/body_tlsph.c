@@ -62,12 +62,15 @@ static fsi_err tl_read(struct fsi_case *c, fsi_params *p, const fsi_pnode *node,
     FSI_CALL(fsi_deck_material(p, node, &tp->mat));
     b->rho0 = tp->mat.prm.rho0;
     b->mat = &tp->mat;
-    FSI_CALL(fsi_params_real_opt(p, node, "hourglass", 0.05, &tp->hourglass));
-    FSI_CALL(fsi_params_require(p, node, "hourglass", tp->hourglass >= 0, "must be >= 0"));
+    /* the energy form with alpha 10 brings the plate periods within 1.6 % at 6 particles
+     * through the thickness (cases/README.md "plate_periods"), but it is not the default: on
+     * ranks it is not rank-invariant with the shell packing yet (mpi_contact_hertz) */
     static const char *const hg_names[] = {"central", "energy"};
     int hg_form = 0;
     FSI_CALL(fsi_params_enum_opt(p, node, "hourglass_form", hg_names, 2, 0, &hg_form));
     tp->hourglass_energy = hg_form == 1;
+    FSI_CALL(fsi_params_real_opt(p, node, "hourglass", 0.05, &tp->hourglass));
+    FSI_CALL(fsi_params_require(p, node, "hourglass", tp->hourglass >= 0, "must be >= 0"));
     FSI_CALL(fsi_deck_solid_damping(p, node, &sd));
     tp->av_alpha = sd.av_alpha;
     tp->av_beta = sd.av_beta;

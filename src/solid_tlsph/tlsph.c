@@ -613,7 +613,9 @@ static void hg_wave_speed(fsi_tlsph *t)
         smax = fmax(smax, s);
     }
     const fsi_real w2 = 2 * t->prm.hourglass * t->prm.mat.prm.young * smax / t->prm.mat.prm.rho0;
-    t->c_hg = t->prm.hourglass_energy ? t->prm.h * sqrt(w2) / 3 : 0;
+    /* rounded to single precision: the sums' order follows the decomposition, and the step
+     * must not (rank invariance of the step count) */
+    t->c_hg = t->prm.hourglass_energy ? (double)(float)(t->prm.h * sqrt(w2) / 3) : 0;
 }
 
 fsi_real fsi_tlsph_stable_dt(const fsi_tlsph *t, fsi_real cfl)
