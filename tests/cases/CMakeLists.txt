@@ -4,9 +4,9 @@
 # and their plots are recorded in cases/README.md.
 #
 # fsi_add_case_test(NAME DECK cases/x/x.yml CHECK check_x.py [SET k=v ...] [ARGS ...]
-#                   [TIMEOUT s] [LABELS ...])
+#                   [TIMEOUT s] [LABELS ...] [NP ranks])
 function(fsi_add_case_test name)
-  cmake_parse_arguments(C "" "DECK;CHECK;TIMEOUT" "SET;ARGS;LABELS" ${ARGN})
+  cmake_parse_arguments(C "" "DECK;CHECK;TIMEOUT;NP" "SET;ARGS;LABELS" ${ARGN})
   if(NOT C_TIMEOUT)
     set(C_TIMEOUT 600)
   endif()
@@ -18,8 +18,17 @@ function(fsi_add_case_test name)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_case.sh $<TARGET_FILE:sphfsi>
                    ${CMAKE_BINARY_DIR}/tests/cases/${name} ${PROJECT_SOURCE_DIR}/${C_DECK}
                    ${CMAKE_CURRENT_SOURCE_DIR}/${C_CHECK} ${sets} -- ${C_ARGS})
+  set(env "FSI_PYTHON=${FSI_PYTHON}")
+  if(C_NP) # on C_NP ranks (label mpi: the Release pass)
+    list(APPEND env "FSI_NP=${C_NP}" "FSI_MPIRUN=${MPIEXEC_EXECUTABLE}" "OMPI_ALLOW_RUN_AS_ROOT=1"
+         "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1" "OMPI_MCA_mpi_yield_when_idle=1")
+    list(APPEND C_LABELS mpi)
+  endif()
   set_tests_properties(${name} PROPERTIES LABELS "case;${C_LABELS}" TIMEOUT ${C_TIMEOUT}
-                       ENVIRONMENT "FSI_PYTHON=${FSI_PYTHON}")
+                       ENVIRONMENT "${env}")
+  if(C_NP)
+    set_tests_properties(${name} PROPERTIES RUN_SERIAL TRUE)
+  endif()
   fsi_manifest_add(${name} case ${C_DECK} SET ${C_SET}) # the run manifest (tests/CMakeLists.txt)
 endfunction()
 
