@@ -1,6 +1,8 @@
 # Oscillating cantilever plate (Gray, Monaghan & Swift 2001, CMAME 190). Plane strain.
-# Free length L = 0.2 m (x = 0 .. 0.2), thickness H = 0.02 m (y = -0.01 .. 0.01); the plate runs
-# on into a clamp zone x = -0.05 .. 0 whose particles are held fixed (PySPH clamps L/4 = 0.05 m).
+# Thickness H = 0.02 m (y = -0.01 .. 0.01); the particles at x <= 0 are held, with a particle
+# column on x = 0 and a clamp zone of 0.05 m behind it (PySPH clamps L/4 = 0.05 m); the last
+# column lies at x = 0.2 m and the plate ends half a spacing beyond, so the free length from the
+# clamp column is L = 0.2 m + dp/2 (0.201 m at dp = 0.002; the check reads it from the deck).
 # The free part starts with the first Euler-Bernoulli cantilever mode as a vertical velocity,
 #   v_y(x) = V_f c0 [M (cos kx - cosh kx) - N (sin kx - sinh kx)] / Q,   x > 0 (step(x)),
 #   k = 1.875 / L = 9.375 1/m, M = sin kL + sinh kL, N = cos kL + cosh kL,
@@ -10,7 +12,8 @@
 # check; the paper's V_f = 0.05 (amplitude ~ 0.58 L linear estimate) is the stability run, e.g.
 #   --set 'bodies.0.initial.velocity.1=0.05 * 57.0266 * (...same bracket...)'
 # (tests/cases/oscillating_plate.cmake does this). Thin-plate (plane-strain Euler-Bernoulli)
-# period: omega^2 = E H^2 k^4 / (12 rho (1 - nu^2)), T = 0.25403 s.
+# period: omega^2 = E H^2 k^4 / (12 rho (1 - nu^2)), T = 0.25658 s for L = 0.201 m (0.25403 s for
+# the paper's 0.2 m, whose mode shape the initial velocity keeps).
 title: oscillating cantilever plate, plane strain (Gray, Monaghan & Swift 2001)
 dimension: 2
 solver:
@@ -22,29 +25,16 @@ output:
   probe_interval: 1.0e-4
 bodies:
   - name: plate
-    # The spacing must divide the plate box (0.25 x 0.02) or the lattice overhangs the tip;
-    # for dp = 0.004 also --set "bodies.0.geometry.0.box.min=[-0.048, -0.01]".
+    # The defaults of solids (h = 1.3 dp, quadratic gradient weights, hourglass 0.05): at
+    # dp = 0.002 the period is 1.5 % above the continuum of the free length (cases/README.md).
+    # The spacing must fit the plate box (0.252 x 0.02 at dp = 0.002: box / dp integer).
     spacing: 0.002             # H / 10 (SPHinXsys and PySPH resolution)
-    # h = 0.8 dp (support 1.6 dp: the 8 nearest lattice neighbours). Bending of a plate only
-    # 10 particles thick is dominated by the particles near the surfaces, where the first-order
-    # corrected gradient sees a one-sided neighbourhood; the error grows with h: at dp = 0.002
-    # the period error vs thin-plate theory is +2.7 % (h = 0.8 dp), +4.3 % (1.0), +6.0 % (1.3,
-    # the SPHinXsys/PySPH value), +12 % (2.0). cases/README.md has the study.
-    h_factor: 0.8
     kernel: wendland_c2
     material: {model: svk, density: 1000, young: 2.0e6, poisson: 0.3975}
-    hourglass: 0.05            # period insensitive: 0 .. 0.2 change it by < 0.02 % at h = 0.8 dp
-    # Bonds never break in an elastic plate: the threshold only makes the bonds probe report
-    # the largest bond stretch (it is computed only when fracture is on). The healthy V_f = 0.05
-    # run peaks at 0.114 (dp = 0.002; 0.137 with h = 1.3 dp), so 0.5 leaves a factor 4: only a
-    # run that has torn or gone unstable stretches a bond by 50 % and breaks it, which the
-    # stability check then reports as broken bonds. Stress points (stress_points: true) need
-    # critical_stretch: 0 (the bonds probe then reads -1); they do not improve the period here.
-    fracture: {critical_stretch: 0.5}
     geometry:
-      - box: {min: [-0.05, -0.01], max: [0.2, 0.01]}
+      - box: {min: [-0.051, -0.01], max: [0.201, 0.01]}
     regions:
-      clamp: {box: {min: [-1, -1], max: [0, 1]}}
+      clamp: {box: {min: [-1, -1], max: [0, 1]}}   # the column on x = 0 and the clamp zone
     constraints:
       - {region: clamp, fixed: [1, 1]}
     initial:

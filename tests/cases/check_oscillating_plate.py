@@ -144,8 +144,9 @@ print(f"info: E_kinetic(0) = {K0:.6e} J/m, (E_total(end) - E_total(0)) / E_kinet
 bonds = cl.probes(a.out, "bonds")
 broken = int(bonds["broken"][-1])
 smax = float(np.max(bonds["max_stretch"]))
+crit = (b.get("fracture") or {}).get("critical_stretch", 0) or 0
 print(f"info: broken bonds = {broken}, max bond stretch over the run = {smax:.4e} "
-      f"(critical_stretch = {b['fracture']['critical_stretch']})")
+      f"(critical_stretch = {crit})")
 
 dp = b["spacing"]
 fit = max(abs(n - round(n)) for n in ((box["max"][0] - box["min"][0]) / dp, H / dp))
@@ -163,8 +164,9 @@ else:
     print(f"info: period (nonlinear, V_f = {Vf:.3g}) = {T:.6f} s ({100 * (T / T_thin - 1):+.3f} % "
           f"vs thin plate), 3rd / 1st positive peak = {amp_ratio:.4f}")
     cl.check("broken bonds", broken, broken == 0, "0")
-    cl.check("max bond stretch", smax, 0 <= smax < b["fracture"]["critical_stretch"],
-             "in [0, critical_stretch); < 0 means fracture is off and it is not measured")
+    lim = crit if crit > 0 else 0.5  # without fracture: a torn or unstable run stretches 50 %
+    cl.check("max bond stretch", smax, 0 <= smax < lim,
+             f"in [0, {lim:g}) (critical_stretch, else 0.5)")
     cl.check("max |tip u_y| / L", umax / L, umax <= a.max_tip * L, f"<= {a.max_tip}")
     cl.check("largest later tip excursion / first peak", later / first, later <= 1.05 * first,
              "<= 1.05")

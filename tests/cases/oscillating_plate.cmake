@@ -20,6 +20,7 @@ set(_plate_vf005 "0.05 * 57.0266 * ((sin(1.875) + sinh(1.875)) * (cos(9.375 * x)
 fsi_add_case_test(oscillating_plate_stability_vf005
   DECK cases/oscillating_plate/oscillating_plate.yml CHECK check_oscillating_plate.py
   SET output.snapshot_interval=0 bodies.0.spacing=0.0025
+      "bodies.0.geometry.0.box.min=[-0.05125,-0.01]" "bodies.0.geometry.0.box.max=[0.20125,0.01]"
       "bodies.0.initial.velocity.1=${_plate_vf005}"
   ARGS --mode stability --energy-tol 1e-3
   TIMEOUT 600)

@@ -14,3 +14,25 @@ fsi_add_case_test(free_body_arkode DECK cases/free_body/free_body.yml CHECK chec
 fsi_add_case_test(plastic_bar DECK cases/plastic_bar/plastic_bar.yml CHECK check_plastic_bar.py)
 fsi_add_case_test(free_body_gravity DECK cases/free_body/free_body.yml CHECK check_free_body.py
   SET "gravity=[0,0,-9.81]")
+
+# Cantilever plate periods at the default settings (h 1.3 dp, quadratic weights, hourglass 0.05),
+# 10 particles through the thickness, two periods: within 2 % of the 2D plane-strain continuum of
+# the same strip (tools/plate_modes.py). (10, 0.3) also on two ranks; (30, 0.49) under long (its
+# cost grows as (L/H)^3). (5, 0.45) misses 2 % at the defaults (+2.29 %) and runs with the energy
+# form of hourglass control (alpha 10), which is not the default yet (cases/README.md
+# "plate_periods").
+fsi_add_case_test(plate_period_10_030 DECK cases/plate_periods/plate_10_030.yml
+  CHECK check_plate_period.py)
+fsi_add_case_test(plate_period_05_045 DECK cases/plate_periods/plate_05_045.yml
+  CHECK check_plate_period.py SET bodies.0.hourglass_form=energy bodies.0.hourglass=10)
+fsi_add_case_test(plate_period_20_030 DECK cases/plate_periods/plate_20_030.yml
+  CHECK check_plate_period.py LABELS slow)
+fsi_add_case_test(plate_period_10_030_np2 DECK cases/plate_periods/plate_10_030.yml
+  CHECK check_plate_period.py NP 2 LABELS slow)
+fsi_add_case_test(plate_period_30_049 DECK cases/plate_periods/plate_30_049.yml
+  CHECK check_plate_period.py LABELS long TIMEOUT 3600)
+# 6 particles through the thickness: within 5 %
+fsi_add_case_test(plate_period_10_030_h6 DECK cases/plate_periods/plate_10_030.yml
+  CHECK check_plate_period.py SET bodies.0.spacing=0.0033333333333333335
+  "bodies.0.geometry.0.box.min=[-0.051666666666666666,-0.01]"
+  "bodies.0.geometry.0.box.max=[0.2016666666666667,0.01]" ARGS --tol 0.05)

@@ -69,7 +69,8 @@ fsi_add_restart_test(restart_notched_strip_kill DECK cases/notched_strip/notched
 # quadratic weights after fracture: the fits of the damaged particles are redone from the restored
 # bonds (fsi_tlsph_restored), on one rank and on two. The strip shatters with quadratic weights
 # (17,801 bond ends by 5e-4 s, cases/README.md); the checkpoint of step 40,000 (t ~ 5.1e-4 s) falls
-# where bonds break only now and then, so the steps after the restart use the restored fits
+# where bonds break only now and then, so the steps after the restart use the restored fits; each
+# test fails without the refit
 fsi_add_restart_test(restart_notched_strip_quadratic_kill DECK cases/notched_strip/notched_strip.yml
   MODE kill EVERY 5000 STOP_AT 41000 SET output.snapshot_interval=0 bodies.0.gradient=quadratic
   solver.end_time=5.6e-4 LABELS slow)
