@@ -63,8 +63,8 @@ static fsi_err tl_read(struct fsi_case *c, fsi_params *p, const fsi_pnode *node,
     b->rho0 = tp->mat.prm.rho0;
     b->mat = &tp->mat;
     /* the energy form with alpha 10 brings the plate periods within 1.6 % at 6 particles
-     * through the thickness (cases/README.md "plate_periods"), but it is not the default: on
-     * ranks it is not rank-invariant with the shell packing yet (mpi_contact_hertz) */
+     * through the thickness (cases/README.md "plate_periods"), but it is not the default: with
+     * the shell-packed Hertz sphere a 2-rank run drifts from the 1-rank one (mpi_contact_hertz) */
     static const char *const hg_names[] = {"central", "energy"};
     int hg_form = 0;
     FSI_CALL(fsi_params_enum_opt(p, node, "hourglass_form", hg_names, 2, 0, &hg_form));
