@@ -30,15 +30,12 @@ ax.plot(s, np.sin(2 * np.pi * s), "k--", lw=1, label="continuum period T_2D")
 for out in a.out:
     d = cl.deck(out)
     b = d["bodies"][0]
-    m, box = b["material"], b["geometry"][0]["box"]
-    H = box["max"][1] - box["min"][1]
-    L = box["max"][0] - b["regions"][b["constraints"][0]["region"]]["box"]["max"][0]
-    T = plate_modes.fe_period(L, H, m["young"], m["poisson"], m["density"],
-                              nx=max(8, int(round(8 * L / H))), ny=8)
+    E, nu, rho, H, L, _ = cl.cantilever(d)
+    T = plate_modes.fe_period(L, H, E, nu, rho, nx=max(8, int(round(8 * L / H))), ny=8)
     tip = cl.probes(out, "tip")
     u = tip["u_y"] / np.max(np.abs(tip["u_y"]))
     ax.plot(tip["t"] / T, u, lw=1.2,
-            label=f"L/H = {L / H:.3g}, nu = {m['poisson']:g}, H/dp = {H / b['spacing']:.3g}, "
+            label=f"L/H = {L / H:.3g}, nu = {nu:g}, H/dp = {H / b['spacing']:.3g}, "
                   f"{b.get('hourglass_form', 'central')} {b['hourglass']:g}")
 ax.set_xlabel("t / T_2D")
 ax.set_ylabel("tip u_y / max")

@@ -73,6 +73,18 @@ def hertz(d, body=0):
             "F_max": k * dmax ** 1.5, "t_c": 2.94328 * dmax / v}
 
 
+def cantilever(d, body=0):
+    """(E, nu, rho, H, L, x_c) of a clamped plate deck: body @p body's material, its first box
+    (thickness H = y extent), the clamp line x_c = x max of its first constraint's region and the
+    free length L = box x max - x_c (cases/plate_periods, cases/oscillating_plate)."""
+    b = d["bodies"][body]
+    m = b["material"]
+    box = b["geometry"][0]["box"]
+    xc = b["regions"][b["constraints"][0]["region"]]["box"]["max"][0]
+    return (m["young"], m["poisson"], m["density"], box["max"][1] - box["min"][1],
+            box["max"][0] - xc, xc)
+
+
 def contact_span(ct):
     """Start and end [s] of the contact in probe table @ct (the contact probe): the first and last
     rows with an active constraint, each widened to the midpoint with the neighbouring inactive

@@ -86,12 +86,8 @@ a = ap.parse_args()
 
 d = cl.deck(a.out)
 b = d["bodies"][0]
-mat = b["material"]
-E, nu, rho = mat["young"], mat["poisson"], mat["density"]
 box = b["geometry"][0]["box"]
-H = box["max"][1] - box["min"][1]
-xc = b["regions"][b["constraints"][0]["region"]]["box"]["max"][0]
-L = box["max"][0] - xc
+E, nu, rho, H, L, xc = cl.cantilever(d)
 K = E / (3 * (1 - 2 * nu))
 c0 = math.sqrt(K / rho)
 Vf = deck_expr(b["initial"]["velocity"][1], xc + L) / c0

@@ -31,12 +31,7 @@ a = ap.parse_args()
 
 d = cl.deck(a.out)
 b = d["bodies"][0]
-mat = b["material"]
-E, nu, rho = mat["young"], mat["poisson"], mat["density"]
-box = b["geometry"][0]["box"]
-H = box["max"][1] - box["min"][1]
-xc = b["regions"][b["constraints"][0]["region"]]["box"]["max"][0]
-L = box["max"][0] - xc
+E, nu, rho, H, L, xc = cl.cantilever(d)
 dp = b["spacing"]
 LH = L / H
 T_2d = plate_modes.fe_period(L, H, E, nu, rho, nx=max(8, int(round(8 * LH))), ny=8)
