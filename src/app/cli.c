@@ -148,6 +148,49 @@ static fsi_err print_memory(const struct fsi_case *c, size_t rss0, int np)
     return FSI_OK;
 }
 
+/* TLSPH bending is validated at 10 particles through the thickness (plate periods within 2 %)
+ * and 6 (within 5 %), cases/README.md "plate_periods". */
+#define FSI_CHECK_LAYERS 10
+
+/* A warning for each TLSPH body with fewer than FSI_CHECK_LAYERS particles through the smallest
+ * extent of its particles' bounding box (exact for boxes and plates; for curved or L-shaped
+ * bodies an upper bound of the thinnest part). Collective. */
+static fsi_err warn_thin(const struct fsi_case *c)
+{
+    for (int k = 0; k < c->n_bodies; k++) {
+        const struct fsi_body *b = &c->bodies[k];
+        if (strcmp(b->ops->kind, "tlsph_solid") != 0) {
+            continue;
+        }
+        const fsi_real *x = fsi_particles_real(b->ps, b->ps->f_x);
+        fsi_real ext[2 * FSI_MAXDIM]; /* max x_d, then max -x_d */
+        for (int d = 0; d < 2 * FSI_MAXDIM; d++) {
+            ext[d] = -INFINITY;
+        }
+        for (fsi_idx i = 0; i < b->ps->n_owned; i++) {
+            for (int d = 0; d < c->dim; d++) {
+                ext[d] = fmax(ext[d], x[(size_t)i * c->dim + d]);
+                ext[FSI_MAXDIM + d] = fmax(ext[FSI_MAXDIM + d], -x[(size_t)i * c->dim + d]);
+            }
+        }
+        if (c->nranks > 1) {
+            FSI_CALL(fsi_comm_max_real(MPI_COMM_WORLD, ext, 2 * FSI_MAXDIM));
+        }
+        int n_min = -1;
+        for (int d = 0; d < c->dim; d++) {
+            const int n = (int)lround((ext[d] + ext[FSI_MAXDIM + d]) / b->dp) + 1;
+            n_min = n_min < 0 || n < n_min ? n : n_min;
+        }
+        if (n_min > 0 && n_min < FSI_CHECK_LAYERS) {
+            printf("warning: body '%s' has %d particles through its smallest extent; TLSPH "
+                   "bending is validated at %d (plate periods within 2 %%) and 6 (within 5 %%): "
+                   "cases/README.md plate_periods\n",
+                   b->name, n_min, FSI_CHECK_LAYERS);
+        }
+    }
+    return FSI_OK;
+}
+
 int fsi_cli_check(struct fsi_case *c, int np, size_t rss0)
 {
     printf("deck: %s\n", c->deck);
@@ -180,6 +223,10 @@ int fsi_cli_check(struct fsi_case *c, int np, size_t rss0)
         return fsi_cli_report(e);
     }
     printf("particles: %d\n", (int)np_all);
+    e = warn_thin(c);
+    if (e != FSI_OK) {
+        return fsi_cli_report(e);
+    }
     e = print_steps(c);
     if (e != FSI_OK) {
         return fsi_cli_report(e);
