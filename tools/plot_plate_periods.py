@@ -29,31 +29,26 @@ ap.add_argument("--convergence", action="store_true")
 a = ap.parse_args()
 
 
-def period_error(out):
-    """(H / dp, T / T_2D - 1, hourglass label) of a run."""
+def run(out):
+    """(spacing, E, nu, rho, H, L, hourglass label, T_2D, tip probe) of a plate_periods run."""
     d = cl.deck(out)
     b = d["bodies"][0]
     E, nu, rho, H, L, _ = cl.cantilever(d)
-    T2 = plate_modes.fe_period(L, H, E, nu, rho, nx=max(8, int(round(8 * L / H))), ny=8)
-    tip = cl.probes(out, "tip")
-    t, u = tip["t"], tip["u_y"]
-    k = np.where((u[1:-1] != 0) & (np.sign(u[1:-1]) != np.sign(u[2:])))[0] + 1
-    tc = t[k] - u[k] * (t[k + 1] - t[k]) / (u[k + 1] - u[k])
-    tc = [x for i, x in enumerate(tc) if i == 0 or x - tc[i - 1] > 0.1 * T2][:4]
-    T = 2 * np.polyfit(np.arange(len(tc)), tc, 1)[0]
-    return H / b["spacing"], T / T2 - 1, f"{b.get('hourglass_form', 'central')} {b['hourglass']:g}"
+    label = f"{b.get('hourglass_form', 'central')} {b['hourglass']:g}"
+    return (b["spacing"], E, nu, rho, H, L, label, plate_modes.continuum_period(L, H, E, nu, rho),
+            cl.probes(out, "tip"))
 
 
-if a.convergence:
-    runs = {}
-    for out in a.out:
-        n, err, lab = period_error(out)
-        runs.setdefault(lab, []).append((n, 100 * err))
-    fig, ax = plt.subplots(figsize=(6, 4.5))
-    for lab, pts in runs.items():
+def plot_convergence(runs, ax):
+    """T / T_2D - 1 against H / dp, a line per hourglass setting (T as check_plate_period)."""
+    lines = {}
+    for dp, E, nu, rho, H, L, label, T2, tip in runs:
+        T = cl.crossing_period(cl.zero_crossings(tip["t"], tip["u_y"], 0.1 * T2), 4)
+        lines.setdefault(label, []).append((H / dp, 100 * (T / T2 - 1)))
+    for label, pts in lines.items():
         pts.sort()
-        ax.loglog([p[0] for p in pts], [p[1] for p in pts], "o-", label=f"hourglass {lab}")
-    ns = np.array(sorted({p[0] for pts in runs.values() for p in pts}))
+        ax.loglog([p[0] for p in pts], [p[1] for p in pts], "o-", label=f"hourglass {label}")
+    ns = np.array(sorted({p[0] for pts in lines.values() for p in pts}))
     ax.loglog(ns, 20 / ns, "k:", label="first order")
     ax.loglog(ns, 200 / ns**2, "k--", lw=0.8, label="second order")
     ax.axhline(2, color="r", lw=0.8)
@@ -64,27 +59,24 @@ if a.convergence:
     ax.set_ylabel("T / T_2D - 1 [%]")
     ax.set_title("cantilever plate: period error against the continuum")
     ax.grid(alpha=0.3, which="both")
-    ax.legend(fontsize=7)
-    fig.tight_layout()
-    fig.savefig(a.png, dpi=120)
-    sys.exit(0)
-fig, ax = plt.subplots(figsize=(8, 4.5))
-s = np.linspace(0, 2.15, 400)
-ax.plot(s, np.sin(2 * np.pi * s), "k--", lw=1, label="continuum period T_2D")
-for out in a.out:
-    d = cl.deck(out)
-    b = d["bodies"][0]
-    E, nu, rho, H, L, _ = cl.cantilever(d)
-    T = plate_modes.fe_period(L, H, E, nu, rho, nx=max(8, int(round(8 * L / H))), ny=8)
-    tip = cl.probes(out, "tip")
-    u = tip["u_y"] / np.max(np.abs(tip["u_y"]))
-    ax.plot(tip["t"] / T, u, lw=1.2,
-            label=f"L/H = {L / H:.3g}, nu = {nu:g}, H/dp = {H / b['spacing']:.3g}, "
-                  f"{b.get('hourglass_form', 'central')} {b['hourglass']:g}")
-ax.set_xlabel("t / T_2D")
-ax.set_ylabel("tip u_y / max")
-ax.set_title("cantilever plate periods (sphfsi TLSPH, defaults) vs the plane-strain continuum")
-ax.legend(fontsize=7, loc="lower left")
-ax.grid(alpha=0.3)
+
+
+def plot_tips(runs, ax):
+    """Each run's tip u_y / its largest against t / T_2D, with sin(2 pi t / T_2D)."""
+    s = np.linspace(0, 2.15, 400)
+    ax.plot(s, np.sin(2 * np.pi * s), "k--", lw=1, label="continuum period T_2D")
+    for dp, E, nu, rho, H, L, label, T2, tip in runs:
+        ax.plot(tip["t"] / T2, tip["u_y"] / np.max(np.abs(tip["u_y"])), lw=1.2,
+                label=f"L/H = {L / H:.3g}, nu = {nu:g}, H/dp = {H / dp:.3g}, {label}")
+    ax.set_xlabel("t / T_2D")
+    ax.set_ylabel("tip u_y / max")
+    ax.set_title("cantilever plate periods (sphfsi TLSPH, defaults) vs the plane-strain continuum")
+    ax.grid(alpha=0.3)
+
+
+runs = [run(out) for out in a.out]
+fig, ax = plt.subplots(figsize=(6, 4.5) if a.convergence else (8, 4.5))
+(plot_convergence if a.convergence else plot_tips)(runs, ax)
+ax.legend(fontsize=7, loc="upper right" if a.convergence else "lower left")
 fig.tight_layout()
 fig.savefig(a.png, dpi=120)

@@ -90,6 +90,8 @@ struct fsi_body_state {
 struct fsi_body_ops {
     const char *kind; /* the deck's `kind:` value */
     bool meshed;      /* a mesh, not a lattice: no `spacing` key (dp = its shortest edge) */
+    int min_layers;   /* particles through its thinnest extent at which bending is validated
+                       * (sphfsi check warns below it); 0: no such validation */
     /* --- deck --- */
     /** Read and validate the body's block (name, kind and spacing are read) and build its
      *  particles and model; deck errors located by @p p. */

@@ -243,6 +243,7 @@ static fsi_err tl_restored(struct fsi_body *b, bool redistributed)
 
 const struct fsi_body_ops fsi_body_tlsph_ops = {
     .kind = "tlsph_solid",
+    .min_layers = 10, /* plate periods within 2 % (6: within 5 %), cases/README.md plate_periods */
     .read = tl_read,
     .destroy = tl_destroy,
     .probes = FSI_PROBES_SOLID,

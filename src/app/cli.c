@@ -148,18 +148,14 @@ static fsi_err print_memory(const struct fsi_case *c, size_t rss0, int np)
     return FSI_OK;
 }
 
-/* TLSPH bending is validated at 10 particles through the thickness (plate periods within 2 %)
- * and 6 (within 5 %), cases/README.md "plate_periods". */
-#define FSI_CHECK_LAYERS 10
-
-/* A warning for each TLSPH body with fewer than FSI_CHECK_LAYERS particles through the smallest
- * extent of its particles' bounding box (exact for boxes and plates; for curved or L-shaped
+/* A warning for each body with fewer than its kind's validated particles (ops->min_layers)
+ * through the smallest extent of its particles' bounding box (exact for boxes and plates; for curved or L-shaped
  * bodies an upper bound of the thinnest part). Collective. */
 static fsi_err warn_thin(const struct fsi_case *c)
 {
     for (int k = 0; k < c->n_bodies; k++) {
         const struct fsi_body *b = &c->bodies[k];
-        if (strcmp(b->ops->kind, "tlsph_solid") != 0) {
+        if (b->ops->min_layers <= 0) {
             continue;
         }
         const fsi_real *x = fsi_particles_real(b->ps, b->ps->f_x);
@@ -181,11 +177,11 @@ static fsi_err warn_thin(const struct fsi_case *c)
             const int n = (int)lround((ext[d] + ext[FSI_MAXDIM + d]) / b->dp) + 1;
             n_min = n_min < 0 || n < n_min ? n : n_min;
         }
-        if (n_min > 0 && n_min < FSI_CHECK_LAYERS) {
-            printf("warning: body '%s' has %d particles through its smallest extent; TLSPH "
+        if (n_min > 0 && n_min < b->ops->min_layers) {
+            printf("warning: body '%s' has %d particles through its smallest extent; %s "
                    "bending is validated at %d (plate periods within 2 %%) and 6 (within 5 %%): "
                    "cases/README.md plate_periods\n",
-                   b->name, n_min, FSI_CHECK_LAYERS);
+                   b->name, n_min, b->ops->kind, b->ops->min_layers);
         }
     }
     return FSI_OK;

@@ -321,6 +321,29 @@ static void qreverse(fsi_tlsph *t, const uint8_t *which)
     }
 }
 
+/* The corrections (and quadratic fits) of the owned particles that have lost bonds, over their
+ * intact bonds; on one rank also their partners' gamma_ji (on ranks qreverse_halo does that). */
+static fsi_err refit_damaged(fsi_tlsph *t)
+{
+    const fsi_idx n = t->ps->n_owned;
+    uint8_t *which = fsi_malloc("tlsph scratch", (size_t)n + 1, 1);
+    FSI_CHECK(which, FSI_ERR_MEM, "cannot allocate");
+    for (fsi_idx i = 0; i < n; i++) {
+        which[i] = t->bonds.n_intact[i] < t->bonds.n_init[i];
+    }
+    struct tlsph_view w = view_of(t);
+    if (t->ps->dim == 2) {
+        tlsph_correction_2d(&w, which);
+    } else {
+        tlsph_correction_3d(&w, which);
+    }
+    if (!t->halo) {
+        qreverse(t, which); /* which covers the owned particles only: every partner here */
+    }
+    fsi_free(which);
+    return FSI_OK;
+}
+
 /* On ranks: the ghosts' fits (qC, qok, L) from their owners, then every bond's gamma_ji.
  * Collective. */
 static fsi_err qreverse_halo(fsi_tlsph *t)
@@ -455,28 +478,18 @@ fsi_err fsi_tlsph_compute_stress(fsi_tlsph *t)
     if (t->stats.n_broken_new > 0) {
         /* re-normalise the particles that lost bonds, then redo their F */
         t->stats.n_broken_total += t->stats.n_broken_new;
-        uint8_t *which = fsi_malloc("tlsph scratch", (size_t)w.n, 1);
-        FSI_CHECK(which, FSI_ERR_MEM, "cannot allocate");
-        for (fsi_idx i = 0; i < w.n; i++) {
-            which[i] = t->bonds.n_intact[i] < t->bonds.n_init[i];
-        }
         fsi_idx keep = t->stats.n_broken_new;
         fsi_real smax = t->stats.max_stretch;
+        FSI_CALL(refit_damaged(t));
         if (dim == 2) {
-            tlsph_correction_2d(&w, which);
             tlsph_defgrad_2d(&w, &t->stats);
         } else {
-            tlsph_correction_3d(&w, which);
             tlsph_defgrad_3d(&w, &t->stats);
         }
-        if (!t->halo) {
-            qreverse(t, which); /* on ranks the force pass refreshes the ghosts' fits first */
-        }
-        t->refit = true;
+        t->refit = true; /* on ranks the force pass sends the new fits to the ghosts first */
         t->stats.n_broken_total += t->stats.n_broken_new;
         t->stats.n_broken_new += keep;
         t->stats.max_stretch = fmax(smax, t->stats.max_stretch);
-        fsi_free(which);
     }
     if (dim == 2) {
         tlsph_stress_2d(&w, &t->stats);
@@ -914,22 +927,6 @@ fsi_err fsi_tlsph_restored(fsi_tlsph *t)
         return FSI_OK; /* L, the only fit of first-order weights, is in the checkpoint */
     }
     /* the quadratic fits of the particles that had lost bonds, as the run left them */
-    const fsi_idx n = t->ps->n_owned;
-    uint8_t *which = fsi_malloc("tlsph scratch", (size_t)n + 1, 1);
-    FSI_CHECK(which, FSI_ERR_MEM, "cannot allocate");
-    for (fsi_idx i = 0; i < n; i++) {
-        which[i] = t->bonds.n_intact[i] < t->bonds.n_init[i];
-    }
-    struct tlsph_view w = view_of(t);
-    if (t->ps->dim == 2) {
-        tlsph_correction_2d(&w, which);
-    } else {
-        tlsph_correction_3d(&w, which);
-    }
-    fsi_free(which);
-    if (t->halo) {
-        return qreverse_halo(t);
-    }
-    qreverse(t, NULL);
-    return FSI_OK;
+    FSI_CALL(refit_damaged(t));
+    return t->halo ? qreverse_halo(t) : FSI_OK;
 }

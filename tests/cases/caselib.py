@@ -85,6 +85,29 @@ def cantilever(d, body=0):
             box["max"][0] - xc, xc)
 
 
+def zero_crossings(t, u, gap):
+    """Times where u changes sign (t = 0 excluded), linearly interpolated between rows; a crossing
+    closer than @p gap to the previous kept one is noise on the zero line and dropped."""
+    import numpy as np
+
+    k = np.where((u[1:-1] != 0) & (np.sign(u[1:-1]) != np.sign(u[2:])))[0] + 1
+    tc = t[k] - u[k] * (t[k + 1] - t[k]) / (u[k + 1] - u[k])
+    out = []
+    for x in tc:
+        if not out or x - out[-1] > gap:
+            out.append(x)
+    return np.array(out)
+
+
+def crossing_period(tc, n):
+    """The period from the first @p n zero crossings @p tc (half a period apart): twice the
+    least-squares slope of crossing time against index; nan with fewer than 2."""
+    import numpy as np
+
+    n = min(len(tc), n)
+    return 2 * np.polyfit(np.arange(n), tc[:n], 1)[0] if n >= 2 else float("nan")
+
+
 def contact_span(ct):
     """Start and end [s] of the contact in probe table @ct (the contact probe): the first and last
     rows with an active constraint, each widened to the midpoint with the neighbouring inactive

@@ -44,18 +44,6 @@ def deck_expr(expr, x, y=0.0, z=0.0, t=0.0):
     return float(eval(str(expr).replace("^", "**"), {"__builtins__": {}}, ns))
 
 
-def crossings(t, u, gap):
-    """Times where u changes sign (t = 0 excluded), linearly interpolated; a crossing closer
-    than @gap to the previous one is noise on the zero line and dropped."""
-    k = np.where((u[1:-1] != 0) & (np.sign(u[1:-1]) != np.sign(u[2:])))[0] + 1
-    tc = t[k] - u[k] * (t[k + 1] - t[k]) / (u[k + 1] - u[k])
-    out = []
-    for x in tc:
-        if not out or x - out[-1] > gap:
-            out.append(x)
-    return np.array(out)
-
-
 def half_cycle_peaks(t, u, tc):
     """(time, value) of the extremum of u in each half-cycle [0, tc0], [tc0, tc1], ... (the last
     one only if closed by a crossing), refined by a parabola through the 3 rows around it."""
@@ -109,12 +97,9 @@ except ImportError:
 tip = cl.probes(a.out, "tip")
 t, u = tip["t"], tip["u_y"]
 finite = bool(np.all(np.isfinite(u)) and np.all(np.isfinite(tip["u_x"])))
-tc = crossings(t, u, 0.1 * T_thin)
+tc = cl.zero_crossings(t, u, 0.1 * T_thin)
 n_cross = min(len(tc), 6)
-if n_cross >= 2:
-    T = 2 * np.polyfit(np.arange(n_cross), tc[:n_cross], 1)[0]
-else:
-    T = float("nan")
+T = cl.crossing_period(tc, 6)
 ext = half_cycle_peaks(t, u, tc)
 maxima = [e for e in ext if e[1] > 0]
 minima = [e for e in ext if e[1] < 0]

@@ -34,7 +34,7 @@ b = d["bodies"][0]
 E, nu, rho, H, L, xc = cl.cantilever(d)
 dp = b["spacing"]
 LH = L / H
-T_2d = plate_modes.fe_period(L, H, E, nu, rho, nx=max(8, int(round(8 * LH))), ny=8)
+T_2d = plate_modes.continuum_period(L, H, E, nu, rho)
 T_thin = plate_modes.thin_plate_period(L, H, E, nu, rho)
 print(f"info: L = {L:.6g} m, H = {H:.6g} m (L/H = {LH:.4g}, H/dp = {H / dp:.4g}), E = {E:.6g} Pa, "
       f"nu = {nu:.6g}, rho = {rho:.6g}; h_factor = {b['h_factor']}, gradient = "
@@ -44,15 +44,13 @@ print(f"info: T_2D (plane-strain continuum) = {T_2d:.6f} s, T_thin = {T_thin:.6f
 
 tip = cl.probes(a.out, "tip")
 t, u = tip["t"], tip["u_y"]
-k = np.where((u[1:-1] != 0) & (np.sign(u[1:-1]) != np.sign(u[2:])))[0] + 1
-tc = t[k] - u[k] * (t[k + 1] - t[k]) / (u[k + 1] - u[k])
-keep = [x for i, x in enumerate(tc) if i == 0 or x - tc[i - 1] > 0.1 * T_2d]
+keep = cl.zero_crossings(t, u, 0.1 * T_2d)
 n = min(len(keep), 4)
-T = 2 * np.polyfit(np.arange(n), keep[:n], 1)[0] if n >= 2 else float("nan")
+T = cl.crossing_period(keep, 4)
 print("info: tip zero crossings at t = " + ", ".join(f"{x:.5f}" for x in keep[:n]))
 print(f"info: T = {T:.6f} s: {100 * (T / T_2d - 1):+.3f} % vs T_2D, "
       f"{100 * (T / T_thin - 1):+.3f} % vs T_thin")
-pk = [np.max(u[(t > 0) & (t < keep[0])])] if keep else []
+pk = [np.max(u[(t > 0) & (t < keep[0])])] if len(keep) else []
 if len(keep) >= 3:
     pk.append(np.max(u[(t > keep[1]) & (t < keep[2])]))
 ratio = pk[1] / pk[0] if len(pk) == 2 else float("nan")
