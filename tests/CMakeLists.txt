@@ -135,6 +135,12 @@ add_test(NAME run_summary COMMAND ${FSI_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/io/c
 set_tests_properties(run_summary PROPERTIES LABELS "unit;io;mpi;slow" TIMEOUT 300 RUN_SERIAL TRUE
                      ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
 
+# The docs give every test they name its true label (tests/docs/check_doc_labels.py: a test
+# named in a Markdown file with "label X" beside it carries X). Under a second.
+add_test(NAME doc_labels COMMAND ${FSI_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_doc_labels.py
+         ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR} --ctest ${CMAKE_CTEST_COMMAND})
+set_tests_properties(doc_labels PROPERTIES LABELS "unit")
+
 # ParaView reads the XDMF index as a time series: pvbatch (Debian's paraview, with
 # python3-paraview for paraview.simple; scripts/setup.sh installs both) opens it headless, no
 # display needed (--force-offscreen-rendering; tools/pv_open.py renders nothing). Always defined:

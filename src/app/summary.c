@@ -118,10 +118,12 @@ static const char *exit_reason(const struct fsi_run_ctx *r, bool complete, fsi_e
     return r->t >= r->c->solver.end_time * (1 - 1e-12) ? "end time" : "max steps";
 }
 
-/* Per body: its owned count (summed), its elements, and the largest speed, von Mises stress,
- * plastic strain and pressure over its particles and cells (-inf: none; NaN where non-finite). */
+/* Per body: its owned count (summed), its elements, the ranks owning any of its particles (a
+ * decomposition that leaves a rank empty is visible to tests), and the largest speed, von Mises
+ * stress, plastic strain and pressure over its particles and cells (-inf: none; NaN where
+ * non-finite). */
 struct body_max {
-    double count, elements, v[4];
+    double count, elements, owning, v[4];
 };
 static const char *const max_names[4] = {"speed", "von_mises", "plastic_strain", "pressure"};
 
@@ -142,6 +144,7 @@ static void body_maxima(struct fsi_body *b, struct body_max *bm)
     const struct fsi_particles *ps = b->ps;
     const int dim = ps->dim;
     bm->count = ps->n_owned;
+    bm->owning = ps->n_owned > 0;
     bm->elements = 0;
     for (int k = 0; k < 4; k++) {
         bm->v[k] = -INFINITY;
@@ -192,8 +195,8 @@ static fsi_err all_maxima(struct fsi_run_ctx *r, struct body_max *bm, bool ok, b
     }
     if (c->nranks > 1 && ok) {
         for (int k = 0; k < c->n_bodies; k++) {
-            double mx[6] = {bm[k].v[0], bm[k].v[1], bm[k].v[2], bm[k].v[3], 0, 0}, sum[2] = {
-                                                                                bm[k].count, bm[k].elements};
+            double mx[6] = {bm[k].v[0], bm[k].v[1], bm[k].v[2], bm[k].v[3], 0, 0}, sum[3] = {
+                bm[k].count, bm[k].elements, bm[k].owning};
             int bad[4];
             for (int q = 0; q < 4; q++) {
                 bad[q] = isnan(mx[q]);
@@ -201,12 +204,13 @@ static fsi_err all_maxima(struct fsi_run_ctx *r, struct body_max *bm, bool ok, b
             }
             FSI_CALL(fsi_comm_max_real(MPI_COMM_WORLD, mx, 4));
             FSI_CALL(fsi_comm_max_int(MPI_COMM_WORLD, bad, 4));
-            FSI_CALL(fsi_comm_sum_real(MPI_COMM_WORLD, sum, 2));
+            FSI_CALL(fsi_comm_sum_real(MPI_COMM_WORLD, sum, 3));
             for (int q = 0; q < 4; q++) {
                 bm[k].v[q] = bad[q] ? NAN : mx[q];
             }
             bm[k].count = sum[0];
             bm[k].elements = sum[1];
+            bm[k].owning = sum[2];
         }
     }
     return FSI_OK;
@@ -226,6 +230,8 @@ static void write_bodies(FILE *f, const struct fsi_case *c, const struct body_ma
         j_str(f, c->bodies[k].ops->kind);
         j_key(f, &first, "particles");
         fprintf(f, "%.0f", bm[k].count);
+        j_key(f, &first, "ranks_owning");
+        fprintf(f, "%.0f", bm[k].owning);
         if (c->bodies[k].ops->mesh) {
             j_key(f, &first, "elements");
             fprintf(f, "%.0f", bm[k].elements);

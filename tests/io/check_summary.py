@@ -93,6 +93,9 @@ check("ranks 2, complete", d["ranks"] == 2 and d["complete"], (d["ranks"], d["co
 counts = {b["name"]: b["particles"] for b in d["bodies"]}
 check("the particle counts summed over the ranks (water 80 x 28 = 2240, gate 4 x 120 = 480)",
       counts.get("water") == 2240 and counts.get("gate") == 480, counts)
+owning = {b["name"]: b["ranks_owning"] for b in d["bodies"]}
+check("each body owned on both ranks (the water split by regions, the gate by bisection)",
+      owning.get("water") == 2 and owning.get("gate") == 2, owning)
 inv = d["invariants"]
 check("mass drift and coupling balance at round-off",
       inv.get("mass_drift.mass", 1) < 1e-12 and inv.get("coupling_balance.coupling", 1) < 1e-12, inv)

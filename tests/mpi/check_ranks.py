@@ -5,21 +5,24 @@
 
 A decomposed run computes the same sums in another order (each rank's bonds come in the order of
 its own cell grid, and probes add the ranks' shares), so results agree to round-off, amplified by
-the number of steps. The test asserts  max |a - b| <= tol * max |A|  per column, A being all
-columns of that probe file (tol from the
-command line, default 1e-9, with the reason given where it is registered), that particle counts
-and step counts are identical, and that counters (broken bonds) match exactly.
+the number of steps. The test asserts, for every probe column, max |a - b| <= tol * its scale (the
+largest magnitude of its quantity in the one-rank run, floored for columns that are round-off around zero:
+tests/lib/probe_compare.py; tol from the command line, default 1e-9, with the reason given where
+it is registered), that particle counts and step counts are identical, that counters (broken
+bonds) match exactly, and that the decomposition split every body: each rank owned particles of
+each of them (summary.json's ranks_owning), or the comparison would not test decomposition.
 
 usage: check_ranks.py SPHFSI WORKDIR DECK --ranks 2 4 [--tol 1e-9] [--set k=v ...]
 """
 import argparse
-import glob
+import json
 import os
 import shutil
 import subprocess
 import sys
 
-import numpy as np
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "lib"))
+from probe_compare import compare_dirs  # noqa: E402
 
 
 def fail(msg):
@@ -66,34 +69,29 @@ def main():
         done = [l for l in log.splitlines() if l.startswith("sphfsi: done")]
         outs[n] = (out, done[0].split(" steps")[0] if done else "")
     ref, ref_steps = outs[1]
+    with open(os.path.join(ref, "summary.json")) as f:
+        ref_count = {b["name"]: b["particles"] for b in json.load(f)["bodies"]}
     worst = (0.0, "")
     for n in a.ranks:
         out, steps = outs[n]
         if steps != ref_steps:
             fail("%d ranks: '%s', one rank '%s'" % (n, steps, ref_steps))
-        for f in sorted(glob.glob(os.path.join(ref, "probes", "*.csv"))):
-            g = os.path.join(out, "probes", os.path.basename(f))
-            A = np.genfromtxt(f, delimiter=",", names=True)
-            B = np.genfromtxt(g, delimiter=",", names=True)
-            if A.shape != B.shape:
-                fail("%s: %s rows on %d ranks, %s on one" % (os.path.basename(f), B.shape, n, A.shape))
-            for c in A.dtype.names:
-                x, y = A[c], B[c]
-                if c == "broken":
-                    if not np.array_equal(x, y):
-                        fail("%d ranks: broken bonds differ (%s vs %s at the end)" % (n, y[-1], x[-1]))
-                    continue
-                # relative to the probe's largest value: a column that is round-off noise
-                # in the one-rank run (a transverse displacement of a symmetric case) has no
-                # scale of its own
-                scale = max(np.max(np.abs(A[k])) for k in A.dtype.names if k != "t")
-                d = np.max(np.abs(x - y))
-                rel = d / scale if scale > 0 else d
-                if rel > worst[0]:
-                    worst = (rel, "%s:%s on %d ranks" % (os.path.basename(f), c, n))
-                if rel > a.tol:
-                    fail("%d ranks: %s column %s differs by %.3e of its range (tolerance %.1e)"
-                         % (n, os.path.basename(f), c, rel, a.tol))
+        with open(os.path.join(out, "summary.json")) as f:
+            bodies = json.load(f)["bodies"]
+        count = {b["name"]: b["particles"] for b in bodies}
+        if count != ref_count:
+            fail("%d ranks: particles per body %s, one rank %s" % (n, count, ref_count))
+        empty = ["%s (%d of %d ranks)" % (b["name"], b["ranks_owning"], n)
+                 for b in bodies if b["ranks_owning"] != n]
+        if empty:
+            fail("%d ranks: not every rank owned particles of %s" % (n, ", ".join(empty)))
+        w, fails, nf = compare_dirs(ref, out, a.tol)
+        if fails:
+            fail("%d ranks: %s" % (n, "; ".join(fails[:5])))
+        if nf == 0:
+            fail("no probe files to compare")
+        if w[0] >= worst[0]:
+            worst = (w[0], "%s on %d ranks" % (w[1], n))
     print("PASS: ranks %s agree with one rank; worst %.3e (%s), tolerance %.1e, %s"
           % (a.ranks, worst[0], worst[1], a.tol, ref_steps))
 

@@ -9,7 +9,8 @@ With --restart-np M the run stopped on --np N ranks continues on M ranks (anothe
 decomposition: particle rows and per-particle state move to their new owners by gid, broken
 bonds are matched by their end gids, partial sums are re-summed); it then cannot be bitwise
 (sums are taken in another order), and every probe column must agree with the uninterrupted run
-within --tol of that probe file's largest value, the tolerance of the rank-invariance tests
+within --tol of its own scale (its quantity's largest magnitude, floored for columns that are round-off around zero:
+tests/lib/probe_compare.py), the tolerance of the rank-invariance tests
 (tests/mpi/CMakeLists.txt), integer columns such as broken-bond counts exactly.
 
 usage: check_restart.py SPHFSI WORKDIR DECK --mode kill|term --every K [--np N]
@@ -26,6 +27,9 @@ import time
 
 import h5py
 import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "lib"))
+from probe_compare import compare_dirs  # noqa: E402
 
 
 def fail(msg):
@@ -77,23 +81,10 @@ def same_h5(a, b):
 
 
 def compare_within(ref, vic, tol, what):
-    """Every probe column of vic against ref: max |a - b| <= tol max |ref file|; the same rows."""
-    worst, n = (0.0, ""), 0
-    for f in sorted(glob.glob(os.path.join(ref, "probes", "*.csv"))):
-        g = os.path.join(vic, "probes", os.path.basename(f))
-        A = np.genfromtxt(f, delimiter=",", names=True)
-        B = np.genfromtxt(g, delimiter=",", names=True)
-        if A.shape != B.shape:
-            fail("%s: %d rows, the uninterrupted run %d" % (g, B.size, A.size))
-        scale = max(np.max(np.abs(A[c])) for c in A.dtype.names) or 1.0
-        for c in A.dtype.names:
-            d = np.max(np.abs(A[c] - B[c])) / scale
-            if d > worst[0]:
-                worst = (d, "%s:%s" % (os.path.basename(f), c))
-            if d > tol:
-                fail("%s: %s column %s differs by %.3e of its range (tolerance %.1e)"
-                     % (what, os.path.basename(f), c, d, tol))
-        n += 1
+    """Every probe column of vic against ref, each within tol of its own scale; the same rows."""
+    worst, fails, n = compare_dirs(ref, vic, tol)
+    if fails:
+        fail("%s: %s" % (what, "; ".join(fails[:5])))
     if n == 0:
         fail("no probes to compare")
     print("PASS: %s: %d probe files agree with the uninterrupted run; worst %.3e (%s), "
