@@ -174,3 +174,17 @@ def first_crossing(t, y, level):
     if k == 0:
         return float(t[0])
     return float(t[k - 1] + (level - y[k - 1]) * (t[k] - t[k - 1]) / (y[k] - y[k - 1]))
+
+
+def whole_periods(y):
+    """The samples of y from its first to its last upward crossing of its own mean: whole periods
+    of an oscillation, over which the mean is its centre (a vibration about a static value).
+    Returns (slice, number of periods); (None, 0) with fewer than two crossings."""
+    import numpy as np
+
+    y = np.asarray(y, dtype=float)
+    m = np.mean(y)
+    up = np.nonzero((y[:-1] < m) & (y[1:] >= m))[0]
+    if len(up) < 2:
+        return None, 0
+    return slice(int(up[0]), int(up[-1]) + 1), len(up) - 1

@@ -5,14 +5,26 @@
 # at 4 layers deflects 1.22x the thin-plate value, cases/README.md), the fluid force with the column's weight
 # and momentum change; no fluid particle gets inside the plate. Slow (27 s in Release, 260 s under
 # the sanitizers: 620 plate substeps per fluid step); its first 0.02 s run in every pass
-# (hydrostatic_plate_2d_short, invariants only).
+# (hydrostatic_plate_2d_short, invariants only). Label verification: its band compares one sphfsi
+# model with another (the coupled plate with the dry one); the analytic value is asserted by
+# hydrostatic_plate_2d_dry.
 fsi_add_case_test(hydrostatic_plate_2d DECK cases/hydrostatic_plate/hydrostatic_plate.yml
-  CHECK check_coupled.py LABELS "coupled;slow"
+  CHECK check_coupled.py LABELS "coupled;slow;verification"
   SET bodies.0.spacing=0.04 bodies.1.spacing=0.04 "bodies.1.geometry.0.box.min=[-0.12,0]"
       "bodies.1.geometry.0.box.max=[1.12,2.2]" bodies.2.spacing=0.0125
       "bodies.2.geometry.0.box.min=[-0.05,-0.05]" "bodies.2.geometry.0.box.max=[1.05,0]"
       solver.end_time=0.3 output.snapshot_interval=0
   ARGS --case plate --dry)
+# The deck's plate alone at the deck's resolution (16 particles through t, default settings) under
+# the water's static load: its static mid-span deflection against the plane-strain continuum's
+# 1.030 q L^4 / (384 D), within 5 % (tests/cases/check_plate_static.py). About 4 minutes on a core.
+fsi_add_case_test(hydrostatic_plate_2d_dry DECK cases/hydrostatic_plate/hydrostatic_plate_dry.yml
+  CHECK check_plate_static.py LABELS long TIMEOUT 1800)
+# ... and at 8 particles through t (the CI tier's; about 25 s), the same band.
+fsi_add_case_test(hydrostatic_plate_2d_dry_reduced DECK cases/hydrostatic_plate/hydrostatic_plate_dry.yml
+  CHECK check_plate_static.py LABELS slow
+  SET bodies.0.spacing=0.00625 "bodies.0.geometry.0.box.min=[-0.053125,-0.05]"
+      "bodies.0.geometry.0.box.max=[1.053125,0]" "bodies.0.regions.wetted.box.min=[0,-0.00625]")
 fsi_add_case_test(hydrostatic_plate_2d_short DECK cases/hydrostatic_plate/hydrostatic_plate.yml
   CHECK check_coupled.py LABELS coupled
   SET bodies.0.spacing=0.04 bodies.1.spacing=0.04 "bodies.1.geometry.0.box.min=[-0.12,0]"
