@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Self-test of caselib's signal operations (centred_average, impulse): constant, linear and
 step signals with their exact answers, the ends' one-sided windows, uneven sampling, the
-errors. usage: test_caselib.py (python unittest; ctest caselib_selftest)"""
+errors; whole_periods on an offset sine; and of tools/elastica.py against the elliptic-integral values (Bisshopp & Drucker 1945)
+and the small-load limit. usage: test_caselib.py (python unittest; ctest caselib_selftest)"""
 import math
 import os
 import sys
@@ -10,7 +11,9 @@ import unittest
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
 import caselib as cl  # noqa: E402
+import elastica  # noqa: E402
 
 
 class CentredAverage(unittest.TestCase):
@@ -70,6 +73,35 @@ class Impulse(unittest.TestCase):
             cl.impulse(t, [1.0, 3.0], -0.1, 0.5)
         with self.assertRaises(ValueError):
             cl.impulse(t, [1.0, 3.0], 0.6, 0.5)
+
+
+class WholePeriods(unittest.TestCase):
+    def test_offset_sine(self):
+        t = np.linspace(0, 3.3, 3301)  # 3.3 periods of 1 s about 2.0
+        y = 2.0 + 0.5 * np.sin(2 * math.pi * t + 0.3)
+        w, n = cl.whole_periods(y)
+        self.assertEqual(n, 2)  # upward crossings at 0.95, 1.95, 2.95 s
+        self.assertAlmostEqual(float(np.mean(y[w])), 2.0, delta=1e-3)  # the plain mean is off
+        self.assertGreater(abs(float(np.mean(y)) - 2.0), 5e-3)
+
+    def test_too_short(self):
+        self.assertEqual(cl.whole_periods(np.sin(np.linspace(0, 5, 50)))[1], 0)
+
+
+class Elastica(unittest.TestCase):
+    def test_bisshopp_drucker(self):
+        # P L^2 / EI = 1: vertical and horizontal tip deflection 0.30172 L and 0.05643 L from
+        # the elliptic integrals (Bisshopp & Drucker 1945; Mattiasson 1981, Int. J. Numer.
+        # Meth. Eng. 17, to 5 digits)
+        v, h = elastica.tip_deflection(1.0)
+        self.assertAlmostEqual(v, 0.30172, delta=1e-5)
+        self.assertAlmostEqual(h, 0.05643, delta=1e-5)
+
+    def test_small_load_is_linear_theory(self):
+        # alpha -> 0: v = alpha / 3 L (P L^3 / 3 EI); h is second order
+        v, h = elastica.tip_deflection(1e-3)
+        self.assertAlmostEqual(v / (1e-3 / 3), 1.0, delta=1e-5)
+        self.assertLess(h, 1e-6)
 
 
 if __name__ == "__main__":

@@ -36,3 +36,27 @@ fsi_add_case_test(plate_period_10_030_h6 DECK cases/plate_periods/plate_10_030.y
   CHECK check_plate_period.py SET bodies.0.spacing=0.0033333333333333335
   "bodies.0.geometry.0.box.min=[-0.051666666666666666,-0.01]"
   "bodies.0.geometry.0.box.max=[0.2016666666666667,0.01]" ARGS --tol 0.05)
+
+# Turek & Hron's CSM3 (cases/csm3): a large-deflection flag swinging under gravity at the default
+# settings, 10 particles through it; point A's first u_y minimum and half period within 3 % of
+# FeatFlow's finite elements (tests/cases/check_csm3.py). To 0.8 s in the CI tier (about 60 s);
+# csm3_full runs the deck's 2 s and also asserts the period between the first two minima.
+fsi_add_case_test(csm3 DECK cases/csm3/csm3.yml CHECK check_csm3.py LABELS slow
+  SET solver.end_time=0.8 output.snapshot_interval=0)
+fsi_add_case_test(csm3_full DECK cases/csm3/csm3.yml CHECK check_csm3.py LABELS long TIMEOUT 1800
+  SET output.snapshot_interval=0)
+
+# A cantilever under a dead tip load in large deflection (cases/elastica, alpha = P a^2 / D = 2,
+# a/H = 10, 10 particles through H, the defaults): the loaded point's vertical displacement within
+# 3 % of the elastica (tools/elastica.py; tests/cases/check_elastica.py). About 35 s.
+fsi_add_case_test(elastica DECK cases/elastica/elastica.yml CHECK check_elastica.py LABELS slow
+  SET output.snapshot_interval=0)
+# ... and at a/H = 20 (shear 0.2 %), the same band; under long (about 4.5 minutes).
+fsi_add_case_test(elastica_20 DECK cases/elastica/elastica.yml CHECK check_elastica.py
+  LABELS long TIMEOUT 1800
+  SET "bodies.0.geometry.0.box.max=[0.401,0.01]" "bodies.0.regions.tip.box.min=[0.3995,-1]"
+      "bodies.0.regions.tip.box.max=[0.4005,1]" "probes.0.point=[0.4,0]"
+      "bodies.0.loads.0.value=[0,-18.315018]"
+      "bodies.0.loads.0.ramp=step(3.2 - t) * (0.5 - 0.5 * cos(pi * t / 3.2)) + step(t - 3.2)"
+      solver.end_time=5.6 output.snapshot_interval=0
+  ARGS --window 2.2)
