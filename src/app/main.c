@@ -276,6 +276,9 @@ static void summary(const struct fsi_case *c, const struct fsi_run_stats *st, fs
                fsi_mem_peak() / 1048576.0, (double)fsi_mem_peak() / np,
                c->nranks > 1 ? " (rank 0, its share of the particles)" : "",
                fsi_cli_resident_peak() / 1048576.0);
+        if (getenv("FSI_MEM_REPORT")) { /* the labelled allocations, current and peak */
+            fsi_mem_report(stdout);
+        }
         printf("sphfsi: ParaView index: %s/%s.xdmf\n", outdir, c->output.base);
     }
 }

@@ -49,6 +49,7 @@ static struct tlsph_view view_of(fsi_tlsph *t)
         .b = &t->bonds,
         .sp = t->spoints.n > 0 ? &t->spoints : NULL,
         .prm = &t->prm,
+        .ker = fsi_kernel_make(t->prm.kernel, ps->dim, t->prm.h),
         .c0 = t->prm.mat.c0,
     };
     return w;
@@ -73,12 +74,13 @@ static fsi_err build_bonds(fsi_tlsph *t)
     b->n = n;
     b->off = fsi_malloc("tlsph bonds", (size_t)n + 1, sizeof(fsi_idx));
     b->j = fsi_malloc("tlsph bonds", (size_t)nb, sizeof(fsi_idx));
-    b->g = fsi_malloc("tlsph bonds", (size_t)nb * dim, sizeof(fsi_real));
-    b->w0 = fsi_malloc("tlsph bonds", (size_t)nb, sizeof(fsi_real));
+    /* quadratic weights replace g in the steps; their set-up recomputes it (tlsph_grad0) */
+    b->g = t->prm.quadratic ? NULL : fsi_malloc("tlsph bonds", (size_t)nb * dim, sizeof(fsi_real));
+    b->kw = fsi_malloc("tlsph bonds", (size_t)nb, sizeof(fsi_real));
     b->broken = fsi_malloc("tlsph bonds", (size_t)nb, 1);
     b->n_intact = fsi_malloc("tlsph bonds", (size_t)n, sizeof(fsi_idx));
     b->n_init = fsi_malloc("tlsph bonds", (size_t)n, sizeof(fsi_idx));
-    FSI_CHECK_GOTO(b->off && (nb == 0 || (b->j && b->g && b->w0 && b->broken)) &&
+    FSI_CHECK_GOTO(b->off && (nb == 0 || (b->j && (b->g || t->prm.quadratic) && b->kw && b->broken)) &&
                        (n == 0 || (b->n_intact && b->n_init)),
                    e, FSI_ERR_MEM, out, "cannot allocate %d bonds", (int)nb);
     for (fsi_idx i = 0; i <= n; i++) {
@@ -96,8 +98,8 @@ static fsi_err build_bonds(fsi_tlsph *t)
             const fsi_real r = sqrt(r2);
             const fsi_real dw = fsi_kernel_dwdr(&ker, r);
             b->j[k] = j;
-            b->w0[k] = fsi_kernel_w(&ker, r);
-            for (int d = 0; d < dim; d++) {
+            b->kw[k] = fsi_kernel_w(&ker, r) / r2;
+            for (int d = 0; d < dim && b->g; d++) {
                 b->g[(size_t)k * dim + d] = dw * R[d] / r;
             }
         }
@@ -448,7 +450,7 @@ void fsi_tlsph_destroy(fsi_tlsph **tp)
     fsi_free(b->off);
     fsi_free(b->j);
     fsi_free(b->g);
-    fsi_free(b->w0);
+    fsi_free(b->kw);
     fsi_free(b->broken);
     fsi_free(b->n_intact);
     fsi_free(b->n_init);
@@ -609,19 +611,12 @@ fsi_err fsi_tlsph_compute_output(fsi_tlsph *t)
 static void hg_wave_speed(fsi_tlsph *t)
 {
     const struct tlsph_bonds *b = &t->bonds;
-    const int dim = t->ps->dim;
-    const fsi_real *X = fsi_particles_real(t->ps, t->f_ref);
     const fsi_real *vol = fsi_particles_real(t->ps, t->f_vol);
     fsi_real smax = 0;
     for (fsi_idx i = 0; i < t->ps->n_owned; i++) {
         fsi_real s = 0;
         for (fsi_idx k = b->off[i]; k < b->off[i + 1]; k++) {
-            fsi_real R2 = 0;
-            for (int d = 0; d < dim; d++) {
-                const fsi_real dX = X[(size_t)b->j[k] * dim + d] - X[(size_t)i * dim + d];
-                R2 += dX * dX;
-            }
-            s += vol[b->j[k]] * b->w0[k] / R2;
+            s += vol[b->j[k]] * b->kw[k];
         }
         smax = fmax(smax, s);
     }

@@ -5,6 +5,7 @@
 #define FSI_TLSPH_IMPL_H
 #include <math.h>
 
+#include "core/kernel.h"
 #include "core/tensor.h"
 #include "solid_tlsph/tlsph.h"
 
@@ -13,8 +14,12 @@ struct tlsph_bonds {
     fsi_idx n;         /* particles */
     fsi_idx *off;      /* [n + 1] */
     fsi_idx *j;        /* [nb] */
-    fsi_real *g;       /* [nb * dim] grad W(X_j - X_i), uncorrected */
-    fsi_real *w0;      /* [nb] W(|X_j - X_i|) */
+    fsi_real *g;       /* [nb * dim] grad W(X_j - X_i), uncorrected; first-order weights only
+                        * (NULL with quadratic ones, whose set-up and refits recompute it:
+                        * tlsph_grad0) */
+    fsi_real *kw;      /* [nb] W(|X_j - X_i|) / |X_j - X_i|^2, the hourglass terms' bond factor
+                        * (stored so that the force pass divides once per bond, not three times);
+                        * the fits recompute W from the kernel (tlsph_w0) */
     uint8_t *broken;   /* [nb] 1 once broken */
     fsi_idx *n_intact; /* [n] intact bonds per particle */
     fsi_idx *n_init;   /* [n] bonds at creation */
@@ -72,8 +77,39 @@ struct tlsph_view {
     struct tlsph_bonds *b;
     struct tlsph_spoints *sp; /* NULL without stress points */
     const struct fsi_tlsph_params *prm;
-    fsi_real c0; /* P-wave speed of the material */
+    struct fsi_kernel ker; /* the reference kernel (the fits' W0) */
+    fsi_real c0;           /* P-wave speed of the material */
 };
+
+/* grad W(X_j - X_i) of the reference kernel into @p g, by the same arithmetic as when the
+ * bonds were made (tlsph.c build_bonds), so stored and recomputed values agree bit for bit. */
+static inline void tlsph_grad0(const struct fsi_kernel *ker, const fsi_real *Xi,
+                               const fsi_real *Xj, int dim, fsi_real *g)
+{
+    fsi_real R[FSI_MAXDIM], r2 = 0;
+    for (int d = 0; d < dim; d++) {
+        R[d] = Xj[d] - Xi[d];
+        r2 += R[d] * R[d];
+    }
+    const fsi_real r = sqrt(r2);
+    const fsi_real dw = fsi_kernel_dwdr(ker, r);
+    for (int d = 0; d < dim; d++) {
+        g[d] = dw * R[d] / r;
+    }
+}
+
+/* W0 of the bond from X_i to X_j, by the same arithmetic as when the bonds were made (so a fit
+ * redone after fracture or a restart is bit for bit the one at set-up). */
+static inline fsi_real tlsph_w0(const struct fsi_kernel *ker, const fsi_real *Xi,
+                                const fsi_real *Xj, int dim)
+{
+    fsi_real r2 = 0;
+    for (int d = 0; d < dim; d++) {
+        const fsi_real R = Xj[d] - Xi[d];
+        r2 += R * R;
+    }
+    return fsi_kernel_w(ker, sqrt(r2));
+}
 
 struct fsi_tlsph {
     struct fsi_tlsph_params prm;

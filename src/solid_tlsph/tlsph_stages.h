@@ -112,7 +112,9 @@ static void TL_FN(qweights)(struct tlsph_view *w, fsi_idx i)
         }
         fsi_real m[NQ];
         TL_FN(qbond)(w, i, k, inv_h, m);
-        const fsi_real wt = w->vol[b->j[k]] * b->w0[k];
+        const fsi_idx j = b->j[k];
+        const fsi_real wt =
+            w->vol[j] * tlsph_w0(&w->ker, w->X + (size_t)i * D, w->X + (size_t)j * D, D);
         for (int r = 0; r < NQ; r++) {
             for (int c = 0; c < NQ; c++) {
                 M[r * NQ + c] += wt * m[r] * m[c];
@@ -125,8 +127,9 @@ static void TL_FN(qweights)(struct tlsph_view *w, fsi_idx i)
     const fsi_real *L = w->L + (size_t)i * DD;
     for (fsi_idx k = b->off[i]; k < b->off[i + 1]; k++) {
         fsi_real *gam = b->gam + (size_t)k * D;
-        const fsi_real *g = b->g + (size_t)k * D;
         if (!ok) { /* gamma = L g, as the first-order correction */
+            fsi_real g[D];
+            tlsph_grad0(&w->ker, w->X + (size_t)i * D, w->X + (size_t)b->j[k] * D, D, g);
             for (int r = 0; r < D; r++) {
                 fsi_real acc = 0;
                 for (int c = 0; c < D; c++) {
@@ -138,13 +141,15 @@ static void TL_FN(qweights)(struct tlsph_view *w, fsi_idx i)
         }
         fsi_real m[NQ];
         TL_FN(qbond)(w, i, k, inv_h, m);
+        const fsi_real w0 =
+            tlsph_w0(&w->ker, w->X + (size_t)i * D, w->X + (size_t)b->j[k] * D, D);
         /* d/dX = (1/h) d/du; M^-1 is symmetric, so [I 0] M^-1 m = C^T m */
         for (int d = 0; d < D; d++) {
             fsi_real acc = 0;
             for (int q = 0; q < NQ; q++) {
                 acc += C[q * D + d] * m[q];
             }
-            gam[d] = b->w0[k] * acc * inv_h;
+            gam[d] = w0 * acc * inv_h;
         }
     }
 }
@@ -164,7 +169,9 @@ void TL_FN(tlsph_qreverse)(struct tlsph_view *w, const uint8_t *which)
             }
             fsi_real *gr = b->gamr + (size_t)k * D;
             if (!b->qok[j]) { /* L_j g_ji, g_ji = -g_ij */
-                const fsi_real *L = w->L + (size_t)j * DD, *g = b->g + (size_t)k * D;
+                const fsi_real *L = w->L + (size_t)j * DD;
+                fsi_real g[D];
+                tlsph_grad0(&w->ker, w->X + (size_t)i * D, w->X + (size_t)j * D, D, g);
                 for (int r = 0; r < D; r++) {
                     fsi_real acc = 0;
                     for (int c = 0; c < D; c++) {
@@ -180,12 +187,13 @@ void TL_FN(tlsph_qreverse)(struct tlsph_view *w, const uint8_t *which)
             }
             TL_FN(qbasis)(R, inv_h, m);
             const fsi_real *C = b->qC + (size_t)j * NQ * D;
+            const fsi_real w0 = tlsph_w0(&w->ker, w->X + (size_t)i * D, w->X + (size_t)j * D, D);
             for (int d = 0; d < D; d++) {
                 fsi_real acc = 0;
                 for (int q = 0; q < NQ; q++) {
                     acc += C[q * D + d] * m[q];
                 }
-                gr[d] = b->w0[k] * acc * inv_h;
+                gr[d] = w0 * acc * inv_h;
             }
         }
     }
@@ -209,7 +217,12 @@ void TL_FN(tlsph_correction)(struct tlsph_view *w, const uint8_t *which)
                 continue;
             }
             const fsi_idx j = b->j[k];
-            const fsi_real *g = b->g + (size_t)k * D;
+            fsi_real g[D];
+            if (b->g) {
+                memcpy(g, b->g + (size_t)k * D, sizeof g);
+            } else {
+                tlsph_grad0(&w->ker, Xi, w->X + (size_t)j * D, D, g);
+            }
             const fsi_real vj = w->vol[j];
             for (int r = 0; r < D; r++) {
                 for (int c = 0; c < D; c++) {
@@ -232,25 +245,32 @@ void TL_FN(tlsph_correction)(struct tlsph_view *w, const uint8_t *which)
 /* F_i = (sum_j V0_j (x_j - x_i) (x) g_ij) L_i^T over intact bonds; bonds whose stretch exceeds
  * the critical value break first (the test is symmetric in i, j, so both halves of a pair break
  * in the same call without communication). */
-void TL_FN(tlsph_defgrad)(struct tlsph_view *w, struct fsi_tlsph_stats *st)
+/* F_i = sum_j V0_j (x_j - x_i) (x) gamma_ij (quadratic weights), or (sum_j V0_j (x_j - x_i) (x)
+ * g_ij) L_i, over intact bonds; with fracture or stretch tracking (@p measure) each bond's
+ * stretch |r| / |R| - 1 first, breaking it past the critical stretch. Inlined with its mode as
+ * constants (tlsph_defgrad). */
+static inline void TL_FN(defgrad_loop)(struct tlsph_view *w, struct fsi_tlsph_stats *st,
+                                       const bool quad, const bool measure)
 {
     struct tlsph_bonds *b = w->b;
     const fsi_real crit = w->prm->crit_stretch;
-    const bool measure = crit > 0 || w->prm->track_stretch;
+    const fsi_real *restrict x = w->x, *restrict vol = w->vol;
+    const fsi_real *restrict wt = quad ? b->gam : b->g;
+    const fsi_idx *restrict bj = b->j;
     fsi_real max_stretch = -1;
     fsi_idx broken_new = 0;
     for (fsi_idx i = 0; i < w->n; i++) {
         fsi_real A[DD] = {0};
-        const fsi_real *xi = w->x + (size_t)i * D;
+        const fsi_real *xi = x + (size_t)i * D;
         const fsi_real *Xi = w->X + (size_t)i * D;
         for (fsi_idx k = b->off[i]; k < b->off[i + 1]; k++) {
             if (b->broken[k]) {
                 continue;
             }
-            const fsi_idx j = b->j[k];
+            const fsi_idx j = bj[k];
             fsi_real dx[D];
             for (int d = 0; d < D; d++) {
-                dx[d] = w->x[(size_t)j * D + d] - xi[d];
+                dx[d] = x[(size_t)j * D + d] - xi[d];
             }
             if (measure) {
                 fsi_real r2 = 0, R2 = 0;
@@ -268,15 +288,15 @@ void TL_FN(tlsph_defgrad)(struct tlsph_view *w, struct fsi_tlsph_stats *st)
                 }
                 max_stretch = s > max_stretch ? s : max_stretch;
             }
-            const fsi_real *g = b->gam ? b->gam + (size_t)k * D : b->g + (size_t)k * D;
-            const fsi_real vj = w->vol[j];
+            const fsi_real *g = wt + (size_t)k * D;
+            const fsi_real vj = vol[j];
             for (int r = 0; r < D; r++) {
                 for (int c = 0; c < D; c++) {
                     A[r * D + c] += vj * dx[r] * g[c];
                 }
             }
         }
-        if (b->gam) {
+        if (quad) {
             memcpy(w->F + (size_t)i * DD, A, sizeof A); /* the weights carry the correction */
         } else {
             fsi_mat_mult(D, A, w->L + (size_t)i * DD, w->F + (size_t)i * DD);
@@ -284,6 +304,19 @@ void TL_FN(tlsph_defgrad)(struct tlsph_view *w, struct fsi_tlsph_stats *st)
     }
     st->n_broken_new = broken_new; /* bond ends: a broken pair is seen from both particles */
     st->max_stretch = max_stretch;
+}
+
+void TL_FN(tlsph_defgrad)(struct tlsph_view *w, struct fsi_tlsph_stats *st)
+{
+    const bool quad = w->b->gam != NULL;
+    const bool measure = w->prm->crit_stretch > 0 || w->prm->track_stretch;
+    if (quad && !measure) {
+        TL_FN(defgrad_loop)(w, st, true, false);
+    } else if (!quad && !measure) {
+        TL_FN(defgrad_loop)(w, st, false, false);
+    } else {
+        TL_FN(defgrad_loop)(w, st, quad, measure);
+    }
 }
 
 /* P (in-plane, dim x dim) from the material on the 3x3 completion of F (plane strain: F33 = 1)
@@ -399,13 +432,12 @@ void TL_FN(tlsph_hg_stress)(struct tlsph_view *w)
                 continue;
             }
             const fsi_idx j = b->j[k];
-            fsi_real dx[D], dX[D], R2 = 0, e[D];
+            fsi_real dx[D], dX[D], e[D];
             for (int d = 0; d < D; d++) {
                 dx[d] = w->x[(size_t)j * D + d] - xi[d];
                 dX[d] = w->X[(size_t)j * D + d] - Xi[d];
-                R2 += dX[d] * dX[d];
             }
-            const fsi_real kw = hg * w->vol[j] * b->w0[k] / R2 * TL_FN(hg_error)(w, i, j, dX, dx, e);
+            const fsi_real kw = hg * w->vol[j] * b->kw[k] * TL_FN(hg_error)(w, i, j, dX, dx, e);
             for (int r = 0; r < D; r++) {
                 for (int c = 0; c < D; c++) {
                     S[r * D + c] += kw * e[r] * dX[c];
@@ -427,121 +459,172 @@ void TL_FN(tlsph_hg_stress)(struct tlsph_view *w)
     }
 }
 
-/* Accelerations on owned particles. Per intact bond:
- *   stress      f_i += V0_i V0_j (B_i + B_j) g_ij                           (seed eq. 19)
- *   hourglass   f_i -= alpha E V0_i V0_j W0_ij / |R|^2 eps_ij e_ij,
+/* Accelerations on owned particles. Per intact bond, the force on i:
+ *   stress      V0_i V0_j (B_i + B_j) g_ij                                  (seed eq. 19)
+ *               V0_i V0_j (B_i gamma_ij - B_j gamma_ji)   with quadratic weights
+ *   hourglass   -alpha E V0_i V0_j W0_ij / |R|^2 eps_ij e_ij,
  *               eps_ij = (1/2 (F_i + F_j) R_ij - r_ij) . e_ij               (Ganzenmueller 2015)
- *   viscosity   f_i += m_i m_j Pi_ij |g_ij| e_ji   when approaching         (Monaghan 1992)
- * All three are antisymmetric in i, j; the last two are central. Returns the hourglass energy
- * estimate sum over pairs of 1/2 k eps^2. */
-fsi_real TL_FN(tlsph_forces)(struct tlsph_view *w)
+ *               (energy form: -alpha E V0_i V0_j W0_ij / |R|^2 e_ij, the rest in B)
+ *   viscosity   m_i m_j Pi_ij |g_ij| e_ji   when approaching                (Monaghan 1992)
+ * Each is antisymmetric in i, j (g_ji = -g_ij, e_ji = -e_ij), so every pair is computed once,
+ * from its lower index (a ghost partner's index is above every owned one), and its partner, when
+ * owned, takes the opposite force: half the bond work of a loop over both ends. A ghost's share is
+ * its owner's to compute. The central hourglass term, eps_ij e_ij = (e . r) r / |r|^2, takes one
+ * division per pair and no square root (only the viscosity, when a pair approaches, needs |r|).
+ * The worker is inlined with its mode as constants. Returns the hourglass energy estimate, sum
+ * over pairs of 1/2 k eps^2. */
+static inline fsi_real TL_FN(forces_loop)(struct tlsph_view *w, const bool quad, const bool hg_central,
+                                          const bool hg_energy, const bool use_av)
 {
     const struct tlsph_bonds *b = w->b;
+    const fsi_idx n = w->n;
     const fsi_real hg = w->prm->hourglass * w->prm->mat.prm.young;
     const fsi_real av_a = w->prm->av_alpha, av_b = w->prm->av_beta;
     const fsi_real h = w->prm->h, c0 = w->c0, rho0 = w->prm->mat.prm.rho0;
-    const bool use_av = av_a > 0 || av_b > 0;
+    const fsi_real *restrict x = w->x, *restrict X = w->X, *restrict v = w->v;
+    const fsi_real *restrict B = w->B, *restrict F = w->F, *restrict vol = w->vol;
+    const fsi_idx *restrict bj = b->j;
+    const uint8_t *restrict broken = b->broken, *restrict failed = w->failed;
+    fsi_real *restrict acc = w->acc; /* the forces first, then divided by the masses */
     fsi_real e_hg = 0;
-    for (fsi_idx i = 0; i < w->n; i++) {
-        const fsi_real *xi = w->x + (size_t)i * D, *Xi = w->X + (size_t)i * D;
-        const fsi_real *vi = w->v + (size_t)i * D;
-        const fsi_real *Bi = w->B + (size_t)i * DD, *Fi = w->F + (size_t)i * DD;
-        fsi_real f[D] = {0};
+    memset(acc, 0, sizeof(fsi_real) * (size_t)n * D);
+    for (fsi_idx i = 0; i < n; i++) {
+        const fsi_real *xi = x + (size_t)i * D, *Xi = X + (size_t)i * D;
+        const fsi_real *vi = v + (size_t)i * D;
+        const fsi_real *Bi = B + (size_t)i * DD, *Fi = F + (size_t)i * DD;
+        const fsi_real vi0 = vol[i];
+        const bool oki = !failed[i];
+        fsi_real f[D] = {0}, ehg_i = 0; /* on i, per V0_i; the pairs' k eps^2, an end each */
         for (fsi_idx k = b->off[i]; k < b->off[i + 1]; k++) {
-            if (b->broken[k]) {
-                continue;
+            const fsi_idx j = bj[k];
+            if (j < i || broken[k]) {
+                continue; /* the pair is j's to compute (or gone) */
             }
-            const fsi_idx j = b->j[k];
-            const fsi_real *g = b->g + (size_t)k * D;
-            const fsi_real *Bj = w->B + (size_t)j * DD;
-            const fsi_real vj = w->vol[j];
-            if (b->gam) { /* P_i gamma_ij - P_j gamma_ji */
+            const fsi_real *Bj = B + (size_t)j * DD;
+            const fsi_real vj = vol[j];
+            fsi_real fp[D]; /* the pair's force on i, per V0_i */
+            if (quad) { /* P_i gamma_ij - P_j gamma_ji */
                 const fsi_real *gi = b->gam + (size_t)k * D, *gj = b->gamr + (size_t)k * D;
                 for (int r = 0; r < D; r++) {
-                    fsi_real acc = 0;
+                    fsi_real s = 0;
                     for (int c = 0; c < D; c++) {
-                        acc += Bi[r * D + c] * gi[c] - Bj[r * D + c] * gj[c];
+                        s += Bi[r * D + c] * gi[c] - Bj[r * D + c] * gj[c];
                     }
-                    f[r] += vj * acc;
+                    fp[r] = vj * s;
                 }
             } else {
+                const fsi_real *g = b->g + (size_t)k * D;
                 for (int r = 0; r < D; r++) {
-                    fsi_real acc = 0;
+                    fsi_real s = 0;
                     for (int c = 0; c < D; c++) {
-                        acc += (Bi[r * D + c] + Bj[r * D + c]) * g[c];
+                        s += (Bi[r * D + c] + Bj[r * D + c]) * g[c];
                     }
-                    f[r] += vj * acc;
+                    fp[r] = vj * s;
                 }
             }
-            if (hg <= 0 && !use_av) {
-                continue;
-            }
-            const fsi_real *Fj = w->F + (size_t)j * DD;
-            fsi_real dx[D], dX[D], r2 = 0, R2 = 0;
-            for (int d = 0; d < D; d++) {
-                dx[d] = w->x[(size_t)j * D + d] - xi[d];
-                dX[d] = w->X[(size_t)j * D + d] - Xi[d];
-                r2 += dx[d] * dx[d];
-                R2 += dX[d] * dX[d];
-            }
-            const fsi_real r = sqrt(r2);
-            if (r <= 0) {
-                continue;
-            }
-            fsi_real fc = 0; /* central force on i along e_ij = dx / r, per V0_i */
-            const bool oki = !w->failed[i], okj = !w->failed[j];
-            if (hg > 0 && (oki || okj) && w->prm->hourglass_energy) {
-                /* the direct part of -dE_hg/dx_i (tlsph_hg_stress has the rest) */
-                fsi_real e[D], e2 = 0;
-                TL_FN(hg_error)(w, i, j, dX, dx, e);
-                const fsi_real kb = hg * vj * b->w0[k] / R2;
+            if (hg_central || hg_energy || use_av) {
+                fsi_real dx[D], dX[D], r2 = 0;
                 for (int d = 0; d < D; d++) {
-                    f[d] -= kb * e[d];
-                    e2 += e[d] * e[d];
+                    dx[d] = x[(size_t)j * D + d] - xi[d];
+                    dX[d] = X[(size_t)j * D + d] - Xi[d];
+                    r2 += dx[d] * dx[d];
                 }
-                e_hg += 0.25 * w->vol[i] * kb * e2;
-            } else if (hg > 0 && (oki || okj)) {
-                /* predict the bond from the healthy ends only (symmetric in i, j) */
-                const fsi_real *Fa = oki ? Fi : Fj, *Fb = okj ? Fj : Fi;
-                fsi_real eps = 0;
-                for (int d = 0; d < D; d++) {
-                    fsi_real pred = 0;
-                    for (int c = 0; c < D; c++) {
-                        pred += 0.5 * (Fa[d * D + c] + Fb[d * D + c]) * dX[c];
-                    }
-                    eps += (pred - dx[d]) * dx[d];
-                }
-                eps /= r;
-                const fsi_real kb = hg * vj * b->w0[k] / R2;
-                fc -= kb * eps;
-                e_hg += 0.25 * w->vol[i] * kb * eps * eps;
-            }
-            if (use_av) {
-                fsi_real vr = 0;
-                for (int d = 0; d < D; d++) {
-                    vr += (w->v[(size_t)j * D + d] - vi[d]) * dx[d];
-                }
-                if (vr < 0) {
-                    const fsi_real mu = h * vr / (r2 + 0.01 * h * h);
-                    const fsi_real pi_ij = (-av_a * c0 * mu + av_b * mu * mu) / rho0;
-                    fsi_real gn = 0;
+                const bool okj = !failed[j];
+                fsi_real fr = 0; /* central force on i per V0_i, along r_ij: fr r_ij */
+                if (!(r2 > 0)) {
+                    /* coincident particles: no direction for the central terms */
+                } else if (hg_energy && (oki || okj)) {
+                    /* the direct part of -dE_hg/dx_i (tlsph_hg_stress has the rest) */
+                    fsi_real e[D], e2 = 0;
+                    TL_FN(hg_error)(w, i, j, dX, dx, e);
+                    const fsi_real kb = hg * vj * b->kw[k];
                     for (int d = 0; d < D; d++) {
-                        gn += g[d] * g[d];
+                        fp[d] -= kb * e[d];
+                        e2 += e[d] * e[d];
                     }
-                    /* m_i m_j / V0_i = rho0 m_j; repulsive, so along -e_ij */
-                    fc -= rho0 * w->m[j] * pi_ij * sqrt(gn);
+                    ehg_i += (j < n ? 2 : 1) * kb * e2;
+                } else if (hg_central && (oki || okj)) {
+                    /* predict the bond from the healthy ends only (symmetric in i, j) */
+                    const fsi_real *Fa = oki ? Fi : F + (size_t)j * DD;
+                    const fsi_real *Fb = okj ? F + (size_t)j * DD : Fi;
+                    fsi_real er = 0; /* (pred - r_ij) . r_ij = eps_ij |r_ij| */
+                    for (int d = 0; d < D; d++) {
+                        fsi_real pred = 0;
+                        for (int c = 0; c < D; c++) {
+                            pred += 0.5 * (Fa[d * D + c] + Fb[d * D + c]) * dX[c];
+                        }
+                        er += (pred - dx[d]) * dx[d];
+                    }
+                    const fsi_real inv_r2 = 1.0 / r2;
+                    const fsi_real kb = hg * vj * b->kw[k];
+                    fr -= kb * er * inv_r2;
+                    ehg_i += (j < n ? 2 : 1) * kb * er * er * inv_r2;
+                }
+                if (use_av && r2 > 0) {
+                    fsi_real vr = 0;
+                    for (int d = 0; d < D; d++) {
+                        vr += (v[(size_t)j * D + d] - vi[d]) * dx[d];
+                    }
+                    if (vr < 0) {
+                        fsi_real g[D];
+                        if (quad) {
+                            tlsph_grad0(&w->ker, Xi, X + (size_t)j * D, D, g);
+                        } else {
+                            memcpy(g, b->g + (size_t)k * D, sizeof g);
+                        }
+                        const fsi_real mu = h * vr / (r2 + 0.01 * h * h);
+                        const fsi_real pi_ij = (-av_a * c0 * mu + av_b * mu * mu) / rho0;
+                        fsi_real gn = 0;
+                        for (int d = 0; d < D; d++) {
+                            gn += g[d] * g[d];
+                        }
+                        /* m_i m_j / V0_i = rho0 m_j; repulsive, so along -e_ij */
+                        fr -= rho0 * w->m[j] * pi_ij * sqrt(gn) / sqrt(r2);
+                    }
+                }
+                for (int d = 0; d < D; d++) {
+                    fp[d] += fr * dx[d];
                 }
             }
             for (int d = 0; d < D; d++) {
-                f[d] += fc * dx[d] / r;
+                f[d] += fp[d];
+            }
+            if (j < n) { /* the owned partner takes the opposite force */
+                for (int d = 0; d < D; d++) {
+                    acc[(size_t)j * D + d] -= vi0 * fp[d];
+                }
             }
         }
-        const fsi_real vi0 = w->vol[i], inv_m = 1.0 / w->m[i];
         for (int d = 0; d < D; d++) {
-            w->acc[(size_t)i * D + d] = (vi0 * f[d] + w->fext[(size_t)i * D + d]) * inv_m;
+            acc[(size_t)i * D + d] += vi0 * f[d];
+        }
+        /* 1/4 k eps^2 per end: an owned pair counts both of its ends here, a pair with a ghost
+         * only i's (the ghost's owner counts the other) */
+        e_hg += 0.25 * vi0 * ehg_i;
+    }
+    for (fsi_idx i = 0; i < n; i++) {
+        const fsi_real inv_m = 1.0 / w->m[i];
+        for (int d = 0; d < D; d++) {
+            acc[(size_t)i * D + d] = (acc[(size_t)i * D + d] + w->fext[(size_t)i * D + d]) * inv_m;
         }
     }
     return e_hg;
+}
+
+fsi_real TL_FN(tlsph_forces)(struct tlsph_view *w)
+{
+    const bool quad = w->b->gam != NULL;
+    const bool hg = w->prm->hourglass > 0 && w->prm->mat.prm.young > 0;
+    const bool energy = hg && w->prm->hourglass_energy, central = hg && !energy;
+    const bool av = w->prm->av_alpha > 0 || w->prm->av_beta > 0;
+    /* the combinations the decks use run specialised; the rest through the general loop */
+    if (quad && central && !av) {
+        return TL_FN(forces_loop)(w, true, true, false, false);
+    }
+    if (!quad && central && !av) {
+        return TL_FN(forces_loop)(w, false, true, false, false);
+    }
+    return TL_FN(forces_loop)(w, quad, central, energy, av);
 }
 
 /* Stress points: F_s = sum_j (x_j - x_j0) (x) G_sj (x_j0 the first neighbour, for round-off;
