@@ -60,3 +60,8 @@ fsi_add_case_test(elastica_20 DECK cases/elastica/elastica.yml CHECK check_elast
       "bodies.0.loads.0.ramp=step(3.2 - t) * (0.5 - 0.5 * cos(pi * t / 3.2)) + step(t - 3.2)"
       solver.end_time=5.6 output.snapshot_interval=0
   ARGS --window 2.2)
+# The bending stress one thickness from the clamp (cases/elastica/clamp_stress.yml: the same strip
+# under a small tip load, alpha 0.01): the section moment from the fitted sigma_xx within 5 % of
+# P (a - x) (tests/cases/check_clamp_stress.py). About 20 s.
+fsi_add_case_test(clamp_stress DECK cases/elastica/clamp_stress.yml CHECK check_clamp_stress.py
+  LABELS slow)
