@@ -37,6 +37,16 @@ fsi_add_case_test(plate_period_10_030_h6 DECK cases/plate_periods/plate_10_030.y
   "bodies.0.geometry.0.box.min=[-0.051666666666666666,-0.01]"
   "bodies.0.geometry.0.box.max=[0.2016666666666667,0.01]" ARGS --tol 0.05)
 
+# The (10, 0.3) plate in 3D (cases/plate_periods/plate_10_030_3d.yml: a strip 4 particles across
+# on z rollers, so plane strain holds): against the same plane-strain continuum, within 5 % at
+# 6 particles through the thickness (CI, about 25 s) and 2 % at 10 (long, about 2 minutes).
+fsi_add_case_test(plate_period_10_030_3d_h6 DECK cases/plate_periods/plate_10_030_3d.yml
+  CHECK check_plate_period.py LABELS slow SET bodies.0.spacing=0.0033333333333333335
+  "bodies.0.geometry.0.box.min=[-0.051666666666666666,-0.01,-0.006666666666666667]"
+  "bodies.0.geometry.0.box.max=[0.2016666666666667,0.01,0.006666666666666667]" ARGS --tol 0.05)
+fsi_add_case_test(plate_period_10_030_3d DECK cases/plate_periods/plate_10_030_3d.yml
+  CHECK check_plate_period.py LABELS long TIMEOUT 1800)
+
 # Turek & Hron's CSM3 (cases/csm3): a large-deflection flag swinging under gravity at the default
 # settings, 10 particles through it; point A's first u_y minimum and half period within 3 % of
 # FeatFlow's finite elements (tests/cases/check_csm3.py). To 0.8 s in the CI tier (about 60 s);
