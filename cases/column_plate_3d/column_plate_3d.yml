@@ -34,8 +34,11 @@ bodies:
       - box: {min: [0.248, 0.048, -0.1], max: [0.276, 0.152, 0]}
         subtract: true
   - name: plate
-    spacing: 0.008             # 3 particles through the thickness
-    h_factor: 1.0
+    # 3 particles through the thickness, below the 10 at which TLSPH bending is validated
+    # (`sphfsi check` warns): the case has no reference and checks the coupling's invariants in
+    # 3D; 10 would need 2.4 mm spacing, 37x the plate's particles (not run). The solids' default
+    # h (1.3 dp) since 2026-12-22 (h = 1.0 dp before: the top peaked at 0.0147 m at 0.294 s).
+    spacing: 0.008
     material: {model: neo_hookean, density: 2500, young: 2.5e5, poisson: 0.3}
     geometry:
       - box: {min: [0.25, 0.054, -0.024], max: [0.274, 0.15, 0.08]}

@@ -34,7 +34,14 @@ bodies:
       - box: {min: [0, 0], max: [0.5, 0.3]}
         subtract: true
   - name: gate
-    spacing: 0.00125           # 4 particles through the thickness
+    # 4 particles through the thickness, below the 10 at which TLSPH bending is validated
+    # (cases/README.md plate_periods: +6 % in period at 4; `sphfsi check` warns): the gate shares
+    # the fluid's spacing, and 10 would need 0.5 mm, 6x the solid particles and 2.5x the substeps
+    # (not run). h = 1.0 dp, not the solids' default 1.3: at 1.3 and 4 particles through, fluid
+    # reaches 0.13 solid spacings of an interior gate particle in the reduced ctest's run (1.56 at
+    # 1.0; the band is 0.75) and the peak moves from 0.0395 m at 0.116 s to 0.0373 m at 0.108 s
+    # (measured 2026-12-22, tests/cases/check_coupled.py --case gate --ref numerical).
+    spacing: 0.00125
     h_factor: 1.0
     material: {model: neo_hookean, density: 1100, young: 12.0e6, poisson: 0.4}
     geometry:
