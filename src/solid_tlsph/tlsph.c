@@ -811,7 +811,9 @@ size_t fsi_tlsph_bytes(const fsi_tlsph *t)
     const int dim = t->ps->dim;
     const size_t n = (size_t)t->bonds.n, nb = n > 0 ? (size_t)t->bonds.off[n] : 0;
     size_t b = (n + 1) * sizeof(fsi_idx) + 2 * n * sizeof(fsi_idx);
-    b += nb * (sizeof(fsi_idx) + (size_t)dim * sizeof(fsi_real) + sizeof(fsi_real) + 1);
+    /* per bond: partner, hourglass factor, broken flag, and g where it is stored (first order) */
+    b += nb * (sizeof(fsi_idx) + (t->bonds.g ? (size_t)dim : 0) * sizeof(fsi_real) +
+               sizeof(fsi_real) + 1);
     b += 2 * (size_t)t->ps->capacity * (size_t)(dim * dim) * sizeof(fsi_real);
     if (t->bonds.gam) { /* quadratic weights: gamma both ways and the fits */
         b += 2 * nb * (size_t)dim * sizeof(fsi_real);

@@ -2,6 +2,12 @@
 fsi_add_case_test(bar_traction DECK cases/bar_traction/bar_traction.yml CHECK check_bar_traction.py
   SET bodies.0.spacing=0.02 "bodies.0.regions.roller.box.max=[0.02,1,1]"
       "bodies.0.regions.end.box.min=[0.98,-1,-1]" output.snapshot_interval=0)
+# the seed's TLSPH with stress points (first-order weights, which they need): the same band
+fsi_add_case_test(bar_traction_stress_points DECK cases/bar_traction/bar_traction.yml
+  CHECK check_bar_traction.py LABELS slow
+  SET bodies.0.spacing=0.02 "bodies.0.regions.roller.box.max=[0.02,1,1]"
+      "bodies.0.regions.end.box.min=[0.98,-1,-1]" output.snapshot_interval=0
+      bodies.0.gradient=linear bodies.0.stress_points=true)
 fsi_add_case_test(free_body DECK cases/free_body/free_body.yml CHECK check_free_body.py)
 fsi_add_case_test(perturbed_bar_tension DECK cases/perturbed_bar/perturbed_bar.yml
   CHECK check_perturbed_bar.py SET output.snapshot_interval=0)

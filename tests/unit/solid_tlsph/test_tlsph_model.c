@@ -25,7 +25,8 @@
 
 /* Bond pairs equal the O(N^2) count of reference pairs closer than 2h, mean = 2 pairs / N; the
  * time step is cfl h / (c0 sqrt(1 + hourglass) + vmax) with zero accelerations and
- * 0.25 sqrt(h / amax) once that is smaller; fsi_tlsph_bytes follows the documented layout. */
+ * 0.25 sqrt(h / amax) once that is smaller; fsi_tlsph_bytes follows the documented layout,
+ * with first-order and with quadratic weights. */
 void test_bonds_and_dt(void **state)
 {
     (void)state;
@@ -83,6 +84,17 @@ void test_bonds_and_dt(void **state)
                            nb * (sizeof(fsi_idx) + (size_t)(dim + 1) * sizeof(fsi_real) + 1) +
                            2 * (size_t)b.ps->capacity * (size_t)(dim * dim) * sizeof(fsi_real);
             assert_int_equal(fsi_tlsph_bytes(b.t), bytes);
+            body_free(&b);
+            /* quadratic weights: no g per bond, the two gamma vectors and the fits instead */
+            p.quadratic = true;
+            body_make(&b, &p, dim, 7, 6, 5);
+            const size_t nq = (size_t)(dim + dim * (dim + 1) / 2) * dim;
+            size_t qbytes = (3 * n + 1) * sizeof(fsi_idx) +
+                            nb * (sizeof(fsi_idx) + sizeof(fsi_real) + 1) +
+                            2 * (size_t)b.ps->capacity * (size_t)(dim * dim) * sizeof(fsi_real) +
+                            2 * nb * (size_t)dim * sizeof(fsi_real) +
+                            (size_t)b.ps->capacity * (nq * sizeof(fsi_real) + 1);
+            assert_int_equal(fsi_tlsph_bytes(b.t), qbytes);
             body_free(&b);
         }
     }
