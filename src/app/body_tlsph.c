@@ -42,9 +42,7 @@ static fsi_err read_options(struct fsi_case *c, fsi_params *p, const fsi_pnode *
     tp->quadratic = grad == 1;
     FSI_CALL(fsi_params_require(p, node, "gradient", !(tp->quadratic && tp->stress_points),
                                 "quadratic gradients cannot be combined with stress points"));
-    /* refused before the body is decomposed and its model built */
-    FSI_CALL(fsi_params_require(p, node, "stress_points", c->nranks == 1 || !tp->stress_points,
-                                "stress points run on one rank only"));
+    (void)c;
     return FSI_OK;
 }
 
@@ -80,7 +78,9 @@ static fsi_err tl_read(struct fsi_case *c, fsi_params *p, const fsi_pnode *node,
         .allowed = true, .stress_points = tp->stress_points, .fracture = tp->crit_stretch > 0};
     FSI_CALL(fsi_deck_geometry(c, p, node, b, &sh));
     if (c->nranks > 1) {
-        FSI_CALL(fsi_deck_decompose_solid(c, b, true));
+        /* a stress point's support reaches rc from its cell centre, up to sqrt(dim) dp / 2 from
+         * the owned corner that owns it: the ghost band grows by a spacing */
+        FSI_CALL(fsi_deck_decompose_solid(c, b, true, tp->stress_points ? b->dp : 0));
     }
     FSI_CALL(fsi_deck_solid_conditions(c, p, node, b, &sd));
     memcpy(tp->S0, sd.S0, sizeof tp->S0);

@@ -72,7 +72,7 @@ static fsi_err ul_read(struct fsi_case *c, fsi_params *p, const fsi_pnode *node,
     const struct fsi_deck_shells sh = {.allowed = false};
     FSI_CALL(fsi_deck_geometry(c, p, node, b, &sh));
     if (c->nranks > 1) {
-        FSI_CALL(fsi_deck_decompose_solid(c, b, false));
+        FSI_CALL(fsi_deck_decompose_solid(c, b, false, 0));
     }
     FSI_CALL(fsi_deck_solid_conditions(c, p, node, b, &sd));
     up->kernel = b->kernel;

@@ -339,14 +339,15 @@ static void flag_boundary(struct fsi_body *b)
  * within the kernel support of one of its own in the reference configuration -- exactly the
  * bond partners of its particles, so ownership and ghosts never change -- and builds their
  * exchange plan; a classic UL solid chooses its ghosts at every search instead. */
-fsi_err fsi_deck_decompose_solid(struct fsi_case *c, struct fsi_body *b, bool fixed_ghosts)
+fsi_err fsi_deck_decompose_solid(struct fsi_case *c, struct fsi_body *b, bool fixed_ghosts,
+                                  fsi_real margin)
 {
     struct fsi_particles *ps = b->ps;
     const int dim = ps->dim;
     const fsi_idx n = ps->n_owned;
     const fsi_real *x = fsi_particles_real(ps, ps->f_x);
     const struct fsi_kernel ker = fsi_kernel_make(b->kernel, dim, b->h);
-    const fsi_real rc = fsi_kernel_support(&ker);
+    const fsi_real rc = fsi_kernel_support(&ker) + margin; /* the ghost band */
     int32_t *part = fsi_malloc("decomposition", (size_t)n, sizeof(int32_t));
     fsi_idx *keep = fsi_malloc("decomposition", (size_t)n, sizeof(fsi_idx));
     fsi_real *xo = fsi_malloc("decomposition", (size_t)n * dim, sizeof(fsi_real));

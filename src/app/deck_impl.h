@@ -44,7 +44,8 @@ fsi_err fsi_deck_geometry(struct fsi_case *c, fsi_params *p, const fsi_pnode *no
                           struct fsi_body *b, const struct fsi_deck_shells *sh);
 /** A solid on several ranks: its part of the recursive bisection; with @p fixed_ghosts the
  *  partners of its particles in the reference configuration as ghosts and their halo plan. */
-fsi_err fsi_deck_decompose_solid(struct fsi_case *c, struct fsi_body *b, bool fixed_ghosts);
+fsi_err fsi_deck_decompose_solid(struct fsi_case *c, struct fsi_body *b, bool fixed_ghosts,
+                                  fsi_real margin);
 /** viscosity {alpha, beta} and fracture {critical_stretch} of a solid. */
 fsi_err fsi_deck_solid_damping(fsi_params *p, const fsi_pnode *node, struct fsi_deck_solid *sd);
 /** regions: name -> shape over the body's particles (each selects one at least). */

@@ -47,7 +47,7 @@ static struct tlsph_view view_of(fsi_tlsph *t)
         .hist = t->prm.mat.prm.model == FSI_MAT_J2 ? fsi_particles_real(ps, t->f_hist) : NULL,
         .fext = fsi_particles_real(ps, t->f_fext),
         .b = &t->bonds,
-        .sp = t->spoints.n > 0 ? &t->spoints : NULL,
+        .sp = t->prm.stress_points ? &t->spoints : NULL, /* (a rank may hold none) */
         .prm = &t->prm,
         .ker = fsi_kernel_make(t->prm.kernel, ps->dim, t->prm.h),
         .c0 = t->prm.mat.c0,
@@ -220,7 +220,10 @@ static fsi_err build_spoints(fsi_tlsph *t)
     struct fsi_particles *ps = t->ps;
     struct tlsph_spoints *sp = &t->spoints;
     const int dim = ps->dim, dd = dim * dim, ncorner = dim == 2 ? 4 : 8;
-    const fsi_idx n = ps->n_owned;
+    /* decomposed: the cells whose lower corner is owned are this rank's points; their corners
+     * and supports may be ghosts (the band is a spacing wider for stress points), and the cells
+     * of ghost corners are looked at only to count the owned particles' corners (q) */
+    const fsi_idx n = ps->n_owned, nt = ps->n_owned + ps->n_ghost;
     const fsi_real dp = t->prm.dp;
     const fsi_real *X = fsi_particles_real(ps, t->f_ref);
     const fsi_real *vol = fsi_particles_real(ps, t->f_vol);
@@ -228,32 +231,34 @@ static fsi_err build_spoints(fsi_tlsph *t)
     const fsi_real rc = fsi_kernel_support(&ker);
     struct fsi_cellgrid grid = {0};
     struct fsi_nlist nl = {0};
-    fsi_real *cand = fsi_malloc("tlsph stress points", (size_t)n * dim, sizeof(fsi_real));
-    fsi_idx *corners = fsi_malloc("tlsph stress points", (size_t)n, sizeof(fsi_idx));
+    fsi_real *cand = fsi_malloc("tlsph stress points", (size_t)nt * dim + 1, sizeof(fsi_real));
+    fsi_idx *corners = fsi_malloc("tlsph stress points", (size_t)nt + 1, sizeof(fsi_idx));
     fsi_err e = FSI_OK;
     FSI_CHECK_GOTO(cand && corners, e, FSI_ERR_MEM, out, "cannot allocate stress points");
-    for (fsi_idx i = 0; i < (fsi_idx)n * dim; i++) {
+    for (fsi_idx i = 0; i < (fsi_idx)nt * dim; i++) {
         cand[i] = X[i] + 0.5 * dp;
     }
     /* a cell centre is 0.5 sqrt(dim) dp from its corners and >= 1.5 dp from other lattice
      * points: the neighbours within 0.9 dp are exactly the corners present */
-    FSI_CALL_GOTO(fsi_cellgrid_build(&grid, dim, X, n, rc), e, out);
-    FSI_CALL_GOTO(fsi_nlist_build(&nl, &grid, cand, n, X, 0.9 * dp, false), e, out);
+    FSI_CALL_GOTO(fsi_cellgrid_build(&grid, dim, X, nt, rc), e, out);
+    FSI_CALL_GOTO(fsi_nlist_build(&nl, &grid, cand, nt, X, 0.9 * dp, false), e, out);
     sp->n = 0;
-    for (fsi_idx i = 0; i < n; i++) {
+    for (fsi_idx i = 0; i < nt; i++) {
         if (nl.offset[i + 1] - nl.offset[i] == ncorner) {
-            for (int d = 0; d < dim; d++) {
-                cand[(size_t)sp->n * dim + d] = cand[(size_t)i * dim + d];
-            }
             for (fsi_idx k = nl.offset[i]; k < nl.offset[i + 1]; k++) {
                 corners[nl.nbr[k]]++;
             }
-            sp->n++;
+            if (i < n) { /* the points are kept in the order of their owned corners */
+                for (int d = 0; d < dim; d++) {
+                    cand[(size_t)sp->n * dim + d] = cand[(size_t)i * dim + d];
+                }
+                sp->n++;
+            }
         }
     }
-    FSI_CHECK_GOTO(sp->n > 0, e, FSI_ERR_ARG, out,
+    FSI_CHECK_GOTO(sp->n > 0 || ps->n_ghost > 0, e, FSI_ERR_ARG, out,
                    "the body has no full lattice cell: no stress point can be placed");
-    sp->X = fsi_malloc("tlsph stress points", (size_t)sp->n * dim, sizeof(fsi_real));
+    sp->X = fsi_malloc("tlsph stress points", (size_t)sp->n * dim + 1, sizeof(fsi_real));
     sp->q = fsi_malloc("tlsph stress points", (size_t)ps->capacity, sizeof(fsi_real));
     FSI_CHECK_GOTO(sp->X && sp->q, e, FSI_ERR_MEM, out, "cannot allocate stress points");
     memcpy(sp->X, cand, sizeof(fsi_real) * (size_t)sp->n * dim);
@@ -265,16 +270,17 @@ static fsi_err build_spoints(fsi_tlsph *t)
     FSI_CALL_GOTO(fsi_nlist_build(&nl, &grid, sp->X, sp->n, X, rc, false), e, out);
     const fsi_idx nb = nl.offset[sp->n];
     sp->off = fsi_malloc("tlsph stress points", (size_t)sp->n + 1, sizeof(fsi_idx));
-    sp->j = fsi_malloc("tlsph stress points", (size_t)nb, sizeof(fsi_idx));
-    sp->G = fsi_malloc("tlsph stress points", (size_t)nb * dim, sizeof(fsi_real));
-    sp->F = fsi_malloc("tlsph stress points", (size_t)sp->n * dd, sizeof(fsi_real));
-    sp->P = fsi_malloc("tlsph stress points", (size_t)sp->n * dd, sizeof(fsi_real));
-    sp->hist = fsi_malloc("tlsph stress points", (size_t)sp->n * FSI_MAT_NHIST, sizeof(fsi_real));
-    sp->toff = fsi_malloc("tlsph stress points", (size_t)n + 1, sizeof(fsi_idx));
-    sp->tk = fsi_malloc("tlsph stress points", (size_t)nb, sizeof(fsi_idx));
-    sp->ts = fsi_malloc("tlsph stress points", (size_t)nb, sizeof(fsi_idx));
+    sp->j = fsi_malloc("tlsph stress points", (size_t)nb + 1, sizeof(fsi_idx));
+    sp->G = fsi_malloc("tlsph stress points", (size_t)nb * dim + 1, sizeof(fsi_real));
+    sp->F = fsi_malloc("tlsph stress points", (size_t)sp->n * dd + 1, sizeof(fsi_real));
+    sp->P = fsi_malloc("tlsph stress points", (size_t)sp->n * dd + 1, sizeof(fsi_real));
+    sp->hist = fsi_malloc("tlsph stress points", (size_t)sp->n * FSI_MAT_NHIST + 1, sizeof(fsi_real));
+    sp->toff = fsi_malloc("tlsph stress points", (size_t)nt + 1, sizeof(fsi_idx));
+    sp->f = fsi_malloc("tlsph stress points", (size_t)ps->capacity * dim + 1, sizeof(fsi_real));
+    sp->tk = fsi_malloc("tlsph stress points", (size_t)nb + 1, sizeof(fsi_idx));
+    sp->ts = fsi_malloc("tlsph stress points", (size_t)nb + 1, sizeof(fsi_idx));
     FSI_CHECK_GOTO(sp->off && sp->j && sp->G && sp->F && sp->P && sp->hist && sp->toff && sp->tk &&
-                       sp->ts,
+                       sp->ts && sp->f,
                    e, FSI_ERR_MEM, out, "cannot allocate %d stress-point bonds", (int)nb);
     for (fsi_idx s = 0; s <= sp->n; s++) {
         sp->off[s] = nl.offset[s];
@@ -282,7 +288,7 @@ static fsi_err build_spoints(fsi_tlsph *t)
     for (fsi_idx s = 0; s < sp->n; s++) {
         FSI_CALL_GOTO(spoint_weights(sp, &nl, s, dim, X, vol, &ker), e, out);
     }
-    spoint_transpose(sp, n, nb);
+    spoint_transpose(sp, nt, nb);
 out:
     fsi_free(cand);
     fsi_free(corners);
@@ -304,6 +310,7 @@ static void free_spoints(struct tlsph_spoints *sp)
     fsi_free(sp->toff);
     fsi_free(sp->tk);
     fsi_free(sp->ts);
+    fsi_free(sp->f);
     memset(sp, 0, sizeof(*sp));
 }
 
@@ -547,11 +554,22 @@ fsi_err fsi_tlsph_compute_accel(fsi_tlsph *t)
         }
     }
     t->hg_energy = t->ps->dim == 2 ? tlsph_forces_2d(&w) : tlsph_forces_3d(&w);
-    if (w.sp) {
-        if (t->ps->dim == 2) {
-            tlsph_sp_forces_2d(&w);
+    if (w.sp) { /* f_j = -sum_s w_s P_s G_sj: the points' shares, ghosts' to their owners */
+        const int dim = t->ps->dim;
+        const fsi_idx nt = t->ps->n_owned + t->ps->n_ghost;
+        if (dim == 2) {
+            tlsph_sp_forces_2d(&w, nt);
         } else {
-            tlsph_sp_forces_3d(&w);
+            tlsph_sp_forces_3d(&w, nt);
+        }
+        if (t->halo) {
+            FSI_CALL(fsi_halo_backward_add(t->halo, t->spoints.f, dim));
+        }
+        for (fsi_idx j = 0; j < w.n; j++) {
+            const fsi_real s = t->spoints.vol / w.m[j];
+            for (int d = 0; d < dim; d++) {
+                w.acc[(size_t)j * dim + d] -= s * t->spoints.f[(size_t)j * dim + d];
+            }
         }
     }
     return FSI_OK;
@@ -776,7 +794,7 @@ void fsi_tlsph_compute_energy(const fsi_tlsph *t, struct fsi_tlsph_energy *e)
         if (tlsph_failed(&t->bonds, i, dim, F3)) {
             continue; /* failed material stores no energy */
         }
-        const fsi_real q = t->spoints.n > 0 ? t->spoints.q[i] : 1.0;
+        const fsi_real q = t->prm.stress_points ? t->spoints.q[i] : 1.0;
         es += q * vol[i] * point_energy(t, F3, hist + (size_t)i * FSI_MAT_NHIST);
     }
     const struct tlsph_spoints *sp = &t->spoints;
@@ -824,7 +842,8 @@ size_t fsi_tlsph_bytes(const fsi_tlsph *t)
         const size_t ns = (size_t)sp->n, nsb = (size_t)sp->off[sp->n];
         b += ns * (size_t)(dim + 2 * dim * dim + FSI_MAT_NHIST) * sizeof(fsi_real);
         b += nsb * ((size_t)dim * sizeof(fsi_real) + 3 * sizeof(fsi_idx));
-        b += (ns + n + 2) * sizeof(fsi_idx) + (size_t)t->ps->capacity * sizeof(fsi_real);
+        b += (ns + (size_t)t->ps->n_owned + (size_t)t->ps->n_ghost + 2) * sizeof(fsi_idx) +
+             (size_t)t->ps->capacity * (1 + (size_t)dim) * sizeof(fsi_real);
     }
     return b;
 }

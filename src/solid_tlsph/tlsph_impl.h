@@ -59,12 +59,14 @@ struct tlsph_spoints {
     fsi_idx *off;    /* [n + 1] CSR over points */
     fsi_idx *j;      /* [nb] particles within the support */
     fsi_real *G;     /* [nb * dim] */
-    fsi_idx *toff;   /* [n_particles + 1] transpose: particle j -> slots */
+    fsi_idx *toff;   /* [n_owned + n_ghost + 1] transpose: particle j -> slots */
     fsi_idx *tk;     /* [nb] bond slot k (of point ts[..]) */
     fsi_idx *ts;     /* [nb] the point owning that slot */
     fsi_real *F, *P; /* [n * dim * dim] */
     fsi_real *hist;  /* [n * FSI_MAT_NHIST] */
     fsi_real *q;     /* [n_particles] particle quadrature fraction q_i */
+    fsi_real *f;     /* [capacity * dim] sum_s P_s G_sj per particle, ghosts included (their
+                      * shares go to the owners: fsi_halo_backward_add) */
 };
 
 /* Borrowed pointers for one stage call; kernels write only to [0, n). */
@@ -154,8 +156,8 @@ void tlsph_stress_3d(struct tlsph_view *w, struct fsi_tlsph_stats *st);
 fsi_real tlsph_forces_2d(struct tlsph_view *w);
 void tlsph_sp_stress_2d(struct tlsph_view *w, struct fsi_tlsph_stats *st);
 void tlsph_sp_stress_3d(struct tlsph_view *w, struct fsi_tlsph_stats *st);
-void tlsph_sp_forces_2d(struct tlsph_view *w);
-void tlsph_sp_forces_3d(struct tlsph_view *w);
+void tlsph_sp_forces_2d(struct tlsph_view *w, fsi_idx nt);
+void tlsph_sp_forces_3d(struct tlsph_view *w, fsi_idx nt);
 fsi_real tlsph_forces_3d(struct tlsph_view *w);
 void tlsph_qreverse_2d(struct tlsph_view *w, const uint8_t *which);
 void tlsph_qreverse_3d(struct tlsph_view *w, const uint8_t *which);

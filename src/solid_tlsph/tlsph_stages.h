@@ -663,13 +663,13 @@ void TL_FN(tlsph_sp_stress)(struct tlsph_view *w, struct fsi_tlsph_stats *st)
     st->n_bad_det += bad;
 }
 
-/* Stress-point forces on owned particles, gathered through the transpose lists:
- *   a_j -= sum_s w_s P_s G_sj / m_j. */
-void TL_FN(tlsph_sp_forces)(struct tlsph_view *w)
+/* Stress-point forces: sum_s P_s G_sj for each of the first @p nt particles (owned and ghosts),
+ * gathered through the transpose lists into sp->f; the caller adds the ghosts' shares to their
+ * owners and applies a_j -= w_s f_j / m_j. */
+void TL_FN(tlsph_sp_forces)(struct tlsph_view *w, fsi_idx nt)
 {
     const struct tlsph_spoints *sp = w->sp;
-    const fsi_real ws = sp->vol;
-    for (fsi_idx j = 0; j < w->n; j++) {
+    for (fsi_idx j = 0; j < nt; j++) {
         fsi_real f[D] = {0};
         for (fsi_idx t = sp->toff[j]; t < sp->toff[j + 1]; t++) {
             const fsi_real *P = sp->P + (size_t)sp->ts[t] * DD;
@@ -682,10 +682,7 @@ void TL_FN(tlsph_sp_forces)(struct tlsph_view *w)
                 f[r] += acc;
             }
         }
-        const fsi_real s = ws / w->m[j];
-        for (int d = 0; d < D; d++) {
-            w->acc[(size_t)j * D + d] -= s * f[d];
-        }
+        memcpy(sp->f + (size_t)j * D, f, sizeof f);
     }
 }
 

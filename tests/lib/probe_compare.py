@@ -10,6 +10,9 @@ largest magnitude among the file's columns, so that a scalar column that is roun
 zero in the reference (a contact residual before any contact, an angular momentum that stays
 zero) is not measured against its own noise. Columns of other units in the same file are then
 no longer each other's scale, as they were when the file's largest value scaled every column.
+A balance column (an energy probe's `total` = kinetic + strain + hourglass - external work,
+near zero when the work balances the energies) is a difference of the file's other columns: it
+is scaled by the file's largest magnitude, the size of the terms its round-off comes from.
 """
 import glob
 import os
@@ -17,6 +20,7 @@ import os
 import numpy as np
 
 SUFFIXES = {"x", "y", "z", "xx", "yy", "zz", "xy", "xz", "yz", "yx", "zx", "zy"}
+BALANCES = {"total"}
 FLOOR = 1e-6
 
 
@@ -33,8 +37,10 @@ def column_scales(A):
         if c != "t":
             q = quantity(c)
             size[q] = max(size.get(q, 0.0), float(np.max(np.abs(A[c]))) if A[c].size else 0.0)
-    floor = FLOOR * max(size.values(), default=0.0)
-    return {c: max(size[quantity(c)], floor) for c in A.dtype.names if c != "t"}
+    largest = max(size.values(), default=0.0)
+    floor = FLOOR * largest
+    return {c: largest if c in BALANCES else max(size[quantity(c)], floor)
+            for c in A.dtype.names if c != "t"}
 
 
 def compare_dirs(ref, other, tol, exact=("broken",)):

@@ -6,8 +6,8 @@
 # oscillating plate 1.5e-9 over 138525 steps), hence the tolerance 1e-7. The runs here are
 # shortened (still past yield and past the fracture) to keep CI time; each runs alone
 # (RUN_SERIAL) so that its 4 ranks share the 2 cores with nothing else. Decomposed so far: TLSPH solids with
-# leapfrog, and pinball contact of one body against rigid planes (fluids, contact between bodies,
-# coupling, stress points run on one rank; docs/parallel.md).
+# leapfrog (with stress points too), and pinball contact of one body against rigid planes (fluids,
+# contact between bodies, coupling; docs/parallel.md).
 function(fsi_add_mpi_test name)
   cmake_parse_arguments(M "" "DECK;TOL" "SET;LABELS" ${ARGN})
   if(NOT M_TOL)
@@ -47,6 +47,15 @@ fsi_add_mpi_test(mpi_plastic_bar DECK cases/plastic_bar/plastic_bar.yml
 # a total force shared over a region that spans ranks; 3D
 fsi_add_mpi_test(mpi_bar_traction DECK cases/bar_traction/bar_traction.yml
   SET bodies.0.spacing=0.02 solver.end_time=3.0e-3 output.snapshot_interval=0)
+# TLSPH with stress points: each rank keeps the points whose cell's lower corner it owns, their
+# supports reach into a ghost band a spacing wider, and the ghosts' force shares go back to their
+# owners (the 3D bar to 3 ms and the 2D plate in bending)
+fsi_add_mpi_test(mpi_bar_traction_stress_points DECK cases/bar_traction/bar_traction.yml
+  SET bodies.0.spacing=0.02 "bodies.0.regions.roller.box.max=[0.02,1,1]"
+      "bodies.0.regions.end.box.min=[0.98,-1,-1]" solver.end_time=3.0e-3 output.snapshot_interval=0
+      bodies.0.gradient=linear bodies.0.stress_points=true)
+fsi_add_mpi_test(mpi_plate_stress_points DECK cases/plate_periods/plate_10_030.yml
+  SET solver.end_time=0.1 bodies.0.gradient=linear bodies.0.stress_points=true)
 # fracture: bonds across the cut break on both sides alike (counts exactly equal)
 fsi_add_mpi_test(mpi_notched_strip DECK cases/notched_strip/notched_strip.yml
   SET solver.end_time=1.5e-3 output.snapshot_interval=0)

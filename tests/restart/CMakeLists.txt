@@ -79,10 +79,13 @@ fsi_add_restart_test(restart_notched_strip_quadratic_np2_kill DECK cases/notched
   bodies.0.gradient=quadratic solver.end_time=5.6e-4 LABELS "mpi;slow")
 fsi_add_restart_test(restart_rings_kill DECK cases/contact/rings.yml MODE kill EVERY 400
   STOP_AT 1600 LABELS slow)
-# TLSPH with stress points (first-order weights, one rank): the points' F, P and history are model
-# state (tlsph:sp_*) and must come back bit for bit.
+# TLSPH with stress points (first-order weights, one rank and two): the points' F, P and history
+# are model state (tlsph:sp_*, each rank's own points) and must come back bit for bit.
 fsi_add_restart_test(restart_plate_tlsph_sp_kill DECK cases/plate_periods/plate_10_030.yml MODE kill
   EVERY 500 STOP_AT 1000 SET solver.end_time=0.05 bodies.0.gradient=linear
+  bodies.0.stress_points=true LABELS slow)
+fsi_add_restart_test(restart_plate_tlsph_sp_np2_kill DECK cases/plate_periods/plate_10_030.yml
+  MODE kill EVERY 500 STOP_AT 1000 NP 2 SET solver.end_time=0.05 bodies.0.gradient=linear
   bodies.0.stress_points=true LABELS slow)
 fsi_add_restart_test(restart_plate_ul_kill DECK cases/seed_study/plate_ul.yml MODE kill EVERY 100
   SET solver.end_time=0.02 bodies.0.stabilisation.type=stress_points
