@@ -3,8 +3,8 @@
 
 usage: plot_elastica.py OUT... --png FILE
 For each run the tip probe's -u_y / a and -u_x / a against t / (ramp end), with the elastica's
-static values (tools/elastica.py at the run's alpha) as dashed lines; a, P and alpha as
-tests/cases/check_elastica.py reads them.
+static values (tools/elastica.py at the run's alpha) as dashed lines; a, P and alpha from
+caselib.tip_loaded_strip, as tests/cases/check_elastica.py.
 """
 import argparse
 import os
@@ -29,11 +29,7 @@ fig, ax = plt.subplots(figsize=(8, 4.5))
 for n, out in enumerate(a.out):
     d = cl.deck(out)
     b = d["bodies"][0]
-    mat, box = b["material"], b["geometry"][0]["box"]
-    H = box["max"][1] - box["min"][1]
-    span = [p for p in d["probes"] if p["name"] == "tip"][0]["point"][0]
-    P = abs([ld for ld in b["loads"] if ld["type"] == "force"][0]["value"][1])
-    D = mat["young"] * H ** 3 / (12 * (1 - mat["poisson"] ** 2))
+    _, _, H, span, P, D = cl.tip_loaded_strip(d)
     alpha = P * span ** 2 / D
     v, h = elastica.tip_deflection(alpha)
     tip = cl.probes(out, "tip")

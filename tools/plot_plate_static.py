@@ -4,7 +4,8 @@
 usage: plot_plate_static.py OUT... --png FILE
 -u_y of the mid probe over time for each run (labelled by its particles through the plate),
 with the thin-plate q L^4 / (384 D) and the plane-strain continuum's 1.030 of it (FreeFem++,
-cases/hydrostatic_plate/plate_fe.edp) as lines; q, D and L as tests/cases/check_plate_static.py.
+cases/hydrostatic_plate/plate_fe.edp) as lines; q, D and L from caselib.clamped_strip, as
+tests/cases/check_plate_static.py.
 """
 import argparse
 import os
@@ -28,15 +29,7 @@ w = None
 for out in a.out:
     d = cl.deck(out)
     b = d["bodies"][0]
-    mat, box = b["material"], b["geometry"][0]["box"]
-    t = box["max"][1] - box["min"][1]
-    cons = b["constraints"]
-    L = (b["regions"][cons[1]["region"]]["box"]["min"][0]
-         - b["regions"][cons[0]["region"]]["box"]["max"][0])
-    q = abs([ld for ld in b["loads"] if ld["type"] == "traction"][0]["value"][1]) \
-        + mat["density"] * abs(d["gravity"][1]) * t
-    D = mat["young"] * t ** 3 / (12 * (1 - mat["poisson"] ** 2))
-    w = q * L ** 4 / (384 * D)
+    _, t, _, _, w = cl.clamped_strip(d)
     mid = cl.probes(out, "mid")
     ax.plot(mid["t"] * 1e3, -mid["u_y"] * 1e6, label=f"sphfsi, {t / b['spacing']:.0f} particles through t")
 ax.axhline(w * 1e6, color="k", ls="--", label="thin plate q L^4 / (384 D)")

@@ -6,6 +6,7 @@
 
 #include "app/deck_impl.h"
 #include "app/solid.h"
+#include "core/comm.h"
 #include "core/log.h"
 #include "core/mem.h"
 #include "core/timer.h"
@@ -23,8 +24,7 @@ static struct tl_body *tl_of(const struct fsi_body *b)
 
 /* The options only TLSPH has: hourglass control comes with the material, stress points and the
  * gradient's order after fracture (so the resolved deck lists keys in reading order). */
-static fsi_err read_options(struct fsi_case *c, fsi_params *p, const fsi_pnode *node,
-                            struct fsi_tlsph_params *tp)
+static fsi_err read_options(fsi_params *p, const fsi_pnode *node, struct fsi_tlsph_params *tp)
 {
     FSI_CALL(fsi_params_bool_opt(p, node, "stress_points", false, &tp->stress_points));
     FSI_CALL(fsi_params_require(p, node, "stress_points",
@@ -42,7 +42,6 @@ static fsi_err read_options(struct fsi_case *c, fsi_params *p, const fsi_pnode *
     tp->quadratic = grad == 1;
     FSI_CALL(fsi_params_require(p, node, "gradient", !(tp->quadratic && tp->stress_points),
                                 "quadratic gradients cannot be combined with stress points"));
-    (void)c;
     return FSI_OK;
 }
 
@@ -73,7 +72,7 @@ static fsi_err tl_read(struct fsi_case *c, fsi_params *p, const fsi_pnode *node,
     tp->av_alpha = sd.av_alpha;
     tp->av_beta = sd.av_beta;
     tp->crit_stretch = sd.crit_stretch;
-    FSI_CALL(read_options(c, p, node, tp));
+    FSI_CALL(read_options(p, node, tp));
     const struct fsi_deck_shells sh = {
         .allowed = true, .stress_points = tp->stress_points, .fracture = tp->crit_stretch > 0};
     FSI_CALL(fsi_deck_geometry(c, p, node, b, &sh));
@@ -87,6 +86,13 @@ static fsi_err tl_read(struct fsi_case *c, fsi_params *p, const fsi_pnode *node,
     FSI_CALL(fsi_deck_model_created(p, node, b, fsi_tlsph_create(tp, b->ps, &t->tl)));
     if (b->halo) {
         FSI_CALL(fsi_tlsph_set_halo(t->tl, b->halo));
+    }
+    if (tp->stress_points && c->nranks > 1) { /* one rank may hold none; the body needs some */
+        fsi_idx ns = fsi_tlsph_stress_point_count(t->tl);
+        FSI_CALL(fsi_comm_sum_idx(MPI_COMM_WORLD, &ns, 1));
+        FSI_CALL(fsi_params_require(p, node, "stress_points", ns > 0,
+                                    "the body has no full lattice cell: no stress point can be "
+                                    "placed"));
     }
     return fsi_deck_solid_initial(p, node, b);
 }

@@ -256,6 +256,7 @@ static fsi_err build_spoints(fsi_tlsph *t)
             }
         }
     }
+    /* on several ranks a rank may hold none: the body's total is checked by its caller */
     FSI_CHECK_GOTO(sp->n > 0 || ps->n_ghost > 0, e, FSI_ERR_ARG, out,
                    "the body has no full lattice cell: no stress point can be placed");
     sp->X = fsi_malloc("tlsph stress points", (size_t)sp->n * dim + 1, sizeof(fsi_real));

@@ -242,13 +242,11 @@ void TL_FN(tlsph_correction)(struct tlsph_view *w, const uint8_t *which)
     }
 }
 
-/* F_i = (sum_j V0_j (x_j - x_i) (x) g_ij) L_i^T over intact bonds; bonds whose stretch exceeds
- * the critical value break first (the test is symmetric in i, j, so both halves of a pair break
- * in the same call without communication). */
 /* F_i = sum_j V0_j (x_j - x_i) (x) gamma_ij (quadratic weights), or (sum_j V0_j (x_j - x_i) (x)
  * g_ij) L_i, over intact bonds; with fracture or stretch tracking (@p measure) each bond's
- * stretch |r| / |R| - 1 first, breaking it past the critical stretch. Inlined with its mode as
- * constants (tlsph_defgrad). */
+ * stretch |r| / |R| - 1 first, breaking it past the critical stretch (the test is symmetric in
+ * i, j, so both halves of a pair break in the same call without communication). Inlined with
+ * its mode as constants (tlsph_defgrad). */
 static inline void TL_FN(defgrad_loop)(struct tlsph_view *w, struct fsi_tlsph_stats *st,
                                        const bool quad, const bool measure)
 {

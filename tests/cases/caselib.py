@@ -188,3 +188,36 @@ def whole_periods(y):
     if len(up) < 2:
         return None, 0
     return slice(int(up[0]), int(up[-1]) + 1), len(up) - 1
+
+
+def tip_loaded_strip(d, body=0):
+    """(E, nu, H, a, P, D) of a cantilever strip deck under a tip force (cases/elastica): body
+    @p body's material, its first box (thickness H = y extent), the loaded point a = the `tip`
+    probe's x (the clamp line at x = 0), the `force` load's |y value| P (per unit width) and the
+    plane-strain bending stiffness D = E H^3 / (12 (1 - nu^2))."""
+    b = d["bodies"][body]
+    m = b["material"]
+    box = b["geometry"][0]["box"]
+    H = box["max"][1] - box["min"][1]
+    a = [p for p in d["probes"] if p["name"] == "tip"][0]["point"][0]
+    P = abs([ld for ld in b["loads"] if ld["type"] == "force"][0]["value"][1])
+    return m["young"], m["poisson"], H, a, P, m["young"] * H ** 3 / (12 * (1 - m["poisson"] ** 2))
+
+
+def clamped_strip(d, body=0):
+    """(L, t, q, D, w) of a clamped-clamped strip deck under a top traction and its weight
+    (cases/hydrostatic_plate/hydrostatic_plate_dry.yml): the span L between the clamp lines (x max
+    of the first constraint's region, x min of the second's), the thickness t (the first box's y
+    extent), q = |traction y| + rho g t, D = E t^3 / (12 (1 - nu^2)) and the thin-plate mid-span
+    deflection w = q L^4 / (384 D)."""
+    b = d["bodies"][body]
+    m = b["material"]
+    box = b["geometry"][0]["box"]
+    t = box["max"][1] - box["min"][1]
+    cons = b["constraints"]
+    L = (b["regions"][cons[1]["region"]]["box"]["min"][0]
+         - b["regions"][cons[0]["region"]]["box"]["max"][0])
+    q = (abs([ld for ld in b["loads"] if ld["type"] == "traction"][0]["value"][1])
+         + m["density"] * abs(d["gravity"][1]) * t)
+    D = m["young"] * t ** 3 / (12 * (1 - m["poisson"] ** 2))
+    return L, t, q, D, q * L ** 4 / (384 * D)

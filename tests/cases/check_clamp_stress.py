@@ -26,11 +26,7 @@ a = ap.parse_args()
 
 d = cl.deck(a.out)
 b = d["bodies"][0]
-box = b["geometry"][0]["box"]
-H = box["max"][1] - box["min"][1]
-probes = {p["name"]: p for p in d["probes"]}
-span = probes["tip"]["point"][0]
-P = abs([ld for ld in b["loads"] if ld["type"] == "force"][0]["value"][1])
+E, nu, H, span, P, D = cl.tip_loaded_strip(d)
 rows = sorted((p for p in d["probes"] if p["type"] == "stress"), key=lambda p: p["point"][1])
 xs = rows[0]["point"][0]
 M_ref = P * (span - xs)
@@ -54,9 +50,6 @@ print(f"info: section x = {xs:g} m ({xs / H:.3g} H from the clamp), {len(rows)} 
 print("info: sigma_xx by row [Pa]: " + ", ".join(f"{v:.4g}" for v in sig))
 print(f"info: fit: mean {s0:.4g} Pa (axial), largest residual {res:.3f} of the largest stress; "
       f"midpoint sum sum sigma y dp = {M_sum:.6g} N m/m ({M_sum / M_ref:.4f})")
-mat = b["material"]
-E, nu = mat["young"], mat["poisson"]
-D = E * H ** 3 / (12 * (1 - nu * nu))
 w_eb = P * span ** 3 / (3 * D)
 w_t = w_eb + P * span / (5 / 6 * E / (2 * (1 + nu)) * H)
 w = float(np.mean(-tip["u_y"][late][whole]))

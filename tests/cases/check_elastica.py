@@ -32,14 +32,7 @@ a = ap.parse_args()
 
 d = cl.deck(a.out)
 b = d["bodies"][0]
-mat = b["material"]
-E, nu = mat["young"], mat["poisson"]
-box = b["geometry"][0]["box"]
-H = box["max"][1] - box["min"][1]
-pt = [p for p in d["probes"] if p["name"] == "tip"][0]["point"]
-span = pt[0]
-P = abs([ld for ld in b["loads"] if ld["type"] == "force"][0]["value"][1])
-D = E * H ** 3 / (12 * (1 - nu * nu))
+E, nu, H, span, P, D = cl.tip_loaded_strip(d)
 alpha = P * span ** 2 / D
 v_ref, h_ref = elastica.tip_deflection(alpha)
 print(f"info: a = {span:.6g} m, H = {H:.6g} m (a/H = {span / H:.4g}, H/dp = {H / b['spacing']:.4g}), "

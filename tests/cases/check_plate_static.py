@@ -29,19 +29,7 @@ a = ap.parse_args()
 
 d = cl.deck(a.out)
 b = d["bodies"][0]
-mat = b["material"]
-E, nu, rho = mat["young"], mat["poisson"], mat["density"]
-box = b["geometry"][0]["box"]
-t = box["max"][1] - box["min"][1]
-cons = b["constraints"]
-x0 = b["regions"][cons[0]["region"]]["box"]["max"][0]
-x1 = b["regions"][cons[1]["region"]]["box"]["min"][0]
-L = x1 - x0
-traction = [ld for ld in b["loads"] if ld["type"] == "traction"][0]
-g = abs(d["gravity"][1])
-q = abs(traction["value"][1]) + rho * g * t
-D = E * t ** 3 / (12 * (1 - nu * nu))
-w = q * L ** 4 / (384 * D)
+L, t, q, D, w = cl.clamped_strip(d)
 dp = b["spacing"]
 print(f"info: L = {L:.6g} m, t = {t:.6g} m ({t / dp:.3g} particles through it), q = {q:.6g} Pa, "
       f"D = {D:.6g} N m; w = q L^4 / (384 D) = {w:.6g} m; h_factor {b['h_factor']}, "
