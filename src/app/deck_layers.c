@@ -159,7 +159,7 @@ fsi_err fsi_deck_contact(struct fsi_case *c, fsi_params *p)
     return FSI_OK;
 }
 
-/* coupling: {method, substeps, max_substeps, impedance, wall_acceleration, bodies} (docs/deck.md):
+/* coupling: {method, substeps, max_substeps, impedance, predict, wall_acceleration, bodies} (docs/deck.md):
  * the solids' particles join the wall set *ws of fluid body @p fluid (a set of the coupling's own
  * when there is no wall). */
 fsi_err fsi_deck_coupling(struct fsi_case *c, fsi_params *p, int fluid, struct fsi_particles **ws,
@@ -199,6 +199,13 @@ fsi_err fsi_deck_coupling(struct fsi_case *c, fsi_params *p, int fluid, struct f
     }
     FSI_CALL(fsi_params_require(p, fsi_params_root(p), "coupling", any,
                                 "no tlsph_solid or fe_solid body to couple with the fluid"));
+    /* the predicted force is off by default with a finite-element body: the quadrilateral gate
+     * blows up with it (docs/coupling.md) */
+    bool skins = false;
+    for (int b = 0; b < c->n_bodies; b++) {
+        skins |= use[b] && c->bodies[b].ops->coupling_skin != NULL;
+    }
+    FSI_CALL(fsi_params_bool_opt(p, cn, "predict", !skins, &cp.predict));
     if (!*ws) {
         FSI_CALL(fsi_particles_create(c->dim, 0, &c->coupling_walls));
         *ws = c->coupling_walls;

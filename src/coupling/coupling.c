@@ -24,6 +24,8 @@ struct solid {
     fsi_real dp;
     fsi_real *x0, *v0; /* state at fsi_coupling_begin, dim per particle */
     fsi_real *force;   /* coupling force [N], dim per particle */
+    fsi_real *fprev;   /* the gather before (predict), dim per particle */
+    bool predict;      /* its substeps hold 1.5 F_n - 0.5 F_n-1 (the params' predict) */
     fsi_real *zn;      /* Z A_i n_i [kg/s / 1], dim per particle (impedance along the normal) */
     fsi_real *vbar;    /* the velocity the fluid saw at the gather, dim per particle */
     const int32_t *bnd; /* the solid's "boundary" flags (NULL: every particle interior) */
@@ -60,6 +62,7 @@ struct fsi_coupling {
     fsi_contact *ct;             /* pinball: fluid-solid pairs, solids kinematic */
     struct fsi_cellgrid grid;    /* pinball: gap search scratch */
     struct fsi_nlist nl;
+    bool gathered; /* a gather has run: fprev holds one (the first keeps F_n-1 = F_n) */
 };
 
 static fsi_err coupling_sync_mirrors(fsi_coupling *cp, fsi_real dt, fsi_real frac);
@@ -80,6 +83,7 @@ void fsi_coupling_params_default(struct fsi_coupling_params *p)
     p->substeps = 0;
     p->max_substeps = 1000;
     p->impedance = 0.0; /* off: on at 1 it springs the elastic obstacle back upstream */
+    p->predict = true;  /* held 1.5 F_n - 0.5 F_n-1: the last gather alone lags by half a step */
 }
 
 fsi_err fsi_coupling_create(const struct fsi_coupling_params *prm, struct fsi_particles *walls,
@@ -162,6 +166,7 @@ void fsi_coupling_destroy(fsi_coupling **cp)
         fsi_free(s->x0);
         fsi_free(s->v0);
         fsi_free(s->force);
+        fsi_free(s->fprev);
         fsi_free(s->zn);
         fsi_free(s->vbar);
     }
@@ -202,15 +207,17 @@ fsi_err fsi_coupling_add_solid(fsi_coupling *cp, struct fsi_particles *solid, fs
     s->x0 = fsi_malloc("coupling x0", (size_t)n * dim, sizeof(fsi_real));
     s->v0 = fsi_malloc("coupling v0", (size_t)n * dim, sizeof(fsi_real));
     s->force = fsi_malloc("coupling force", (size_t)n * dim, sizeof(fsi_real));
+    s->fprev = fsi_malloc("coupling force", (size_t)n * dim, sizeof(fsi_real));
     s->zn = fsi_malloc("coupling force", (size_t)n * dim, sizeof(fsi_real));
     s->vbar = fsi_malloc("coupling force", (size_t)n * dim, sizeof(fsi_real));
-    FSI_CHECK(n == 0 || (s->x0 && s->v0 && s->force && s->zn && s->vbar), FSI_ERR_MEM,
+    FSI_CHECK(n == 0 || (s->x0 && s->v0 && s->force && s->fprev && s->zn && s->vbar), FSI_ERR_MEM,
               "cannot allocate the coupling state of %lld particles", (long long)n);
     /* fsi_malloc zero-fills: no force and no acoustic response before the first gather */
     const int fbnd = fsi_particles_find(solid, "boundary");
     s->bnd = fbnd >= 0 && solid->fields[fbnd].type == FSI_T_INT ? fsi_particles_int(solid, fbnd)
                                                                  : NULL;
     s->f_side = fsi_particles_find(solid, FSI_FLD_WALL_SIDE);
+    s->predict = cp->prm.predict;
     *id = cp->n_solids - 1;
     if (cp->ct) { /* pinball: no mirrors; the solid's boundary particles join the layer */
         FSI_CALL(fsi_contact_add_body(cp->ct, solid, dp, 0.5 * dp, rigid));
@@ -482,6 +489,12 @@ fsi_err fsi_coupling_gather(fsi_coupling *cp, const fsi_real *xf, const struct f
     st->n_loaded = 0;
     st->min_gap = st->min_gap_interior = INFINITY;
     fsi_real dpmin = INFINITY;
+    for (int k = 0; k < cp->n_solids; k++) { /* the force held so far, for the prediction */
+        struct solid *s = &cp->solids[k];
+        if (s->n > 0) {
+            memcpy(s->fprev, s->force, (size_t)s->n * dim * sizeof(fsi_real));
+        }
+    }
     if (cp->decomposed) { /* the mirrors' force, velocity and pressure, to the solids' owners */
         FSI_CALL(coupling_collect(cp, fwall, vw, pw));
     }
@@ -498,6 +511,9 @@ fsi_err fsi_coupling_gather(fsi_coupling *cp, const fsi_real *xf, const struct f
         } else {
             memcpy(s->force, fwall + o, nd * sizeof(fsi_real));
             memcpy(s->vbar, vw + o, nd * sizeof(fsi_real));
+        }
+        if (!cp->gathered) { /* no earlier force to extrapolate from */
+            memcpy(s->fprev, s->force, nd * sizeof(fsi_real));
         }
         const fsi_real amax = 2.0 * (dim == 2 ? s->dp : s->dp * s->dp), z = zfac;
         for (fsi_idx i = 0; i < s->n; i++) {
@@ -536,6 +552,7 @@ fsi_err fsi_coupling_gather(fsi_coupling *cp, const fsi_real *xf, const struct f
     if (fw && xf) {
         set_gaps(st, d2min, d2int, dpmin);
     }
+    cp->gathered = true;
     return check_balance(cp);
 }
 
@@ -555,6 +572,7 @@ void fsi_coupling_add_force(const fsi_coupling *cp, int id, fsi_real *fext)
     const struct solid *s = &cp->solids[id];
     const int dim = s->ps->dim;
     const fsi_real *v = fsi_particles_real(s->ps, s->ps->f_v);
+    const fsi_real cn = s->predict ? 1.5 : 1.0, cp_ = s->predict ? -0.5 : 0.0;
     for (fsi_idx i = 0; i < s->n; i++) {
         const size_t o = (size_t)i * dim;
         const fsi_real *zn = s->zn + o;
@@ -566,7 +584,7 @@ void fsi_coupling_add_force(const fsi_coupling *cp, int id, fsi_real *fext)
         }
         const fsi_real c = zz > 0 ? zdv / sqrt(zz) : 0; /* (v - vbar) . n */
         for (int d = 0; d < dim; d++) {
-            fext[o + d] += s->force[o + d] - c * zn[d];
+            fext[o + d] += cn * s->force[o + d] + cp_ * s->fprev[o + d] - c * zn[d];
         }
     }
 }
@@ -613,9 +631,9 @@ fsi_err fsi_coupling_state(fsi_coupling *cp, const char *prefix, struct fsi_stat
     for (int k = 0; k < cp->n_solids; k++) {
         struct solid *so = &cp->solids[k];
         const size_t nd = (size_t)so->n * so->ps->dim;
-        fsi_real *arr[5] = {so->x0, so->v0, so->force, so->zn, so->vbar};
-        static const char *const names[5] = {"x0", "v0", "force", "zn", "vbar"};
-        for (int q = 0; q < 5; q++) {
+        fsi_real *arr[6] = {so->x0, so->v0, so->force, so->zn, so->vbar, so->fprev};
+        static const char *const names[6] = {"x0", "v0", "force", "zn", "vbar", "fprev"};
+        for (int q = 0; q < 6 - !so->predict; q++) {
             char name[32];
             snprintf(name, sizeof name, "solid%d_%s", k, names[q]);
             FSI_CALL(fsi_state_add(s, prefix, name, FSI_S_REAL, arr[q], nd));

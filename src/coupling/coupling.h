@@ -56,6 +56,8 @@ struct fsi_coupling_params {
     int max_substeps; /* cap of the automatic choice (default 1000) */
     fsi_real impedance; /* factor of the fluid's acoustic impedance in the substep response
                          * (default 0 = off; see fsi_coupling_add_force) */
+    bool predict; /* the substeps hold the force extrapolated to the step's middle, 1.5 F_n -
+                   * 0.5 F_n-1, instead of the last gather's F_n (see fsi_coupling_add_force) */
     bool wall_acceleration; /* the mirrors carry the solid's mean acceleration into the wall
                              * pressure (default false: see below) */
     fsi_real gravity[3]; /* the fluid's body acceleration (its model's), for the force balance
@@ -138,8 +140,9 @@ fsi_err fsi_coupling_gather(fsi_coupling *cp, const fsi_real *xf, const struct f
 const fsi_real *fsi_coupling_force(const fsi_coupling *cp, int id);
 /** Restart the window of window_gap and window_gap_interior. */
 void fsi_coupling_reset_window(fsi_coupling *cp);
-/** List the state a checkpoint must hold: each solid's held force, impedance terms, the
- *  velocity the fluid saw, the step-start state, and the window minima. Names start with
+/** List the state a checkpoint must hold: each solid's held force (and the one before, with
+ *  predict), impedance terms, the velocity the fluid saw, the step-start state, and the window
+ *  minima. Names start with
  *  @p prefix. */
 fsi_err fsi_coupling_state(fsi_coupling *cp, const char *prefix, struct fsi_state *s);
 /** The checkpoint name of solid @p id's particle set: its per-particle state (held force, step
@@ -156,7 +159,10 @@ void fsi_coupling_restored(fsi_coupling *cp);
  *  none where p_i <= 0), vbar_i the velocity the fluid saw. A wall moving into the fluid at u
  *  raises its pressure by rho c u at once; the held force only answers one fluid step later, and
  *  that lag drives particle-scale oscillations of the solid (negative damping of about 0.16 Z A
- *  at the fluid's Courant number 0.25) unless the response is applied in the substeps. */
+ *  at the fluid's Courant number 0.25) unless the response is applied in the substeps.
+ *  With predict the held force is 1.5 F_n - 0.5 F_n-1 (F_n-1 the gather before; the first
+ *  gather takes F_n-1 = F_n): the force at the middle of the step the substeps span, not at
+ *  its start, which takes the lag's negative damping away (docs/coupling.md). */
 void fsi_coupling_add_force(const fsi_coupling *cp, int id, fsi_real *fext);
 
 /** Decomposed runs (method wall; the fluid decomposed with fsi_wcsph_decompose, the solids by

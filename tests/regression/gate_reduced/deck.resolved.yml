@@ -22,6 +22,7 @@ coupling:
   max_substeps: 1000
   impedance: 0
   wall_acceleration: false
+  predict: true
 bodies:
 - name: water
   kind: fluid
@@ -80,8 +81,8 @@ bodies:
     fixed: true
   kind: tlsph_solid
   kernel: wendland_c2
-  hourglass: 0.05
   hourglass_form: central
+  hourglass: 0.05
   viscosity:
     alpha: 0
     beta: 0

@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: MIT
  * tests/unit/coupling/test_coupling.c - solid particles as moving wall particles of the fluid
  * (coupling/coupling.h): exact action = reaction between the fluid and the mirrored solid, the
- * mirrors' masses, gids and interpolated state, the pinball method's exact momentum exchange and
+ * mirrors' masses, gids and interpolated state, the predicted hold, the pinball method's exact momentum exchange and
  * closed gaps, the multirate step choice, bad arguments. */
 #include <setjmp.h>
 #include <stdarg.h>
@@ -347,6 +347,55 @@ static void test_pinball(void **state)
     }
 }
 
+/* The predicted hold (params.predict, the default): after one gather the substeps hold F_1, after
+ * a second F_2 + (F_2 - F_1)/2; without it F_2. The solid moves as the fluid saw it, so the
+ * acoustic response adds nothing. */
+static void test_predict(void **state)
+{
+    (void)state;
+    const int dim = 2;
+    struct rig r;
+    rig_make(&r, dim, 0, false);
+    fsi_idx first, n;
+    fsi_coupling_mirrors(r.cp, r.id, &first, &n);
+    static fsi_real f1[3 * 400], f2[3 * 400], held[3 * 400];
+    assert_true((size_t)n * dim <= sizeof f1 / sizeof f1[0]);
+    fsi_real *vs = fsi_particles_real(r.solid, r.solid->f_v);
+    fsi_real *rho = fsi_particles_real(r.fl, fsi_particles_find(r.fl, FSI_WCSPH_F_RHO));
+    for (int pass = 0; pass < 2; pass++) {
+        if (pass == 1) { /* another fluid state: other pressures, another force */
+            for (fsi_idx i = 0; i < r.fl->n_owned; i++) {
+                rho[i] *= 1.003;
+            }
+        }
+        fsi_coupling_begin(r.cp);
+        fsi_coupling_sync(r.cp, 1e-3, 1.0);
+        assert_int_equal(fsi_wcsph_compute_rates(r.wc), FSI_OK);
+        assert_int_equal(fsi_coupling_gather(r.cp, fsi_particles_real(r.fl, r.fl->f_x),
+                                             fsi_wcsph_get_nlist(r.wc, FSI_WCSPH_LIST_FW)),
+                         FSI_OK);
+        memcpy(pass ? f2 : f1, fsi_coupling_force(r.cp, r.id), sizeof(fsi_real) * n * dim);
+        const fsi_real *vw = fsi_particles_real(r.walls, r.walls->f_v) + (size_t)first * dim;
+        memcpy(vs, vw, sizeof(fsi_real) * (size_t)n * dim);
+        memset(held, 0, sizeof held);
+        fsi_coupling_add_force(r.cp, r.id, held);
+        fsi_real worst = 0, scale = 0;
+        for (size_t q = 0; q < (size_t)n * dim; q++) {
+            const fsi_real want = pass ? 1.5 * f2[q] - 0.5 * f1[q] : f1[q];
+            worst = fmax(worst, fabs(held[q] - want));
+            scale = fmax(scale, fabs(want));
+        }
+        assert_true(scale > 0);
+        assert_true(worst <= 1e-14 * scale);
+    }
+    fsi_real d = 0;
+    for (size_t q = 0; q < (size_t)n * dim; q++) {
+        d = fmax(d, fabs(f2[q] - f1[q]));
+    }
+    assert_true(d > 0); /* the two gathers differ, so the prediction was tested */
+    rig_free(&r);
+}
+
 static void test_substeps(void **state)
 {
     (void)state;
@@ -430,6 +479,7 @@ int main(void)
         cmocka_unit_test(test_mirrors),
         cmocka_unit_test(test_action_reaction),
         cmocka_unit_test(test_pinball),
+        cmocka_unit_test(test_predict),
         cmocka_unit_test(test_substeps),
         cmocka_unit_test(test_bad_arguments),
     };
