@@ -150,7 +150,7 @@ static fsi_err fl_distribute(struct fsi_case *c, struct fsi_body *b)
     struct fl_body *fb = fl_of(b);
     const struct fsi_particles *ws = fb->wall >= 0 ? c->bodies[fb->wall].ps : c->coupling_walls;
     fsi_idx n_whole = ws ? ws->n_owned : 0, first = 0, nm = 0;
-    if (c->coupling && fsi_coupling_get_params(c->coupling)->method == FSI_COUPLING_WALL) {
+    if (c->coupling) { /* the mirrors (either method) follow the fluid's regions */
         fsi_coupling_mirrors(c->coupling, 0, &first, &nm);
         n_whole = first;
     }

@@ -178,13 +178,6 @@ static fsi_err check_steps(struct fsi_case *c, fsi_params *p)
  * body spread over the ranks. */
 static fsi_err distribute(struct fsi_case *c, fsi_params *p)
 {
-    const fsi_pnode *root = fsi_params_root(p);
-    FSI_CALL(fsi_params_require(p, fsi_pnode_child(root, "coupling"), "method",
-                                !c->coupling || fsi_coupling_get_params(c->coupling)->method ==
-                                                    FSI_COUPLING_WALL,
-                                "the pinball coupling runs on one rank only "
-                                "(this run has %d ranks; method wall runs on any)",
-                                c->nranks));
     FSI_CALL(fsi_integrator_admits_ranks(c, p));
     for (int b = 0; b < c->n_bodies; b++) {
         struct fsi_body *bd = &c->bodies[b];

@@ -377,8 +377,12 @@ static int coupling_cols(const struct fsi_case *c, const struct fsi_probe *pr, c
 {
     (void)pr;
     static const char *const tail[] = {"loaded", "min_gap", "min_gap_inner", "substeps", "balance"};
+    static const char *const pin[] = {"pinned"};
     int n = vector_cols(c->dim, "f", cols, 0);
-    return named_cols(tail, 5, cols, n);
+    n = named_cols(tail, 5, cols, n);
+    return fsi_coupling_get_params(c->coupling)->method == FSI_COUPLING_PINBALL
+               ? named_cols(pin, 1, cols, n)
+               : n;
 }
 
 static int coupling_values(const struct fsi_run_ctx *r, const struct fsi_probe *pr, fsi_real *val)
@@ -395,6 +399,9 @@ static int coupling_values(const struct fsi_run_ctx *r, const struct fsi_probe *
     val[n++] = isfinite(cs->window_gap_interior) ? cs->window_gap_interior : -1;
     val[n++] = r->substeps;
     val[n++] = cs->window_balance; /* the largest since the previous row */
+    if (fsi_coupling_get_params(r->c->coupling)->method == FSI_COUPLING_PINBALL) {
+        val[n++] = (fsi_real)cs->window_pinned; /* pairs held, the most since the previous row */
+    }
     return n;
 }
 

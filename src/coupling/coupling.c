@@ -59,9 +59,7 @@ struct fsi_coupling {
     int64_t plan_builds;
     struct fsi_particles *fluid; /* fsi_coupling_add_fluid */
     fsi_real fluid_dp;
-    fsi_contact *ct;             /* pinball: fluid-solid pairs, solids kinematic */
-    struct fsi_cellgrid grid;    /* pinball: gap search scratch */
-    struct fsi_nlist nl;
+    fsi_contact *ct;             /* pinball: fluid-solid pairs (both masses in the solve) */
     bool gathered; /* a gather has run: fprev holds one (the first keeps F_n-1 = F_n) */
 };
 
@@ -72,9 +70,11 @@ static fsi_err coupling_reduce_stats(fsi_coupling *cp, fsi_real *d2min, fsi_real
                                      fsi_real *dpmin);
 
 /* The pinball layer's multiplier solve: projected Gauss-Seidel, frictionless, to a residual of
- * 1e-6 of the fluid's sound speed (the gap-based right-hand side takes up what is left next step). */
+ * 1e-12 of the fluid's sound speed (its few pairs are nearly independent: two sweeps reach
+ * round-off on the gate), so that the result does not depend on the sweeps' order, which the
+ * ranks change. */
 #define PINBALL_SWEEPS 200
-#define PINBALL_TOL 1e-6
+#define PINBALL_TOL 1e-12
 
 void fsi_coupling_params_default(struct fsi_coupling_params *p)
 {
@@ -84,6 +84,7 @@ void fsi_coupling_params_default(struct fsi_coupling_params *p)
     p->max_substeps = 1000;
     p->impedance = 0.0; /* off: on at 1 it springs the elastic obstacle back upstream */
     p->predict = true;  /* held 1.5 F_n - 0.5 F_n-1: the last gather alone lags by half a step */
+    p->radius_factor = 0.25; /* pinballs meet at half the spacing; the mirrors hold fluid at one */
 }
 
 fsi_err fsi_coupling_create(const struct fsi_coupling_params *prm, struct fsi_particles *walls,
@@ -100,6 +101,8 @@ fsi_err fsi_coupling_create(const struct fsi_coupling_params *prm, struct fsi_pa
               FSI_ERR_ARG, "fluid density %g, sound speed %g", rho0_fluid, c0_fluid);
     FSI_CHECK(prm->impedance >= 0 && isfinite(prm->impedance), FSI_ERR_ARG,
               "impedance factor %g (must be >= 0)", prm->impedance);
+    FSI_CHECK(prm->method != FSI_COUPLING_PINBALL || prm->radius_factor > 0, FSI_ERR_ARG,
+              "pinball radius factor %g (must be > 0)", prm->radius_factor);
     if (fsi_particles_find(walls, FSI_FLD_ACC) < 0) { /* the fluid model keeps it */
         int id;
         FSI_CALL(fsi_particles_register(walls, FSI_FLD_ACC, FSI_T_REAL, walls->dim,
@@ -151,7 +154,7 @@ fsi_err fsi_coupling_add_fluid(fsi_coupling *cp, struct fsi_particles *fluid, fs
     cp->fluid = fluid;
     cp->fluid_dp = dp;
     if (cp->ct) {
-        FSI_CALL(fsi_contact_add_fluid(cp->ct, fluid, 0.5 * dp));
+        FSI_CALL(fsi_contact_add_fluid(cp->ct, fluid, cp->prm.radius_factor * dp));
     }
     return FSI_OK;
 }
@@ -178,8 +181,6 @@ void fsi_coupling_destroy(fsi_coupling **cp)
         fsi_free(so->buf);
     }
     fsi_contact_destroy(&(*cp)->ct);
-    fsi_cellgrid_finalize(&(*cp)->grid);
-    fsi_nlist_finalize(&(*cp)->nl);
     fsi_free(*cp);
     *cp = NULL;
 }
@@ -219,10 +220,8 @@ fsi_err fsi_coupling_add_solid(fsi_coupling *cp, struct fsi_particles *solid, fs
     s->f_side = fsi_particles_find(solid, FSI_FLD_WALL_SIDE);
     s->predict = cp->prm.predict;
     *id = cp->n_solids - 1;
-    if (cp->ct) { /* pinball: no mirrors; the solid's boundary particles join the layer */
-        FSI_CALL(fsi_contact_add_body(cp->ct, solid, dp, 0.5 * dp, rigid));
-        fsi_coupling_begin(cp);
-        return FSI_OK;
+    if (cp->ct) { /* pinball: the solid's boundary particles join the layer, besides the mirrors */
+        FSI_CALL(fsi_contact_add_body(cp->ct, solid, dp, cp->prm.radius_factor * dp, rigid));
     }
     struct fsi_particles *w = cp->walls;
     if (s->f_side >= 0 && fsi_particles_find(w, FSI_FLD_WALL_SIDE) < 0) {
@@ -297,9 +296,6 @@ static void copy_sides(fsi_coupling *cp, const struct solid *s)
 
 fsi_err fsi_coupling_sync(fsi_coupling *cp, fsi_real dt, fsi_real frac)
 {
-    if (cp->ct) {
-        return FSI_OK; /* pinball: no mirrors */
-    }
     if (cp->decomposed) {
         return coupling_sync_mirrors(cp, dt, frac);
     }
@@ -383,34 +379,36 @@ static fsi_err check_balance(fsi_coupling *cp)
     const int dim = fl->dim;
     fsi_real sum[4] = {0, 0, 0, 0}; /* the residual's components, then S */
     const fsi_real *mf = fsi_particles_real(fl, fl->f_m);
-    const bool pinball = cp->ct != NULL;
-    const int fa = fsi_particles_find(fl, pinball ? FSI_COUPLING_F_FORCE : FSI_FLD_ACC);
-    FSI_CHECK(fa >= 0, FSI_ERR_INTERNAL, "the fluid has no \"%s\" field",
-              pinball ? FSI_COUPLING_F_FORCE : FSI_FLD_ACC);
-    const fsi_real *af = fsi_particles_real(fl, fa);
-    for (fsi_idx i = 0; i < fl->n_owned; i++) { /* the solids' (and the tank's) force on it */
+    const fsi_real *af = fsi_particles_real(fl, fsi_particles_find(fl, FSI_FLD_ACC));
+    const fsi_real *cf = cp->ct ? fsi_particles_real(fl, fsi_particles_find(fl, FSI_COUPLING_F_FORCE))
+                                : NULL;
+    for (fsi_idx i = 0; i < fl->n_owned; i++) { /* every wall's force on it, and the multipliers' */
         fsi_real f[3];
         for (int d = 0; d < dim; d++) {
-            const fsi_real a = af[(size_t)i * dim + d];
-            f[d] = pinball ? a : mf[i] * (a - cp->prm.gravity[d]);
+            f[d] = mf[i] * (af[(size_t)i * dim + d] - cp->prm.gravity[d]);
         }
         add_force(f, dim, true, true, sum);
-    }
-    if (!pinball) { /* the tank's share out of it, every wall's magnitude into S */
-        const struct fsi_particles *w = cp->walls;
-        const fsi_real *fw = fsi_particles_real(w, fsi_particles_find(w, FSI_FLD_FLUID_FORCE));
-        const int32_t *fs = fsi_particles_int(w, cp->f_solid);
-        for (fsi_idx j = 0; j < w->n_owned; j++) {
-            add_force(fw + (size_t)j * dim, dim, fs[j] == 0, true, sum);
+        if (cf) {
+            add_force(cf + (size_t)i * dim, dim, true, true, sum);
         }
+    }
+    /* the tank's share out of it, every wall's magnitude into S */
+    const struct fsi_particles *w = cp->walls;
+    const fsi_real *fw = fsi_particles_real(w, fsi_particles_find(w, FSI_FLD_FLUID_FORCE));
+    const int32_t *fs = fsi_particles_int(w, cp->f_solid);
+    for (fsi_idx j = 0; j < w->n_owned; j++) {
+        add_force(fw + (size_t)j * dim, dim, fs[j] == 0, true, sum);
     }
     for (int k = 0; k < cp->n_solids; k++) { /* what the solids carry */
         const struct solid *s = &cp->solids[k];
-        const fsi_real *f = pinball ? fsi_particles_real(
-                                          s->ps, fsi_particles_find(s->ps, FSI_COUPLING_F_FORCE))
-                                    : s->force;
-        for (fsi_idx i = 0; i < s->n; i++) { /* (wall: the mirrors' are in S already) */
-            add_force(f + (size_t)i * dim, dim, true, pinball, sum);
+        const fsi_real *f =
+            cp->ct ? fsi_particles_real(s->ps, fsi_particles_find(s->ps, FSI_COUPLING_F_FORCE))
+                   : NULL;
+        for (fsi_idx i = 0; i < s->n; i++) { /* (the mirrors' magnitudes are in S already) */
+            add_force(s->force + (size_t)i * dim, dim, true, false, sum);
+            if (f) {
+                add_force(f + (size_t)i * dim, dim, true, true, sum);
+            }
         }
     }
     if (cp->decomposed) {
@@ -422,62 +420,25 @@ static fsi_err check_balance(fsi_coupling *cp)
     return FSI_OK;
 }
 
-/* Pinball: the statistics of the last constraint (its impulses are already in the solids'
- * velocities; the layer's force field holds them as forces over the step) and the gaps by a
- * search of the fluid around each solid. */
-static fsi_err gather_pinball(fsi_coupling *cp, const fsi_real *xf)
+/* Pinball: the multipliers' forces of the last constraint (already in the velocities) into the
+ * total force on the solids. */
+static void add_pinball_forces(fsi_coupling *cp)
 {
     struct fsi_coupling_stats *st = &cp->stats;
-    memset(st->force, 0, sizeof st->force);
-    st->n_loaded = 0;
-    st->min_gap = st->min_gap_interior = INFINITY;
-    fsi_real d2min = INFINITY, d2int = INFINITY, dpmin = INFINITY;
-    for (int k = 0; k < cp->n_solids; k++) {
-        struct solid *s = &cp->solids[k];
+    st->n_pinned = cp->ct ? fsi_contact_get_stats(cp->ct)->n_active : 0;
+    for (int k = 0; cp->ct && k < cp->n_solids; k++) {
+        const struct solid *s = &cp->solids[k];
         const int dim = s->ps->dim;
-        const size_t nd = (size_t)s->n * dim;
-        const fsi_real *f = fsi_particles_real(s->ps, fsi_particles_find(s->ps, FSI_COUPLING_F_FORCE));
-        for (size_t q = 0; q < nd; q++) {
+        const fsi_real *f =
+            fsi_particles_real(s->ps, fsi_particles_find(s->ps, FSI_COUPLING_F_FORCE));
+        for (size_t q = 0; q < (size_t)s->n * dim; q++) {
             st->force[q % dim] += f[q];
         }
-        for (fsi_idx i = 0; i < s->n; i++) {
-            fsi_real f2 = 0;
-            for (int d = 0; d < dim; d++) {
-                f2 += f[(size_t)i * dim + d] * f[(size_t)i * dim + d];
-            }
-            st->n_loaded += f2 > 0;
-        }
-        dpmin = fmin(dpmin, s->dp);
-        if (!xf || s->n == 0 || cp->fluid->n_owned == 0) {
-            continue;
-        }
-        const fsi_real *xs = fsi_particles_real(s->ps, s->ps->f_x);
-        const fsi_real rc = 2 * s->dp + 0.5 * cp->fluid_dp; /* beyond the pinballs' contact */
-        /* decomposed: the solid's ghosts too (its particles within the kernel support of this
-         * rank's own); a fluid particle near the solid is on this rank or a neighbour's */
-        const fsi_idx ns = s->ps->n_owned + (cp->decomposed ? s->ps->n_ghost : 0);
-        FSI_CALL(fsi_cellgrid_build(&cp->grid, dim, xs, ns, rc));
-        FSI_CALL(fsi_nlist_build(&cp->nl, &cp->grid, xf, cp->fluid->n_owned, xs, rc, false));
-        for (fsi_idx i = 0; i < cp->nl.n; i++) {
-            for (fsi_idx q = cp->nl.offset[i]; q < cp->nl.offset[i + 1]; q++) {
-                const fsi_idx j = cp->nl.nbr[q];
-                gap_pair(xf + (size_t)i * dim, xs + (size_t)j * dim, dim, !(s->bnd && s->bnd[j]),
-                         &d2min, &d2int);
-            }
-        }
     }
-    if (cp->decomposed) {
-        FSI_CALL(coupling_reduce_stats(cp, &d2min, &d2int, &dpmin));
-    }
-    set_gaps(st, d2min, d2int, dpmin);
-    return check_balance(cp);
 }
 
 fsi_err fsi_coupling_gather(fsi_coupling *cp, const fsi_real *xf, const struct fsi_nlist *fw)
 {
-    if (cp->ct) {
-        return gather_pinball(cp, xf);
-    }
     struct fsi_particles *w = cp->walls;
     const int dim = w->dim;
     const fsi_real *fwall = fsi_particles_real(w, fsi_particles_find(w, FSI_FLD_FLUID_FORCE));
@@ -535,6 +496,7 @@ fsi_err fsi_coupling_gather(fsi_coupling *cp, const fsi_real *xf, const struct f
             }
         }
     }
+    add_pinball_forces(cp);
     fsi_real d2min = INFINITY, d2int = INFINITY;
     const int32_t *fs = fsi_particles_int(w, cp->f_solid), *fi = fsi_particles_int(w, cp->f_interior);
     for (fsi_idx i = 0; fw && xf && i < fw->n; i++) {
@@ -552,6 +514,7 @@ fsi_err fsi_coupling_gather(fsi_coupling *cp, const fsi_real *xf, const struct f
     if (fw && xf) {
         set_gaps(st, d2min, d2int, dpmin);
     }
+    st->window_pinned = st->n_pinned > st->window_pinned ? st->n_pinned : st->window_pinned;
     cp->gathered = true;
     return check_balance(cp);
 }
@@ -565,6 +528,7 @@ void fsi_coupling_reset_window(fsi_coupling *cp)
 {
     cp->stats.window_gap = cp->stats.window_gap_interior = INFINITY;
     cp->stats.window_balance = 0;
+    cp->stats.window_pinned = 0;
 }
 
 void fsi_coupling_add_force(const fsi_coupling *cp, int id, fsi_real *fext)
@@ -678,11 +642,9 @@ fsi_err fsi_coupling_decompose(fsi_coupling *cp, MPI_Comm comm, const int64_t *w
                                const int32_t *const *owners)
 {
     FSI_CHECK(cp && wall_builds && owners, FSI_ERR_ARG, "NULL argument");
-    /* pinball: the layer's Gauss-Seidel sweeps become Jacobi between ranks, which converge to
-     * the solver's tolerance, not to round-off, and its gap diagnostic would only see the solid
-     * particles each rank holds: one rank only */
-    FSI_CHECK(!cp->ct, FSI_ERR_ARG,
-              "the pinball coupling runs on one rank only: it is not supported on several ranks");
+    if (cp->ct) { /* pairs across ranks through ghost pinballs (contact/contact_mpi.c) */
+        FSI_CALL(fsi_contact_set_comm(cp->ct, comm));
+    }
     cp->decomposed = true;
     cp->comm = comm;
     cp->wall_builds = wall_builds;
@@ -857,9 +819,11 @@ static fsi_err coupling_reduce_stats(fsi_coupling *cp, fsi_real *d2min, fsi_real
                                      fsi_real *dpmin)
 {
     struct fsi_coupling_stats *st = &cp->stats;
-    fsi_real sum[4] = {st->force[0], st->force[1], st->force[2], (fsi_real)st->n_loaded};
+    fsi_real sum[5] = {st->force[0], st->force[1], st->force[2], (fsi_real)st->n_loaded,
+                       (fsi_real)st->n_pinned};
     fsi_real mn[3] = {*d2min, *d2int, *dpmin};
-    FSI_CALL(fsi_comm_sum_real(cp->comm, sum, 4));
+    FSI_CALL(fsi_comm_sum_real(cp->comm, sum, 5));
+    st->n_pinned = (fsi_idx)sum[4];
     FSI_CALL(fsi_comm_min_real(cp->comm, mn, 3));
     memcpy(st->force, sum, sizeof st->force);
     st->n_loaded = (fsi_idx)sum[3];

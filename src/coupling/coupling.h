@@ -16,19 +16,17 @@
  * (velocity (x1 - x0)/dt, acceleration (v1 - v0)/dt), and its end-of-step one at their current
  * state. The mirrors occupy [first, first + n) of the wall set, after the tank's own walls.
  *
- * Method `pinball` (docs/coupling.md): the fluid does not see the solids in its
- * sums. Every fluid particle is a pinball of radius dp_f/2 and the solids' boundary particles
- * (contact/contact.h) pinballs of radius dp_s/2 in a contact layer of the coupling's own; after
- * the fluid's velocity correction, with the solids at the end of their substeps, impulses
+ * Method `pinball` (docs/coupling.md): the solids are mirrored as in method wall (the fluid's
+ * kernel is complete at the solid and the pressure load is the mirrors'), and besides, every
+ * fluid particle and every boundary particle of a coupled solid (contact/contact.h) is a pinball
+ * of radius radius_factor times its spacing in a contact layer of the coupling's own: after the
+ * fluid's velocity correction, with the solids at the end of their substeps, impulses
  * lambda_k >= 0 along the line of centres make the predicted gap of every fluid-solid pair
  * non-negative, g_k + dt/2 (v_f - v_s) . n_k >= 0 (the fluid then drifts half a step), and act
- * on both particles at once (fsi_coupling_constrain): momentum is exchanged exactly every step,
- * and the solid particle's mass takes part in the solve, so the fluid cannot push a light
- * structure with a lagged force (the explicit added-mass loop: a first version that held the
- * reaction for the next step's substeps, the solid kinematic in the solve, blew up on the
- * hydrostatic plate).
- * Method wall runs decomposed (fsi_coupling_decompose); pinball on one rank. Pointers are
- * borrowed. */
+ * on both particles at once (fsi_coupling_constrain), the solid particle's mass in the solve:
+ * no fluid particle gets closer to a solid boundary particle than the sum of their radii, and
+ * momentum is exchanged exactly. Both methods run decomposed (fsi_coupling_decompose; the
+ * layer's pairs across ranks through its ghost pinballs). Pointers are borrowed. */
 #ifndef FSI_COUPLING_H
 #define FSI_COUPLING_H
 #include "core/err.h"
@@ -56,6 +54,9 @@ struct fsi_coupling_params {
     int max_substeps; /* cap of the automatic choice (default 1000) */
     fsi_real impedance; /* factor of the fluid's acoustic impedance in the substep response
                          * (default 0 = off; see fsi_coupling_add_force) */
+    fsi_real radius_factor; /* pinball: each pinball's radius / its body's spacing (default 0.25:
+                             * a fluid particle is held off a solid boundary particle at half the
+                             * mean spacing, where the mirrors' pressure keeps it at one) */
     bool predict; /* the substeps hold the force extrapolated to the step's middle, 1.5 F_n -
                    * 0.5 F_n-1, instead of the last gather's F_n (see fsi_coupling_add_force) */
     bool wall_acceleration; /* the mirrors carry the solid's mean acceleration into the wall
@@ -75,14 +76,17 @@ struct fsi_coupling_stats {
     /* the smallest min_gap and min_gap_interior over every gather since the last
      * fsi_coupling_reset_window (so that a probe row covers every step since the previous row) */
     fsi_real window_gap, window_gap_interior;
+    /* pinball: fluid-solid pairs the multipliers held at the last constraint (over all ranks),
+     * and the most since fsi_coupling_reset_window */
+    fsi_idx n_pinned, window_pinned;
     /* action = reaction, measured at every gather: |F_sf + F_fs| / S, F_sf the force the solids
      * are handed, F_fs the force of the solids on the fluid, S the sum of the magnitudes that
      * make them up. Wall method: F_fs = sum over the fluid of m (a - g) plus the tank walls'
      * share (sum of their "fluid_force"; the fluid's own pairs cancel), so the fluid model's
      * pair reactions, the hand-over to the solids and, decomposed, its transfer between the
      * ranks are all in it; S = sum of m |a - g| and of every wall's |fluid_force|. Pinball:
-     * F_fs = the multipliers' force on the fluid, S = the sum of |coupling_force| on both
-     * sides. Round-off (about 1e-15) when the exchange is exact; window_balance is the largest
+     * the multipliers' forces (coupling_force) on both sides are added to F_fs and F_sf and
+     * their magnitudes to S. Round-off (about 1e-15) when the exchange is exact; window_balance is the largest
      * since fsi_coupling_reset_window. The substeps' impedance term (fsi_coupling_add_force)
      * is not in F_sf: it is a damping about the fluid step's mean velocity whose impulses
      * telescope (bounded by Z A times one step's change of displacement). */
@@ -100,8 +104,8 @@ fsi_err fsi_coupling_create(const struct fsi_coupling_params *prm, struct fsi_pa
                             fsi_real rho0_fluid, fsi_real c0_fluid, fsi_coupling **out);
 void fsi_coupling_destroy(fsi_coupling **cp); /**< NULL-safe; sets *cp = NULL. */
 
-/** The fluid set of a pinball coupling (every particle a pinball of radius @p dp / 2); for the
- *  wall method it only records the set. Call before adding the solids. */
+/** The fluid set of the coupling (pinball: every particle a pinball of radius radius_factor
+ *  @p dp). Call before adding the solids. */
 fsi_err fsi_coupling_add_fluid(fsi_coupling *cp, struct fsi_particles *fluid, fsi_real dp);
 
 /** Mirror every owned particle of the solid set @p solid (reference density @p rho0_solid, its
@@ -129,12 +133,11 @@ fsi_err fsi_coupling_constrain(fsi_coupling *cp, fsi_real dt);
  *  the order of rho_f h per unit area, more than a rubber gate's particle layer (rho_s dp): the
  *  explicit loop then has a gain above 1 and diverges within 2 ms (docs/coupling.md). Left out, p_w misses rho_f a_w . r, about 1 % of the gate's load. */
 fsi_err fsi_coupling_sync(fsi_coupling *cp, fsi_real dt, fsi_real frac);
-/** Take the wall set's "fluid_force" of the mirrors (pinball: the reaction of the last
- *  constraint's impulses) as the solids' coupling force (held until the next gather) and fill
- *  the statistics; the gap is measured over the fluid-wall list @p fw (the fluid model's,
- *  fsi_wcsph_get_nlist) with the fluid positions @p xf (NULL @p fw: no gap; pinball: a search of
- *  its own over the solids' particles, @p fw unused; the force is the reaction of the last
- *  constraint, already in the solids' velocities, so none is held). */
+/** Take the wall set's "fluid_force" of the mirrors as the solids' coupling force (held until
+ *  the next gather) and fill the statistics (pinball: the total force adds the last
+ *  constraint's, already in the solids' velocities, so not held); the gap is measured over the
+ *  fluid-wall list @p fw (the fluid model's, fsi_wcsph_get_nlist) with the fluid positions
+ *  @p xf (NULL @p fw: no gap). */
 fsi_err fsi_coupling_gather(fsi_coupling *cp, const fsi_real *xf, const struct fsi_nlist *fw);
 /** The force of the last gather on solid @p id's particles [N], dim per particle (borrowed). */
 const fsi_real *fsi_coupling_force(const fsi_coupling *cp, int id);
@@ -165,7 +168,7 @@ void fsi_coupling_restored(fsi_coupling *cp);
  *  its start, which takes the lag's negative damping away (docs/coupling.md). */
 void fsi_coupling_add_force(const fsi_coupling *cp, int id, fsi_real *fext);
 
-/** Decomposed runs (method wall; the fluid decomposed with fsi_wcsph_decompose, the solids by
+/** Decomposed runs (either method; the fluid decomposed with fsi_wcsph_decompose, the solids by
  *  TLSPH's fixed bisection): the solid particles stay with their owners, whose rank for each gid
  *  of solid k is @p owners[k][gid] (borrowed); the mirrors move with the fluid's wall set, and
  *  every sync and gather first rebuilds the plans between the two when *@p wall_builds (the

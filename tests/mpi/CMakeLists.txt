@@ -152,10 +152,6 @@ function(fsi_add_mpi_refusal name)
   set_tests_properties(${name} PROPERTIES LABELS "mpi" TIMEOUT 120
     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 endfunction()
-fsi_add_mpi_refusal(mpi_refuse_pinball_coupling DECK cases/elastic_gate/elastic_gate.yml
-  SET coupling.method=pinball
-  MATCH "--set:1:[0-9]*: key .coupling.method.: the pinball coupling runs on one rank only")
-
 # Fluid-structure coupling, method wall (coupling.h fsi_coupling_decompose: the solids split by
 # TLSPH's fixed bisection, the mirrors moving with the fluid's walls, x/v to the mirrors and the
 # fluid's force back through a plan rebuilt with the fluid's lists): the coupled case tests,
@@ -175,6 +171,20 @@ fsi_add_mpi_test(mpi_elastic_obstacle_2d DECK cases/elastic_obstacle/elastic_obs
       "bodies.1.geometry.0.box.max=[0.596,0.4]" solver.end_time=0.05 output.snapshot_interval=0)
 fsi_add_mpi_test(mpi_column_plate_3d DECK cases/column_plate_3d/column_plate_3d.yml
   SET solver.end_time=0.05 output.snapshot_interval=0)
+# Method pinball (the mirrors as above, and the fluid-solid pinball pairs through the contact
+# layer's ghost pinballs across ranks): the reduced gate at the default pinball radius (0.25 dp) to
+# 0.05 s, and with pinballs of 0.5 dp, which the multipliers hold from 0.009 s on (2-8 pairs a
+# step), to 0.0115 s: each impulse answers a gap over the half step (lambda ~ g / dt), so the
+# ranks' round-off in the positions grows by about 1/(c0 dt) at every contact and a longer window
+# leaves the rank-invariance tolerance (1e-6 of the force by 0.014 s).
+fsi_add_mpi_test(mpi_elastic_gate_2d_pinball DECK cases/elastic_gate/elastic_gate.yml
+  SET bodies.0.spacing=0.0025 bodies.1.spacing=0.0025 "bodies.1.geometry.0.box.min=[-0.0075,-0.0075]"
+      "bodies.1.geometry.0.box.max=[0.5075,0.2]" solver.end_time=0.05 output.snapshot_interval=0
+      coupling.method=pinball)
+fsi_add_mpi_test(mpi_elastic_gate_2d_pinball_held DECK cases/elastic_gate/elastic_gate.yml
+  SET bodies.0.spacing=0.0025 bodies.1.spacing=0.0025 "bodies.1.geometry.0.box.min=[-0.0075,-0.0075]"
+      "bodies.1.geometry.0.box.max=[0.5075,0.2]" solver.end_time=0.0115 output.snapshot_interval=0
+      output.probe_interval=0.0005 coupling.method=pinball coupling.radius_factor=0.5)
 
 # The classic UL solid (solid_ulsph/ulsph.h fsi_ulsph_decompose: owners fixed by the bisection,
 # ghosts within the support chosen again at every search, watched pairs across ranks by gid):
@@ -200,7 +210,7 @@ fsi_add_mpi_refusal(mpi_refuse_ul_stress_points DECK cases/seed_study/plate_ul.y
   MATCH "stabilisation.type.: a ul_solid.s stress points run on one rank only")
 
 # Tiers (tests/cases/CMakeLists.txt): the refusals run under the sanitizers in the CI tier.
-set_property(TEST mpi_refuse_pinball_coupling mpi_refuse_ul_stress_points APPEND PROPERTY LABELS asan)
+set_property(TEST mpi_refuse_ul_stress_points APPEND PROPERTY LABELS asan)
 # Label `long` (scripts/test.sh --full only; each runs alone): MPI comparisons a cheaper one of the
 # same module stands for in the CI tier - the 3D dam break (mpi_hydrostatic_tank_3d), the fracture
 # with self-contact (mpi_notched_strip, restart_contact_fragments_np2_to_np1), the 3D coupled column

@@ -143,6 +143,18 @@ fsi_add_restart_test(restart_gate_np2_kill DECK cases/elastic_gate/elastic_gate.
   EVERY 100 NP 2 SET ${_gate} ${_gate_probes} LABELS "mpi;slow")
 fsi_add_restart_test(restart_gate_np2_to_np1 DECK cases/elastic_gate/elastic_gate.yml MODE kill
   EVERY 100 NP 2 RESTART_NP 1 SET ${_gate} ${_gate_probes} LABELS "mpi;slow")
+# the gate with the pinball coupling (pinballs of 0.5 dp: the multipliers hold fluid particles
+# from 0.009 s on; the layer's lists and work in the checkpoint): bit for bit after SIGKILL on 1
+# and 2 ranks, and continued on 1 rank within the rank-invariance tolerance (to 0.0115 s: the
+# impulses amplify the ranks' round-off, tests/mpi/CMakeLists.txt)
+set(_gate_pinball coupling.method=pinball coupling.radius_factor=0.5)
+fsi_add_restart_test(restart_gate_pinball_kill DECK cases/elastic_gate/elastic_gate.yml MODE kill
+  EVERY 100 SET ${_gate} ${_gate_pinball} LABELS slow)
+fsi_add_restart_test(restart_gate_pinball_np2_kill DECK cases/elastic_gate/elastic_gate.yml
+  MODE kill EVERY 100 NP 2 SET ${_gate} ${_gate_pinball} LABELS "mpi;slow")
+fsi_add_restart_test(restart_gate_pinball_np2_to_np1 DECK cases/elastic_gate/elastic_gate.yml
+  MODE kill EVERY 100 NP 2 RESTART_NP 1 SET ${_gate} ${_gate_pinball} solver.end_time=0.0115
+  LABELS "mpi;slow")
 # a classic UL solid split over 2 ranks (ghosts chosen at every search): bit for bit, and
 # continued on 1 rank within the rank-invariance tolerance
 fsi_add_restart_test(restart_plate_ul_np2_kill DECK cases/seed_study/plate_ul.yml MODE kill

@@ -241,7 +241,8 @@ static void test_action_reaction(void **state)
     }
 }
 
-/* Method pinball: one constraint solve on a jittered fluid block falling onto a solid slab.
+/* Method pinball (the solid mirrored as by method wall, and pinball pairs): one constraint solve
+ * on a jittered fluid block falling onto a solid slab.
  * Momentum is exchanged exactly (the fluid's and the solid's velocity changes sum to zero, and
  * so do the two force fields), every fluid-solid pinball pair ends with a non-negative predicted
  * gap (to the solver's tolerance), fluid particles away from the solid are untouched (no
@@ -262,6 +263,15 @@ static void test_pinball(void **state)
                          FSI_OK);
         const size_t nfd = (size_t)fl->n_owned * dim, nsd = (size_t)so->n_owned * dim;
         memcpy(fsi_particles_real(so, f), fsi_particles_real(so, so->f_x), nsd * sizeof(fsi_real));
+        /* what the fluid model would keep (no rates here: the mirrors carry no force) */
+        assert_int_equal(fsi_particles_register(fl, FSI_FLD_ACC, FSI_T_REAL, dim, "m/s^2", 0, &f),
+                         FSI_OK);
+        assert_int_equal(fsi_particles_register(walls, FSI_FLD_FLUID_FORCE, FSI_T_REAL, dim, "N",
+                                                0, &f),
+                         FSI_OK);
+        assert_int_equal(fsi_particles_register(walls, FSI_FLD_PRESSURE, FSI_T_REAL, 1, "Pa", 0, &f),
+                         FSI_OK);
+        const fsi_idx n_walls = walls->n_owned;
         fsi_real *vf = fsi_particles_real(fl, fl->f_v), *vs = fsi_particles_real(so, so->f_v);
         for (size_t q = 1; q < nfd; q += dim) {
             vf[q] -= 0.5; /* falling onto the slab */
@@ -269,6 +279,7 @@ static void test_pinball(void **state)
         struct fsi_coupling_params cpp;
         fsi_coupling_params_default(&cpp);
         cpp.method = FSI_COUPLING_PINBALL;
+        cpp.radius_factor = 0.5; /* pinballs meet at one spacing (the gap check below) */
         fsi_coupling *cp = NULL;
         const fsi_real c0 = 20, dt = 1e-4;
         assert_int_equal(fsi_coupling_create(&cpp, walls, RHO_F, c0, &cp), FSI_OK);
@@ -276,7 +287,7 @@ static void test_pinball(void **state)
         assert_int_equal(fsi_coupling_add_solid(cp, so, RHO_S, DP, NULL, &id), FSI_ERR_ARG);
         assert_int_equal(fsi_coupling_add_fluid(cp, fl, DP), FSI_OK);
         assert_int_equal(fsi_coupling_add_solid(cp, so, RHO_S, DP, NULL, &id), FSI_OK);
-        assert_int_equal(walls->n_owned, nf[0] * nf[1] * (dim == 3 ? nf[2] : 1)); /* no mirrors */
+        assert_int_equal(walls->n_owned, n_walls + so->n_owned); /* mirrored as by method wall */
         fsi_real vf0[8 * 5 * 4 * 3], vs0[10 * 3 * 6 * 3];
         memcpy(vf0, vf, nfd * sizeof(fsi_real));
         memcpy(vs0, vs, nsd * sizeof(fsi_real));
@@ -337,8 +348,9 @@ static void test_pinball(void **state)
         for (int d = 0; d < dim; d++) {
             assert_true(fabs(st->force[d] - Fs[d]) <= 1e-12 * J / dt);
         }
-        assert_true(Fs[1] < 0);         /* the fluid pushes the slab down */
-        assert_true(st->min_gap < 1.5); /* the fluid's closest particle, in solid spacings */
+        assert_true(Fs[1] < 0); /* the fluid pushes the slab down */
+        assert_true(st->n_pinned > 0 && st->window_pinned >= st->n_pinned);
+        assert_true(st->balance <= 1e-12); /* the multipliers' forces cancel in the balance */
         assert_non_null(fsi_coupling_contact_stats(cp));
         fsi_coupling_destroy(&cp);
         fsi_particles_destroy(&fl);
