@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """tools/plot_coupled.py - figures of the fluid-structure coupling cases (cases/README.md).
 usage: tools/plot_coupled.py gate|plate|obstacle OUT [OUT2 ...] [--labels "a;b"] [--png FILE]
+       [--ylim LO,HI (plate, um)]
 gate:  the free end's u_x and u_y against time with the experiment (Antoci et al. 2007) and the
        published numerical curves (cases/elastic_gate/reference/); every run OUT is one line.
 obstacle: the top's u_x against time with the published numerical curves
@@ -79,7 +80,7 @@ def obstacle(runs, labels, png):
     print(f"wrote {png}")
 
 
-def plate(runs, labels, png):
+def plate(runs, labels, png, ylim=None):
     fig, ax = plt.subplots(1, 2, figsize=(12, 4.5))
     w = None
     for out, lab in zip(runs, labels):
@@ -102,7 +103,7 @@ def plate(runs, labels, png):
     # the continuum (plane strain, face-clamped, cases/hydrostatic_plate/plate_fe.edp)
     ax[0].axhline(1.0300 * w * 1e6, color="tab:gray", ls=":", label="finite elements (1.030)")
     ax[0].set_ylabel("mid-span deflection [um]")
-    ax[0].set_ylim(0.7 * w * 1e6, 1.4 * w * 1e6)  # (the first ringing, from rest, goes beyond)
+    ax[0].set_ylim(*(ylim or (0.7 * w * 1e6, 1.4 * w * 1e6)))  # (the first ringing goes beyond)
     ax[1].axhline(1, color="k", ls="--", label="column weight")
     ax[1].set_ylabel("fluid force on the plate / fluid weight")
     for a in ax:
@@ -121,11 +122,15 @@ def main():
     ap.add_argument("runs", nargs="+")
     ap.add_argument("--labels", default=None, help="labels separated by ;")
     ap.add_argument("--png", default=None)
+    ap.add_argument("--ylim", default=None, help="plate: the deflection axis LO,HI [um]")
     a = ap.parse_args()
     labels = a.labels.split(";") if a.labels else ["sphfsi " + os.path.basename(r.rstrip("/"))
                                                     for r in a.runs]
     png = a.png or os.path.join(a.runs[0], f"{a.case}.png")
-    {"gate": gate, "plate": plate, "obstacle": obstacle}[a.case](a.runs, labels, png)
+    if a.case == "plate":
+        plate(a.runs, labels, png, [float(v) for v in a.ylim.split(",")] if a.ylim else None)
+    else:
+        {"gate": gate, "obstacle": obstacle}[a.case](a.runs, labels, png)
 
 
 if __name__ == "__main__":

@@ -159,8 +159,8 @@ fsi_err fsi_deck_contact(struct fsi_case *c, fsi_params *p)
     return FSI_OK;
 }
 
-/* coupling: {method, substeps, max_substeps, impedance, predict, wall_acceleration, radius_factor,
- * bodies} (docs/deck.md):
+/* coupling: {method, substeps, max_substeps, impedance, predict, wall_acceleration, tangential,
+ * radius_factor, bodies} (docs/deck.md):
  * the solids' particles join the wall set *ws of fluid body @p fluid (a set of the coupling's own
  * when there is no wall). */
 fsi_err fsi_deck_coupling(struct fsi_case *c, fsi_params *p, int fluid, struct fsi_particles **ws,
@@ -193,6 +193,8 @@ fsi_err fsi_deck_coupling(struct fsi_case *c, fsi_params *p, int fluid, struct f
     FSI_CALL(fsi_params_require(p, cn, "impedance", cp.impedance >= 0 && cp.impedance <= 10,
                                 "must lie in [0, 10] (1 = the fluid's rho0 c0, 0 = off)"));
     FSI_CALL(fsi_params_bool_opt(p, cn, "wall_acceleration", false, &cp.wall_acceleration));
+    static const char *const tangential[] = {"no_slip", "slip"};
+    FSI_CALL(fsi_params_enum_opt(p, cn, "tangential", tangential, 2, 0, &cp.tangential));
     FSI_CALL(fsi_params_real_opt(p, cn, "radius_factor", 0.25, &cp.radius_factor));
     FSI_CALL(fsi_params_require(p, cn, "radius_factor",
                                 cp.radius_factor > 0 && cp.radius_factor <= 1,

@@ -22,6 +22,7 @@ void fsi_wcsph_params_default(struct fsi_wcsph_params *p)
     p->delta = 0.1;
     p->delta_form = FSI_WCSPH_DELTA_ANTUONO;
     p->wall_av = FSI_WCSPH_WALL_AV_NO_SLIP;
+    p->solid_av = FSI_WCSPH_WALL_AV_NO_SLIP;
     p->cfl = 0.25;
     p->resort_every = 20;
     p->skin = 0.25;
@@ -47,6 +48,8 @@ static fsi_err check_params(const struct fsi_wcsph_params *p)
               p->delta);
     FSI_CHECK(p->wall_av == FSI_WCSPH_WALL_AV_NO_SLIP || p->wall_av == FSI_WCSPH_WALL_AV_SLIP,
               FSI_ERR_ARG, "unknown wall artificial viscosity form %d", p->wall_av);
+    FSI_CHECK(p->solid_av == FSI_WCSPH_WALL_AV_NO_SLIP || p->solid_av == FSI_WCSPH_WALL_AV_SLIP,
+              FSI_ERR_ARG, "unknown solid artificial viscosity form %d", p->solid_av);
     FSI_CHECK(p->delta_form == FSI_WCSPH_DELTA_ANTUONO || p->delta_form == FSI_WCSPH_DELTA_MOLTENI,
               FSI_ERR_ARG, "unknown delta-SPH form %d", p->delta_form);
     FSI_CHECK(isfinite(p->gravity[0]) && isfinite(p->gravity[1]) && isfinite(p->gravity[2]),

@@ -26,8 +26,8 @@
 struct fsi_particles; /* core/particles.h */
 struct fsi_nlist;     /* core/nlist.h */
 
-/* The artificial viscosity of the fluid-wall pairs (fixed walls; mirrors of coupled solids always
- * take the first). */
+/* The artificial viscosity of the fluid-wall pairs: wall_av at fixed walls, solid_av at the
+ * mirrors of coupled solids. */
 enum fsi_wcsph_wall_av {
     FSI_WCSPH_WALL_AV_NO_SLIP = 0, /* against Adami's no-slip velocity 2 v_w - v~_f (default) */
     FSI_WCSPH_WALL_AV_SLIP = 1,    /* its wall-normal part only: no friction along the wall */
@@ -48,6 +48,8 @@ struct fsi_wcsph_params {
     fsi_real p_b;        /* background pressure [Pa], >= 0 (default 0) */
     fsi_real alpha;      /* Monaghan artificial viscosity, >= 0 (default 0.02) */
     int wall_av;         /* enum fsi_wcsph_wall_av: its form at fixed walls (default NO_SLIP) */
+    int solid_av;        /* the same at the mirrors of coupled solids (coupling.tangential;
+                          * default NO_SLIP); SLIP there also drops their Morris viscous term */
     fsi_real nu;         /* kinematic viscosity for the Morris term [m^2/s], >= 0 (0 = off) */
     fsi_real delta;      /* delta-SPH coefficient, >= 0 (default 0.1, 0 = off) */
     int delta_form;      /* enum fsi_wcsph_delta_form (default ANTUONO) */

@@ -19,8 +19,9 @@
  * (= rho_w V_w), p_w and rho_w are the extrapolated values, v_w the prescribed wall velocity
  * (continuity) and v_ib = v_i - v~_w with the no-slip velocity (viscous terms); with the slip
  * form (prm->wall_av) a fixed wall's mu_iw takes (v_ib . n)(dx . n) for v_ib . dx, n the fixed
- * walls' unit normal at i (wall_normal, wcsph_stages.h), so it brakes no motion along the wall
- * (mirrors of coupled solids keep the full term). Each fluid-wall
+ * walls' unit normal at i (wall_normal, wcsph_stages.h), so it brakes no motion along the wall;
+ * prm->solid_av does the same at the mirrors of coupled solids with their own normal (and
+ * drops their Morris term). Each fluid-wall
  * pair also adds -m_i m*_w F to the wall's "fluid_force" (action = reaction).
  * A fluid pair (i < j, from the compact half list with f cached) gives, with the symmetric
  *   P = f (-(p_i/rho_i^2 + p_j/rho_j^2) - Pi_ij)                (pressure, wcsph_pressure_factor),
@@ -53,6 +54,7 @@ static fsi_idx WC_RATES(const struct wcsph_view *w, struct fsi_wcsph_stats *st)
     };
     const bool diffusion = use_grad || pc.kdelta > 0;
     const bool slip = prm->wall_av == FSI_WCSPH_WALL_AV_SLIP;
+    const bool slip_s = prm->solid_av == FSI_WCSPH_WALL_AV_SLIP && w->wsolid;
     const fsi_idx nf = w->nf;
     /* the j shares of the pairs accumulate in acc and drho until the loop reaches j */
     if (nf > 0) {
@@ -109,9 +111,12 @@ static fsi_idx WC_RATES(const struct wcsph_view *w, struct fsi_wcsph_stats *st)
             const fsi_real *restrict rhow = w->rhow, *restrict m_star = w->m_star_w;
             const fsi_real *restrict p_over_rho2_w = w->p_over_rho2_w;
             const fsi_idx kw1 = woff[i + 1];
-            fsi_real nrm[DIM] = {0};
+            fsi_real nrm[DIM] = {0}, nrm_s[DIM] = {0};
             if (slip) {
-                WC_FN(wall_normal)(w, xi, woff[i], kw1, nrm);
+                WC_FN(wall_normal)(w, xi, woff[i], kw1, false, nrm);
+            }
+            if (slip_s) {
+                WC_FN(wall_normal)(w, xi, woff[i], kw1, true, nrm_s);
             }
             for (fsi_idx k = woff[i]; k < kw1; k++) { /* wall neighbours, from the fluid side */
                 const fsi_idx j = wnbr[k];
@@ -128,14 +133,19 @@ static fsi_idx WC_RATES(const struct wcsph_view *w, struct fsi_wcsph_stats *st)
                 const fsi_real f = wcsph_kernel_f(WC_KER, &kf, sqrt(r2)); /* 0 beyond 2h */
                 const fsi_real rho_j = rhow[j], m_j = m_star[j];
                 drho_i += m_j * f * vr_w;
-                /* slip: a fixed wall's artificial viscosity acts on the approach along the
-                 * wall normal only (no friction along the wall); mirrors keep the full term */
-                const bool normal_only = slip && (!w->wsolid || w->wsolid[j] == 0);
+                /* slip: the artificial viscosity acts on the approach along the normal of the
+                 * walls of j's kind only (no friction along them); at a slip mirror the Morris
+                 * viscous term is left out too (no shear stress on the solid) */
+                const bool mirror = w->wsolid && w->wsolid[j] != 0;
+                const bool normal_only = mirror ? slip_s : slip;
+                const fsi_real *n_j = mirror ? nrm_s : nrm;
                 const fsi_real vr_av =
-                    normal_only ? wcsph_dot(DIM, dv, nrm) * wcsph_dot(DIM, dx, nrm) : vr;
+                    normal_only ? wcsph_dot(DIM, dv, n_j) * wcsph_dot(DIM, dx, n_j) : vr;
                 const fsi_real pressure = wcsph_pressure_factor(&pc, f, r2, vr_av, rho_i, rho_j,
                                                                 p_over_rho2_i + p_over_rho2_w[j]);
-                const fsi_real viscous = visc ? wcsph_viscous_factor(&pc, f, r2, rho_i, rho_j) : 0;
+                const fsi_real viscous = visc && !(mirror && slip_s)
+                                             ? wcsph_viscous_factor(&pc, f, r2, rho_i, rho_j)
+                                             : 0;
                 fsi_real force[DIM];
                 wcsph_pair_force(DIM, visc, pressure, viscous, dx, dv, force);
                 /* the reaction on the wall particle (a ghost's is summed into its owner) */

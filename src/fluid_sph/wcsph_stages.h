@@ -153,18 +153,19 @@ void WC_FN(wcsph_walls)(const struct wcsph_view *w)
     }
 }
 
-/* The unit normal of the fixed walls as fluid particle i at @p xi sees them, -sum_w grad_i W_iw
- * over its fixed-wall neighbours wnbr[k0 .. k1) normalised (pointing into the fluid; zero
- * without any): the direction of the slip form's artificial viscosity (FSI_WCSPH_WALL_AV_SLIP).
- * Mirrors of coupled solids are left out, so a gap under a gate still sees its floor. */
+/* The unit normal of the fixed walls (@p solid: of the coupled solids' mirrors) as fluid
+ * particle i at @p xi sees them, -sum_w grad_i W_iw over those of its wall neighbours
+ * wnbr[k0 .. k1) normalised (pointing into the fluid; zero without any): the direction of the
+ * slip form's artificial viscosity (FSI_WCSPH_WALL_AV_SLIP). Each kind sees only its own, so a
+ * gap under a gate still sees its floor. */
 static void WC_FN(wall_normal)(const struct wcsph_view *w, const fsi_real *xi, fsi_idx k0,
-                               fsi_idx k1, fsi_real *restrict nrm)
+                               fsi_idx k1, bool solid, fsi_real *restrict nrm)
 {
     const fsi_idx *restrict wnbr = w->fw->nbr;
     const fsi_real rmin2 = WCSPH_R_MIN * WCSPH_R_MIN * w->kf.h * w->kf.h;
     for (fsi_idx k = k0; k < k1; k++) {
         const fsi_idx j = wnbr[k];
-        if (w->wsolid && w->wsolid[j] != 0) {
+        if ((w->wsolid && w->wsolid[j] != 0) != solid) {
             continue;
         }
         fsi_real dx[DIM];

@@ -86,5 +86,6 @@ void test_sensor(void **state);
 
 /* test_fluid_wall_av.c */
 void test_wall_av(void **state);
+void test_solid_av(void **state);
 
 #endif

@@ -47,6 +47,7 @@ int main(int argc, char **argv)
         cmocka_unit_test(test_tank_smoke),
         cmocka_unit_test(test_sensor),
         cmocka_unit_test(test_wall_av),
+        cmocka_unit_test(test_solid_av),
     };
     tu_test_filter(argc, argv);
     return cmocka_run_group_tests(tests, NULL, NULL);
