@@ -181,7 +181,7 @@ fsi_err fsi_deck_coupling(struct fsi_case *c, fsi_params *p, int fluid, struct f
     FSI_CALL(fsi_params_require(p, cn, "method",
                                 cp.method != FSI_COUPLING_PINBALL ||
                                     fsi_integrators[c->solver.integrator]->pinball,
-                                "the pinball coupling runs with the leapfrog integrator"));
+                                "the pinball coupling runs with leapfrog or arkode_mri"));
     FSI_CALL(fsi_params_int_opt(p, cn, "substeps", 0, &cp.substeps));
     FSI_CALL(fsi_params_require(p, cn, "substeps", cp.substeps >= 0 && cp.substeps <= 100000,
                                 "must lie in [0, 100000] (0 = automatic, 1 = single rate)"));

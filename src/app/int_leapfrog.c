@@ -62,7 +62,7 @@ static fsi_err steps(struct fsi_run_ctx *r, long max_steps)
             if (c->coupling) { /* pinball: the fluid's end velocities against the solids */
                 fsi_timer_stop(FSI_TIMER_INTEGRATE);
                 fsi_timer_start(FSI_TIMER_CONTACT);
-                FSI_CALL(fsi_coupling_constrain(c->coupling, dt));
+                FSI_CALL(fsi_coupling_constrain(c->coupling, 0.5 * dt, dt));
                 fsi_timer_stop(FSI_TIMER_CONTACT);
                 fsi_timer_start(FSI_TIMER_INTEGRATE);
             }

@@ -6,7 +6,8 @@
  * for the fluid). The inner stepper integrates the fast partition plus MRIStep's polynomial
  * forcing: the solids by leapfrog substeps of their stable step with m r_v(t) added to fext
  * (app/solid.c), the fluid's components by the exact integral of their forcing. One rank, no
- * contact, coupling by method wall, no restart. */
+ * contact, no restart; coupling by either method (pinball: the multipliers act on each step's
+ * end state, and MRIStep restarts from what they changed). */
 #include <arkode/arkode_mristep.h>
 #include <math.h>
 #include <nvector/nvector_serial.h>
@@ -271,6 +272,17 @@ static fsi_err run_mri(struct fsi_run_ctx *r, long max_steps)
         r->t = tret;
         r->step++;
         fsi_run_state_copy(c, N_VGetArrayPointer(y), true); /* probes read the particles */
+        if (c->coupling && fsi_coupling_get_params(c->coupling)->method == FSI_COUPLING_PINBALL) {
+            /* the multipliers on the step's end state (the next step drifts dt), then MRIStep
+             * restarts from the state they changed */
+            fsi_timer_start(FSI_TIMER_CONTACT);
+            e = fsi_coupling_constrain(c->coupling, dt, dt);
+            fsi_timer_stop(FSI_TIMER_CONTACT);
+            FSI_CALL_GOTO(e, e, out);
+            fsi_run_state_copy(c, N_VGetArrayPointer(y), false);
+            FSI_CHECK_GOTO(MRIStepReset(mem, tret, y) == ARK_SUCCESS, e, FSI_ERR_SUNDIALS, out,
+                           "MRIStepReset failed at t = %.6e s", tret);
+        }
         FSI_CALL_GOTO(fsi_run_guard_finite(r), e, out);
         FSI_CALL_GOTO(fsi_run_end_step(r, dt), e, out);
     }
@@ -295,6 +307,7 @@ out:
 const struct fsi_integrator_ops fsi_integrator_mri = {
     .name = "arkode_mri",
     .coupling = true,
+    .pinball = true,
     .needs_coupling = true,
     .memory = FSI_MEM_STATE,
     .run = run_mri,

@@ -269,12 +269,12 @@ void fsi_coupling_begin(fsi_coupling *cp)
     }
 }
 
-fsi_err fsi_coupling_constrain(fsi_coupling *cp, fsi_real dt)
+fsi_err fsi_coupling_constrain(fsi_coupling *cp, fsi_real drift, fsi_real dt)
 {
     if (!cp->ct) {
         return FSI_OK;
     }
-    return fsi_contact_enforce_step(cp->ct, 0.5 * dt, dt);
+    return fsi_contact_enforce_step(cp->ct, drift, dt);
 }
 
 const struct fsi_contact_stats *fsi_coupling_contact_stats(const fsi_coupling *cp)

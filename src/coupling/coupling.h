@@ -123,11 +123,12 @@ fsi_err fsi_coupling_add_solid(fsi_coupling *cp, struct fsi_particles *solid, fs
 
 /** Save the solids' positions and velocities at the start of a fluid step. */
 void fsi_coupling_begin(fsi_coupling *cp);
-/** Pinball method: with the fluid's velocities corrected to the step's end and its positions at
- *  mid-step (the predictor-corrector drifts x += dt/2 v next), and the solids at the step's end,
+/** Pinball method: with the fluid's velocities at the step's end and its positions @p drift
+ *  before the end of its motion (the predictor-corrector: at mid-step, drift dt/2 to come;
+ *  MRIStep: at the step's end, drift dt over the next step), and the solids at the step's end,
  *  apply the multipliers' impulses to the fluid's and the solids' velocities (equal and
- *  opposite). A no-op for the wall method. */
-fsi_err fsi_coupling_constrain(fsi_coupling *cp, fsi_real dt);
+ *  opposite), reported as forces over @p dt. A no-op for the wall method. */
+fsi_err fsi_coupling_constrain(fsi_coupling *cp, fsi_real drift, fsi_real dt);
 /** Mirrors to the solids over the fluid step of length @p dt they took since fsi_coupling_begin:
  *  positions x0 + frac (x - x0) (frac 0.5: mid-step, 1: now), velocities the step's mean
  *  (x - x0)/dt, so that the fluid never samples the solids' own fast vibration; accelerations

@@ -58,7 +58,9 @@ endforeach()
 # column's run, seed_fig3_bar_traction_ul for plain UL's departure, hydrostatic_plate_2d_dry_reduced
 # (8 particles through the plate) for the 16-particle hydrostatic_plate_2d_dry, csm3 (to 0.8 s)
 # for csm3_full, elastica (a/H = 10) for elastica_20, plate_period_10_030_3d_h6 for the 3D plate at
-# 10 particles through. Asserted in --full only: the
+# 10 particles through, column_plate_3d_pinball_short for column_plate_3d_pinball; the 3D gate's
+# two methods (elastic_gate_3d_methods, 10 minutes) has no shorter twin, the 2D gate's rank and
+# restart tests with pinball standing for the method. Asserted in --full only: the
 # strip's 10x at the end (seed_fig3_bar_traction_ul_strip), corrected-gradient UL within 2 % on the
 # 3D bar (seed_fig3_bar_traction_ul_corrected), the 3D cantilever's large deflection
 # (cantilever_3d), the pinball plate's compliance and the 3D column's invariants over its whole run.

@@ -94,6 +94,23 @@ fsi_add_case_test(column_plate_3d_short DECK cases/column_plate_3d/column_plate_
   CHECK check_coupled.py LABELS "coupled;slow"
   SET solver.end_time=0.16 output.snapshot_interval=0
   ARGS --case invariants)
+# The 3D column with the pinball coupling (issue 21): its first 0.16 s in the CI tier (the
+# invariants), the whole run with the wall method's band (label long).
+fsi_add_case_test(column_plate_3d_pinball_short DECK cases/column_plate_3d/column_plate_3d.yml
+  CHECK check_coupled.py LABELS "coupled;slow"
+  SET solver.end_time=0.16 output.snapshot_interval=0 coupling.method=pinball
+  ARGS --case invariants)
+fsi_add_case_test(column_plate_3d_pinball DECK cases/column_plate_3d/column_plate_3d.yml
+  CHECK check_coupled.py LABELS "coupled;slow;long"
+  SET solver.end_time=0.35 output.snapshot_interval=0 coupling.method=pinball
+  ARGS --case column3d)
+# The gate across a 3D tank (cases/elastic_gate_3d), both methods (check_methods.py runs the
+# pinball one): their invariants, and the pinball run's peak free-end u_x and its time within
+# 10 % of the wall run's (label verification: the two are sphfsi models; about 10 minutes).
+fsi_add_case_test(elastic_gate_3d_methods DECK cases/elastic_gate_3d/elastic_gate_3d.yml
+  CHECK check_methods.py LABELS "coupled;slow;long;verification" TIMEOUT 3600
+  SET output.snapshot_interval=0
+  ARGS --probe tip --component u_x --band 0.10)
 # The second multirate path, ARKODE MRIStep (fluid slow, gate fast; docs/coupling.md), on the
 # reduced gate: the same bands as elastic_gate_2d (slow: 3x the own substepping's cost), and a
 # short run of it in every pass (sanitizers included) for the invariants only.
@@ -103,6 +120,15 @@ fsi_add_case_test(elastic_gate_2d_mri DECK cases/elastic_gate/elastic_gate.yml
       "bodies.1.geometry.0.box.max=[0.5075,0.2]" solver.end_time=0.2 output.snapshot_interval=0
       solver.integrator=arkode_mri
   ARGS --case gate --ref numerical)
+# MRIStep with the pinball coupling (the multipliers on each step's end state; pinballs of 0.5 dp,
+# which hold fluid particles from 0.009 s on): the invariants to 0.012 s.
+fsi_add_case_test(elastic_gate_2d_mri_pinball_short DECK cases/elastic_gate/elastic_gate.yml
+  CHECK check_coupled.py LABELS coupled
+  SET bodies.0.spacing=0.0025 bodies.1.spacing=0.0025 "bodies.1.geometry.0.box.min=[-0.0075,-0.0075]"
+      "bodies.1.geometry.0.box.max=[0.5075,0.2]" solver.end_time=0.012 output.snapshot_interval=0
+      output.probe_interval=0.0005 solver.integrator=arkode_mri coupling.method=pinball
+      coupling.radius_factor=0.5
+  ARGS --case invariants)
 fsi_add_case_test(elastic_gate_2d_mri_short DECK cases/elastic_gate/elastic_gate.yml
   CHECK check_coupled.py LABELS coupled
   SET bodies.0.spacing=0.0025 bodies.1.spacing=0.0025 "bodies.1.geometry.0.box.min=[-0.0075,-0.0075]"

@@ -292,7 +292,7 @@ static void test_pinball(void **state)
         memcpy(vf0, vf, nfd * sizeof(fsi_real));
         memcpy(vs0, vs, nsd * sizeof(fsi_real));
         fsi_coupling_begin(cp);
-        assert_int_equal(fsi_coupling_constrain(cp, dt), FSI_OK);
+        assert_int_equal(fsi_coupling_constrain(cp, 0.5 * dt, dt), FSI_OK);
         const fsi_real *mf = fsi_particles_real(fl, fl->f_m), *ms = fsi_particles_real(so, so->f_m);
         const fsi_real *xf = fsi_particles_real(fl, fl->f_x), *xs = fsi_particles_real(so, so->f_x);
         const fsi_real *ff = tu_field(fl, FSI_COUPLING_F_FORCE),

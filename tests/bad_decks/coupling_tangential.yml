@@ -1,9 +1,9 @@
-# expect: key 'coupling.method'
+# expect: key 'coupling.tangential'
 dimension: 2
 gravity: [0, -9.81]
 output: {snapshot_interval: 0}
-solver: {end_time: 1.0e-3, integrator: arkode_mri}
-coupling: {method: pinball}
+solver: {end_time: 1.0e-3}
+coupling: {method: wall, tangential: sticky}
 bodies:
   - name: water
     kind: fluid
