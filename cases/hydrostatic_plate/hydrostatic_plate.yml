@@ -16,7 +16,7 @@ title: hydrostatic water column on an elastic plate
 dimension: 2
 gravity: [0, -9.81]
 solver:
-  end_time: 0.25               # about 80 minutes on one core (16 layers: 1000 plate substeps per fluid step)
+  end_time: 0.25               # about 20 minutes on one core (16 layers: 1000 plate substeps per fluid step)
   cfl: 0.3
 output:
   snapshot_interval: 0.05

@@ -2,7 +2,9 @@
  * contact/contact_mpi.c - pinball pairs across ranks (contact.h, fsi_contact_set_comm).
  *
  * Every step each rank sends the pinballs it owns that lie within the search radius of another
- * rank's pinball box (the boxes are all-gathered) to that rank, which appends them as ghosts: a
+ * rank's pinball box (the boxes are all-gathered; a layer with a fluid keeps a box per kind and
+ * sends a fluid pinball only into a solid box and a solid one into a fluid box, the only pairs
+ * it forms) to that rank, which appends them as ghosts: a
  * position, a velocity copy, an inverse mass and a key (body, gid). A pair of an owned pinball
  * and a ghost is seen by both ranks and kept by the one whose pinball has the smaller key, so
  * every pair is solved exactly once. The Gauss-Seidel sweeps run over each rank's pairs with the
@@ -71,32 +73,43 @@ fsi_err contact_ghosts(fsi_contact *c, fsi_real rc)
         c->im_n = c->ex_off + size;
         c->im_off = c->im_n + size;
     }
-    /* every rank's pinball box, widened by the search radius */
-    double box[6] = {INFINITY, INFINITY, INFINITY, -INFINITY, -INFINITY, -INFINITY};
-    for (fsi_idx a = 0; a < c->nloc; a++) {
-        for (int d = 0; d < dim; d++) {
-            box[d] = fmin(box[d], c->px[(size_t)a * dim + d] - rc);
-            box[3 + d] = fmax(box[3 + d], c->px[(size_t)a * dim + d] + rc);
+    /* every rank's pinball boxes, widened by the search radius: one over all its pinballs, or
+     * (a layer with a fluid, which pairs fluid with solid only) one over its fluid pinballs and
+     * one over its solid ones, so that a pinball goes only where the other kind is near */
+    double box[12];
+    for (int k = 0; k < 2; k++) {
+        for (int d = 0; d < 3; d++) {
+            box[6 * k + d] = INFINITY;
+            box[6 * k + 3 + d] = -INFINITY;
         }
     }
-    double *boxes = fsi_malloc("contact ghosts", 6 * (size_t)size, sizeof(double));
+    for (fsi_idx a = 0; a < c->nloc; a++) {
+        const int k = c->fluids && c->bodies[c->pbody[a]].every; /* 1: a fluid pinball */
+        for (int d = 0; d < dim; d++) {
+            box[6 * k + d] = fmin(box[6 * k + d], c->px[(size_t)a * dim + d] - rc);
+            box[6 * k + 3 + d] = fmax(box[6 * k + 3 + d], c->px[(size_t)a * dim + d] + rc);
+        }
+    }
+    double *boxes = fsi_malloc("contact ghosts", 12 * (size_t)size, sizeof(double));
     FSI_CHECK(boxes, FSI_ERR_MEM, "cannot allocate");
-    const fsi_err eg = fsi_comm_allgather_real(c->comm, box, 6, boxes);
+    const fsi_err eg = fsi_comm_allgather_real(c->comm, box, 12, boxes);
     if (eg != FSI_OK) {
         fsi_free(boxes);
         FSI_CALL(eg);
     }
-    /* exports: my pinballs inside another rank's box */
+    /* exports: my pinballs inside another rank's box (of the other kind, with a fluid) */
     c->n_ex = 0;
     fsi_err e = FSI_OK;
     for (int q = 0; q < size; q++) {
         c->ex_off[q] = c->n_ex;
         c->ex_n[q] = 0;
         for (fsi_idx a = 0; q != rank && a < c->nloc; a++) {
+            const int k = c->fluids && !c->bodies[c->pbody[a]].every; /* the box it may meet */
+            const double *bq = boxes + 12 * (size_t)q + 6 * k;
             bool in = true;
             for (int d = 0; d < dim; d++) {
                 const double x = c->px[(size_t)a * dim + d];
-                in = in && x >= boxes[6 * q + d] && x <= boxes[6 * q + 3 + d];
+                in = in && x >= bq[d] && x <= bq[3 + d];
             }
             if (!in) {
                 continue;

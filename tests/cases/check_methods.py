@@ -7,7 +7,8 @@ particle within --min-gap solid spacings of an interior solid particle), and tha
 run's peak of the probe's component (--probe, --component: the largest magnitude) and its time
 are within --band of the wall run's. The two methods share the mirrors' load (docs/coupling.md),
 so the band bounds what the multipliers change. No outside reference: label verification.
-usage: check_methods.py OUT [--probe tip] [--component u_x] [--band 0.10] [--min-gap 0.75]"""
+usage: check_methods.py OUT [--probe tip] [--component u_x] [--band 0.10] [--min-gap 0.75]
+       [--no-run]"""
 import argparse
 import os
 import subprocess
@@ -23,6 +24,7 @@ ap.add_argument("--probe", default="tip")
 ap.add_argument("--component", default="u_x")
 ap.add_argument("--band", type=float, default=0.10)
 ap.add_argument("--min-gap", type=float, default=0.75)
+ap.add_argument("--no-run", action="store_true", help="check OUT/pinball as it is (no rerun)")
 a = ap.parse_args()
 
 d = cl.deck(a.out)
@@ -32,8 +34,9 @@ os.makedirs(pb, exist_ok=True)
 d["coupling"]["method"] = "pinball"
 with open(os.path.join(pb, "deck.yml"), "w") as f:
     yaml.safe_dump(d, f)
-subprocess.run([os.environ["FSI_SPHFSI"], "run", os.path.join(pb, "deck.yml"), "--out", pb,
-                "--quiet", "--overwrite"], check=True)
+if not a.no_run:
+    subprocess.run([os.environ["FSI_SPHFSI"], "run", os.path.join(pb, "deck.yml"), "--out", pb,
+                    "--quiet", "--overwrite"], check=True)
 
 
 def invariants(out, name):
@@ -51,7 +54,7 @@ def invariants(out, name):
     g0 = cp["min_gap"][1:]
     print(f"info: {name}: closest fluid particle to any solid particle "
           f"{g0[g0 >= 0].min():.3f} solid dp")
-    if "pinned" in cp.dtype.names:
+    if "pinned" in cp:
         print(f"info: {name}: pairs held by the multipliers, most at one step "
               f"{int(cp['pinned'].max())}, in {int((cp['pinned'] > 0).sum())} of "
               f"{len(cp['pinned'])} rows")
