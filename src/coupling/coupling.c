@@ -379,9 +379,12 @@ static fsi_err check_balance(fsi_coupling *cp)
     const int dim = fl->dim;
     fsi_real sum[4] = {0, 0, 0, 0}; /* the residual's components, then S */
     const fsi_real *mf = fsi_particles_real(fl, fl->f_m);
-    const fsi_real *af = fsi_particles_real(fl, fsi_particles_find(fl, FSI_FLD_ACC));
-    const fsi_real *cf = cp->ct ? fsi_particles_real(fl, fsi_particles_find(fl, FSI_COUPLING_F_FORCE))
-                                : NULL;
+    const int fa = fsi_particles_find(fl, FSI_FLD_ACC);
+    const int fc = cp->ct ? fsi_particles_find(fl, FSI_COUPLING_F_FORCE) : -1;
+    FSI_CHECK(fa >= 0 && (!cp->ct || fc >= 0), FSI_ERR_INTERNAL,
+              "the fluid has no \"%s\" or \"%s\" field", FSI_FLD_ACC, FSI_COUPLING_F_FORCE);
+    const fsi_real *af = fsi_particles_real(fl, fa);
+    const fsi_real *cf = fc >= 0 ? fsi_particles_real(fl, fc) : NULL;
     for (fsi_idx i = 0; i < fl->n_owned; i++) { /* every wall's force on it, and the multipliers' */
         fsi_real f[3];
         for (int d = 0; d < dim; d++) {

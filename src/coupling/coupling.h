@@ -90,10 +90,12 @@ struct fsi_coupling_stats {
      * pair reactions, the hand-over to the solids and, decomposed, its transfer between the
      * ranks are all in it; S = sum of m |a - g| and of every wall's |fluid_force|. Pinball:
      * the multipliers' forces (coupling_force) on both sides are added to F_fs and F_sf and
-     * their magnitudes to S. Round-off (about 1e-15) when the exchange is exact; window_balance is the largest
-     * since fsi_coupling_reset_window. The substeps' impedance term (fsi_coupling_add_force)
-     * is not in F_sf: it is a damping about the fluid step's mean velocity whose impulses
-     * telescope (bounded by Z A times one step's change of displacement). */
+     * their magnitudes to S. Round-off (about 1e-15) when the exchange is exact;
+     * window_balance is the largest since fsi_coupling_reset_window. The substeps' impedance
+     * term (fsi_coupling_add_force) and the predicted hold's extrapolation are not in F_sf:
+     * the first is a damping about the fluid step's mean velocity whose impulses telescope
+     * (bounded by Z A times one step's change of displacement), the second differs from the
+     * evaluated force by half its change over a step, whose sum telescopes too. */
     fsi_real balance, window_balance;
 };
 

@@ -1,8 +1,8 @@
 /* SPDX-License-Identifier: MIT
  * tests/unit/coupling/test_coupling.c - solid particles as moving wall particles of the fluid
  * (coupling/coupling.h): exact action = reaction between the fluid and the mirrored solid, the
- * mirrors' masses, gids and interpolated state, the predicted hold, the pinball method's exact momentum exchange and
- * closed gaps, the multirate step choice, bad arguments. */
+ * mirrors' masses, gids and interpolated state, the predicted hold, the pinball method's exact
+ * momentum exchange and closed gaps, the multirate step choice, bad arguments. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -269,8 +269,8 @@ static void test_pinball(void **state)
         assert_int_equal(fsi_particles_register(walls, FSI_FLD_FLUID_FORCE, FSI_T_REAL, dim, "N",
                                                 0, &f),
                          FSI_OK);
-        assert_int_equal(fsi_particles_register(walls, FSI_FLD_PRESSURE, FSI_T_REAL, 1, "Pa", 0, &f),
-                         FSI_OK);
+        assert_int_equal(
+            fsi_particles_register(walls, FSI_FLD_PRESSURE, FSI_T_REAL, 1, "Pa", 0, &f), FSI_OK);
         const fsi_idx n_walls = walls->n_owned;
         fsi_real *vf = fsi_particles_real(fl, fl->f_v), *vs = fsi_particles_real(so, so->f_v);
         for (size_t q = 1; q < nfd; q += dim) {
