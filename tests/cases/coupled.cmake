@@ -80,6 +80,13 @@ fsi_add_case_test(elastic_obstacle_2d DECK cases/elastic_obstacle/elastic_obstac
   SET bodies.0.spacing=0.004 bodies.1.spacing=0.004 "bodies.1.geometry.0.box.min=[-0.012,-0.012]"
       "bodies.1.geometry.0.box.max=[0.596,0.4]" solver.end_time=0.6 output.snapshot_interval=0
   ARGS --case obstacle)
+# The same with the pinball coupling (issue 20 item 4 asks it of both methods; 20 s).
+fsi_add_case_test(elastic_obstacle_2d_pinball DECK cases/elastic_obstacle/elastic_obstacle.yml
+  CHECK check_coupled.py LABELS coupled
+  SET bodies.0.spacing=0.004 bodies.1.spacing=0.004 "bodies.1.geometry.0.box.min=[-0.012,-0.012]"
+      "bodies.1.geometry.0.box.max=[0.596,0.4]" solver.end_time=0.6 output.snapshot_interval=0
+      coupling.method=pinball
+  ARGS --case obstacle)
 # 3D: a water column collapsing onto a flexible plate in a tank (deck resolution, to 0.35 s,
 # past the plate's peak at 0.29 s; slow: 40 s in Release, left out of the sanitizer pass, whose
 # 3D coupling code the unit test covers): the invariants and the plate bent downstream.
