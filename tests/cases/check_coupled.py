@@ -6,7 +6,9 @@ beyond its surface layer (a particle between the first and second layers is with
 0.7 dp of the second); that the fluid's force on the solids and the solids' on the fluid summed
 to zero to round-off (1e-12 of their magnitudes) at every fluid step (column balance,
 coupling/coupling.h); and the fluid mass is constant to 1e-12.
---case plate  hydrostatic water column on a clamped elastic plate: the static mid-span deflection
+--case plate  hydrostatic water column on a clamped elastic plate: the mid-span's motion about its
+              mean over the second half no larger than a step response's (std <= mean /
+              sqrt(2)); the static mid-span deflection
               (the mean over the second half of the run per mean load, times the static load)
               against w = q L^4 / (384 D), q = g (rho_f H + rho_s t), D = E t^3 / (12 (1 -
               nu^2)) (plane strain), within --band; the mean fluid
@@ -96,6 +98,12 @@ elif a.case == "plate":
     mid = cl.probes(a.out, "mid")
     late = mid["t"] >= 0.5 * mid["t"][-1]
     wm = -np.mean(mid["u_y"][late])
+    # the column loads the plate at once from rest: an undamped oscillator's step response moves
+    # about its mean with a standard deviation of mean / sqrt(2) at most (damping, or the load
+    # spread over the column's acoustic transit, lower it); more is a vibration that grew
+    sd = float(np.std(mid["u_y"][late]))
+    cl.check("mid-span deflection's standard deviation over the second half / its mean", sd / wm,
+             sd <= wm / np.sqrt(2), "<= 1/sqrt(2) (a step response; more: the vibration grew)")
     if a.dry:
         # the same plate alone under the water's pressure rho_f g H on its top row (ramped over
         # 10 ms, damped): the solid discretisation's own static answer, so that the ratio
