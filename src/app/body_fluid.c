@@ -138,7 +138,7 @@ static fsi_err fl_connect(struct fsi_case *c, fsi_params *p, struct fsi_body *b)
     }
     FSI_CALL(fsi_deck_coupling(c, p, b->id, &ws, fb->wp.gravity, fb->wp.c0));
     if (c->coupling) { /* the tangential exchange at the mirrors */
-        fb->wp.solid_av = fsi_coupling_get_params(c->coupling)->tangential == 1
+        fb->wp.solid_av = fsi_coupling_get_params(c->coupling)->tangential == FSI_COUPLING_SLIP
                               ? FSI_WCSPH_WALL_AV_SLIP
                               : FSI_WCSPH_WALL_AV_NO_SLIP;
     }

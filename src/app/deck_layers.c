@@ -194,7 +194,8 @@ fsi_err fsi_deck_coupling(struct fsi_case *c, fsi_params *p, int fluid, struct f
                                 "must lie in [0, 10] (1 = the fluid's rho0 c0, 0 = off)"));
     FSI_CALL(fsi_params_bool_opt(p, cn, "wall_acceleration", false, &cp.wall_acceleration));
     static const char *const tangential[] = {"no_slip", "slip"};
-    FSI_CALL(fsi_params_enum_opt(p, cn, "tangential", tangential, 2, 0, &cp.tangential));
+    FSI_CALL(fsi_params_enum_opt(p, cn, "tangential", tangential, 2, FSI_COUPLING_NO_SLIP,
+                                 &cp.tangential));
     FSI_CALL(fsi_params_real_opt(p, cn, "radius_factor", 0.25, &cp.radius_factor));
     FSI_CALL(fsi_params_require(p, cn, "radius_factor",
                                 cp.radius_factor > 0 && cp.radius_factor <= 1,

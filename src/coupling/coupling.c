@@ -30,6 +30,7 @@ struct solid {
     fsi_real *vbar;    /* the velocity the fluid saw at the gather, dim per particle */
     const int32_t *bnd; /* the solid's "boundary" flags (NULL: every particle interior) */
     int f_side;         /* the solid's FSI_FLD_WALL_SIDE field, copied to the mirrors (-1: none) */
+    int f_pin;          /* pinball: its FSI_COUPLING_F_FORCE field (the multipliers'; -1: none) */
     fsi_gid g0;         /* mirror gid = g0 + the solid particle's gid */
     char set_name[64];  /* the solid set's checkpoint name (fsi_coupling_name_solid) */
     /* decomposed (coupling_mpi.c): the ranks owning each solid gid, and the plan between the
@@ -220,8 +221,10 @@ fsi_err fsi_coupling_add_solid(fsi_coupling *cp, struct fsi_particles *solid, fs
     s->f_side = fsi_particles_find(solid, FSI_FLD_WALL_SIDE);
     s->predict = cp->prm.predict;
     *id = cp->n_solids - 1;
+    s->f_pin = -1;
     if (cp->ct) { /* pinball: the solid's boundary particles join the layer, besides the mirrors */
         FSI_CALL(fsi_contact_add_body(cp->ct, solid, dp, cp->prm.radius_factor * dp, rigid));
+        s->f_pin = fsi_particles_find(solid, FSI_COUPLING_F_FORCE);
     }
     struct fsi_particles *w = cp->walls;
     if (s->f_side >= 0 && fsi_particles_find(w, FSI_FLD_WALL_SIDE) < 0) {
@@ -404,9 +407,7 @@ static fsi_err check_balance(fsi_coupling *cp)
     }
     for (int k = 0; k < cp->n_solids; k++) { /* what the solids carry */
         const struct solid *s = &cp->solids[k];
-        const fsi_real *f =
-            cp->ct ? fsi_particles_real(s->ps, fsi_particles_find(s->ps, FSI_COUPLING_F_FORCE))
-                   : NULL;
+        const fsi_real *f = s->f_pin >= 0 ? fsi_particles_real(s->ps, s->f_pin) : NULL;
         for (fsi_idx i = 0; i < s->n; i++) { /* (the mirrors' magnitudes are in S already) */
             add_force(s->force + (size_t)i * dim, dim, true, false, sum);
             if (f) {
@@ -432,8 +433,7 @@ static void add_pinball_forces(fsi_coupling *cp)
     for (int k = 0; cp->ct && k < cp->n_solids; k++) {
         const struct solid *s = &cp->solids[k];
         const int dim = s->ps->dim;
-        const fsi_real *f =
-            fsi_particles_real(s->ps, fsi_particles_find(s->ps, FSI_COUPLING_F_FORCE));
+        const fsi_real *f = fsi_particles_real(s->ps, s->f_pin);
         for (size_t q = 0; q < (size_t)s->n * dim; q++) {
             st->force[q % dim] += f[q];
         }
@@ -455,7 +455,7 @@ fsi_err fsi_coupling_gather(fsi_coupling *cp, const fsi_real *xf, const struct f
     fsi_real dpmin = INFINITY;
     for (int k = 0; k < cp->n_solids; k++) { /* the force held so far, for the prediction */
         struct solid *s = &cp->solids[k];
-        if (s->n > 0) {
+        if (s->predict && s->n > 0) {
             memcpy(s->fprev, s->force, (size_t)s->n * dim * sizeof(fsi_real));
         }
     }
@@ -476,7 +476,7 @@ fsi_err fsi_coupling_gather(fsi_coupling *cp, const fsi_real *xf, const struct f
             memcpy(s->force, fwall + o, nd * sizeof(fsi_real));
             memcpy(s->vbar, vw + o, nd * sizeof(fsi_real));
         }
-        if (!cp->gathered) { /* no earlier force to extrapolate from */
+        if (s->predict && !cp->gathered) { /* no earlier force to extrapolate from */
             memcpy(s->fprev, s->force, nd * sizeof(fsi_real));
         }
         const fsi_real amax = 2.0 * (dim == 2 ? s->dp : s->dp * s->dp), z = zfac;

@@ -47,6 +47,11 @@ enum fsi_coupling_method {
     FSI_COUPLING_PINBALL = 1, /* fluid-solid pinball pairs with Lagrange multipliers */
 };
 
+enum fsi_coupling_tangential {
+    FSI_COUPLING_NO_SLIP = 0, /* the mirrors' viscous terms against the no-slip velocity */
+    FSI_COUPLING_SLIP = 1,    /* the artificial viscosity along their normal only, no Morris term */
+};
+
 struct fsi_coupling_params {
     int method;      /* enum fsi_coupling_method */
     int substeps;    /* solid substeps per fluid step: 0 = automatic (ceil(dt_f/dt_s)), 1 = single
@@ -57,10 +62,9 @@ struct fsi_coupling_params {
     fsi_real radius_factor; /* pinball: each pinball's radius / its body's spacing (default 0.25:
                              * a fluid particle is held off a solid boundary particle at half the
                              * mean spacing, where the mirrors' pressure keeps it at one) */
-    int tangential; /* the fluid's tangential exchange with the mirrors: 0 no slip (their
-                     * viscous terms against the no-slip velocity, default), 1 free slip (the
-                     * artificial viscosity along their normal only, no Morris term); set on
-                     * the fluid model by its body (fsi_wcsph_params.solid_av) */
+    int tangential; /* enum fsi_coupling_tangential: the fluid's tangential exchange with the
+                     * mirrors (default NO_SLIP), set on the fluid model by its body
+                     * (fsi_wcsph_params.solid_av) */
     bool predict; /* the substeps hold the force extrapolated to the step's middle, 1.5 F_n -
                    * 0.5 F_n-1, instead of the last gather's F_n (see fsi_coupling_add_force) */
     bool wall_acceleration; /* the mirrors carry the solid's mean acceleration into the wall

@@ -112,11 +112,8 @@ static fsi_idx WC_RATES(const struct wcsph_view *w, struct fsi_wcsph_stats *st)
             const fsi_real *restrict p_over_rho2_w = w->p_over_rho2_w;
             const fsi_idx kw1 = woff[i + 1];
             fsi_real nrm[DIM] = {0}, nrm_s[DIM] = {0};
-            if (slip) {
-                WC_FN(wall_normal)(w, xi, woff[i], kw1, false, nrm);
-            }
-            if (slip_s) {
-                WC_FN(wall_normal)(w, xi, woff[i], kw1, true, nrm_s);
+            if (slip || slip_s) {
+                WC_FN(wall_normal)(w, xi, woff[i], kw1, slip ? nrm : NULL, slip_s ? nrm_s : NULL);
             }
             for (fsi_idx k = woff[i]; k < kw1; k++) { /* wall neighbours, from the fluid side */
                 const fsi_idx j = wnbr[k];

@@ -153,31 +153,38 @@ void WC_FN(wcsph_walls)(const struct wcsph_view *w)
     }
 }
 
-/* The unit normal of the fixed walls (@p solid: of the coupled solids' mirrors) as fluid
- * particle i at @p xi sees them, -sum_w grad_i W_iw over those of its wall neighbours
- * wnbr[k0 .. k1) normalised (pointing into the fluid; zero without any): the direction of the
- * slip form's artificial viscosity (FSI_WCSPH_WALL_AV_SLIP). Each kind sees only its own, so a
- * gap under a gate still sees its floor. */
+/* The unit normals of the fixed walls (@p nrm) and of the coupled solids' mirrors (@p nrm_s) as
+ * fluid particle i at @p xi sees them, -sum_w grad_i W_iw over its wall neighbours wnbr[k0 ..
+ * k1) of each kind, normalised (pointing into the fluid; zero without any), in one pass: the
+ * directions of the slip forms' artificial viscosity (FSI_WCSPH_WALL_AV_SLIP). Each kind sees
+ * only its own, so a gap under a gate still sees its floor. A NULL normal is not wanted. */
 static void WC_FN(wall_normal)(const struct wcsph_view *w, const fsi_real *xi, fsi_idx k0,
-                               fsi_idx k1, bool solid, fsi_real *restrict nrm)
+                               fsi_idx k1, fsi_real *restrict nrm, fsi_real *restrict nrm_s)
 {
     const fsi_idx *restrict wnbr = w->fw->nbr;
     const fsi_real rmin2 = WCSPH_R_MIN * WCSPH_R_MIN * w->kf.h * w->kf.h;
     for (fsi_idx k = k0; k < k1; k++) {
         const fsi_idx j = wnbr[k];
-        if ((w->wsolid && w->wsolid[j] != 0) != solid) {
+        fsi_real *n = w->wsolid && w->wsolid[j] != 0 ? nrm_s : nrm;
+        if (!n) {
             continue;
         }
         fsi_real dx[DIM];
         wcsph_sub(DIM, xi, w->xw + (size_t)j * DIM, dx);
         const fsi_real r2 = wcsph_dot(DIM, dx, dx);
         if (r2 >= rmin2) { /* f < 0 inside the support: -f dx points away from the wall */
-            wcsph_axpy(DIM, -wcsph_kernel_f(WC_KER, &w->kf, sqrt(r2)), dx, nrm);
+            wcsph_axpy(DIM, -wcsph_kernel_f(WC_KER, &w->kf, sqrt(r2)), dx, n);
         }
     }
-    const fsi_real nn = sqrt(wcsph_dot(DIM, nrm, nrm));
-    for (int d = 0; d < DIM; d++) {
-        nrm[d] = nn > 0 ? nrm[d] / nn : 0;
+    fsi_real *both[2] = {nrm, nrm_s};
+    for (int q = 0; q < 2; q++) {
+        if (!both[q]) {
+            continue;
+        }
+        const fsi_real nn = sqrt(wcsph_dot(DIM, both[q], both[q]));
+        for (int d = 0; d < DIM; d++) {
+            both[q][d] = nn > 0 ? both[q][d] / nn : 0;
+        }
     }
 }
 

@@ -221,3 +221,32 @@ def clamped_strip(d, body=0):
          + m["density"] * abs(d["gravity"][1]) * t)
     D = m["young"] * t ** 3 / (12 * (1 - m["poisson"] ** 2))
     return L, t, q, D, q * L ** 4 / (384 * D)
+
+
+def coupled_invariants(out, min_gap, name=""):
+    """The fluid-structure coupling's invariants of the run in @out (its coupling and mass probes):
+    no fluid particle within @min_gap solid spacings of an interior solid particle over the run,
+    the action-reaction balance to round-off (1e-12) at every fluid step, the fluid's mass to
+    1e-12; labels start with @name. Returns the coupling probe."""
+    pre = f"{name}: " if name else ""
+    cp = probes(out, "coupling")
+    gap = cp["min_gap_inner"][1:]
+    gap = gap[gap >= 0]
+    check(f"{pre}closest fluid particle to an interior solid particle over the run [solid dp]",
+          float(gap.min()), gap.min() >= min_gap, f">= {min_gap}")
+    g0 = cp["min_gap"][1:]
+    print(f"info: {pre}closest fluid particle to any solid particle {g0[g0 >= 0].min():.3f} "
+          f"solid dp (surface layer; Adami walls let free-surface particles sit inside the half "
+          f"spacing)")
+    bal = cp["balance"][1:]
+    check(f"{pre}force balance, |F(fluid on solids) + F(solids on fluid)| / the sum of their "
+          "magnitudes, largest over every fluid step", float(bal.max()), bal.max() <= 1e-12,
+          "<= 1e-12 (round-off)")
+    m = probes(out, "mass")["mass"]
+    check(f"{pre}fluid mass drift", (m.max() - m.min()) / m[0],
+          (m.max() - m.min()) / m[0] < 1e-12, "< 1e-12")
+    if "pinned" in cp:
+        print(f"info: {pre}pairs held by the multipliers, most at one step "
+              f"{int(cp['pinned'].max())}, in {int((cp['pinned'] > 0).sum())} of "
+              f"{len(cp['pinned'])} rows")
+    return cp

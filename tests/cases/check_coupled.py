@@ -36,7 +36,6 @@ usage: check_coupled.py OUT --case plate|gate|obstacle|column3d|invariants [--ba
 import argparse
 import glob
 import os
-import sys
 
 import numpy as np
 
@@ -57,21 +56,8 @@ g = abs(d["gravity"][1])
 fl = [b for b in d["bodies"] if b.get("kind") == "fluid"][0]
 so = [b for b in d["bodies"] if b.get("kind", "tlsph_solid") in ("tlsph_solid", "fe_solid")][0]
 fe = so.get("kind") == "fe_solid"
-cp = cl.probes(a.out, "coupling")
-gap = cp["min_gap_inner"][1:]
-gap = gap[gap >= 0]
-cl.check("closest fluid particle to an interior solid particle over the run [solid dp]",
-         float(gap.min()), gap.min() >= a.min_gap, f">= {a.min_gap}")
-g0 = cp["min_gap"][1:]
-print(f"info: closest fluid particle to any solid particle {g0[g0 >= 0].min():.3f} solid dp "
-      f"(surface layer; Adami walls let free-surface particles sit inside the half spacing)")
-bal = cp["balance"][1:]
-cl.check("force balance, |F(fluid on solids) + F(solids on fluid)| / the sum of their magnitudes, "
-         "largest over every fluid step", float(bal.max()), bal.max() <= 1e-12,
-         "<= 1e-12 (round-off)")
+cp = cl.coupled_invariants(a.out, a.min_gap)
 m = cl.probes(a.out, "mass")["mass"]
-cl.check("fluid mass drift", (m.max() - m.min()) / m[0], (m.max() - m.min()) / m[0] < 1e-12,
-         "< 1e-12")
 print(f"info: solid substeps per fluid step {int(cp['substeps'][1:].min())} .. "
       f"{int(cp['substeps'][1:].max())}")
 

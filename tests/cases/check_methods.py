@@ -40,24 +40,7 @@ if not a.no_run:
 
 
 def invariants(out, name):
-    cp = cl.probes(out, "coupling")
-    gap = cp["min_gap_inner"][1:]
-    gap = gap[gap >= 0]
-    cl.check(f"{name}: closest fluid particle to an interior solid particle [solid dp]",
-             float(gap.min()), gap.min() >= a.min_gap, f">= {a.min_gap}")
-    bal = cp["balance"][1:]
-    cl.check(f"{name}: force balance, largest over every fluid step", float(bal.max()),
-             bal.max() <= 1e-12, "<= 1e-12 (round-off)")
-    m = cl.probes(out, "mass")["mass"]
-    cl.check(f"{name}: fluid mass drift", (m.max() - m.min()) / m[0],
-             (m.max() - m.min()) / m[0] < 1e-12, "< 1e-12")
-    g0 = cp["min_gap"][1:]
-    print(f"info: {name}: closest fluid particle to any solid particle "
-          f"{g0[g0 >= 0].min():.3f} solid dp")
-    if "pinned" in cp:
-        print(f"info: {name}: pairs held by the multipliers, most at one step "
-              f"{int(cp['pinned'].max())}, in {int((cp['pinned'] > 0).sum())} of "
-              f"{len(cp['pinned'])} rows")
+    cl.coupled_invariants(out, a.min_gap, name)
     p = cl.probes(out, a.probe)
     k = int(np.argmax(np.abs(p[a.component])))
     return abs(p[a.component][k]), p["t"][k]
